@@ -51,6 +51,11 @@ fn angle_inside(rho: f64, x: f64) -> f64 {
 /// (M2) for the core-less ring: mean over the unit disk of the normal velocity · R/Γ induced
 /// by a unit ring with centre offset `x` in-plane and `zeta` > 0 axially.
 pub fn k_ring_bare(x: f64, zeta: f64) -> DiskMean {
+    k_ring_bare_tol(x, zeta, PIECE_TARGET_ERROR)
+}
+
+/// [`k_ring_bare`] with the absolute error target `tol` for each quadrature piece.
+pub fn k_ring_bare_tol(x: f64, zeta: f64, tol: f64) -> DiskMean {
     let x = x.abs();
     let zeta = zeta.abs();
     let lo = if x > 1.0 { x - 1.0 } else { 0.0 };
@@ -76,13 +81,16 @@ pub fn k_ring_bare(x: f64, zeta: f64) -> DiskMean {
     for &b in breaks.iter() {
         let b = b.clamp(lo, hi);
         if b > prev + 1e-15 {
-            let out = quadrature::double_exponential::integrate(integrand, prev, b, PIECE_TARGET_ERROR);
+            let out = quadrature::double_exponential::integrate(integrand, prev, b, tol);
             value += out.integral;
             error_estimate += out.error_estimate;
             prev = b;
         }
     }
-    DiskMean { value: value / PI, error_estimate: error_estimate / PI }
+    DiskMean {
+        value: value / PI,
+        error_estimate: error_estimate / PI,
+    }
 }
 
 /// (M2) with the core (M5): k_ring(x, z) for core radius δ/R = `core`.
@@ -119,7 +127,10 @@ mod tests {
             let k = k_ring_bare(x, zeta).value;
             let b = k_ring_bare_area_sum(x, zeta, 800, 1600);
             // Midpoint rule error ~ (Δ/ζ)² · |k|: 1/800 step, ζ ≥ 0.15 → ≲ 1e-4 relative.
-            assert!((k - b).abs() < 2e-4 * k.abs().max(0.01), "({x}, {zeta}): {k} vs {b}");
+            assert!(
+                (k - b).abs() < 2e-4 * k.abs().max(0.01),
+                "({x}, {zeta}): {k} vs {b}"
+            );
         }
     }
 
@@ -142,7 +153,10 @@ mod tests {
             let k = k_ring(x, z, PAPER_CORE_RADIUS);
             // MODEL.md gives three decimals: ±5e-4 rounding plus 5e-4 for the core radius
             // being given to four digits.
-            assert!((k - want).abs() < 1e-3, "k_ring({x}, {z}) = {k:.5}, MODEL.md {want}");
+            assert!(
+                (k - want).abs() < 1e-3,
+                "k_ring({x}, {z}) = {k:.5}, MODEL.md {want}"
+            );
         }
     }
 }

@@ -4,5 +4,6 @@ pub mod disk_mean;
 pub mod elliptic;
 pub mod emit;
 pub mod grid;
+pub mod reference;
 pub mod ring_field;
 pub mod tables;

@@ -1,0 +1,44 @@
+//! Accepted ranges of the run-time inputs. Outside them an input is clamped and
+//! [`Status::INPUT_CLAMPED`](crate::Status::INPUT_CLAMPED) is set; a NaN or infinite input sets
+//! [`Status::INPUT_NOT_FINITE`](crate::Status::INPUT_NOT_FINITE).
+
+use crate::Status;
+
+/// Fastest descent accepted, η = V_z / V_h (MODEL.md §1); (P13) has been checked to η = −30.
+pub const ETA_MIN: f32 = -30.0;
+/// Fastest climb accepted.
+pub const ETA_MAX: f32 = 10.0;
+/// Largest in-plane speed accepted, μ̄ = V_x / V_h; only |μ̄| matters (MODEL.md §1).
+pub const MU_BAR_MAX: f32 = 10.0;
+/// Thrust-coefficient range accepted, C_T = T / (ρ A (Ω R)²).
+pub const CT_MIN: f32 = 1.0e-4;
+/// See [`CT_MIN`].
+pub const CT_MAX: f32 = 0.05;
+
+/// Clamps `v` into [lo, hi]; flags a clamp, or a non-finite value (returned unchanged).
+pub fn clamp_input(v: f32, lo: f32, hi: f32) -> (f32, Status) {
+    if !v.is_finite() {
+        (v, Status::INPUT_NOT_FINITE)
+    } else if v < lo {
+        (lo, Status::INPUT_CLAMPED)
+    } else if v > hi {
+        (hi, Status::INPUT_CLAMPED)
+    } else {
+        (v, Status::OK)
+    }
+}
+
+/// η clamped to [ETA_MIN, ETA_MAX] with its flag.
+pub fn eta(eta: f32) -> (f32, Status) {
+    clamp_input(eta, ETA_MIN, ETA_MAX)
+}
+
+/// |μ̄| clamped to [0, MU_BAR_MAX] with its flag (a negative μ̄ is not an error).
+pub fn mu_bar(mu_bar: f32) -> (f32, Status) {
+    clamp_input(libm::fabsf(mu_bar), 0.0, MU_BAR_MAX)
+}
+
+/// C_T clamped to [CT_MIN, CT_MAX] with its flag.
+pub fn ct(ct: f32) -> (f32, Status) {
+    clamp_input(ct, CT_MIN, CT_MAX)
+}

@@ -1,0 +1,143 @@
+//! Momentum theory (MODEL.md §2): the closed-form axial branches (P3)–(P5) and a bounded,
+//! bracketed Newton solver for (P1) and for the augmented equation (P13), with the
+//! derivatives ν_η = ∂ν/∂η and ν_μ = ∂ν/∂μ̄ of the root.
+
+use crate::limits;
+use crate::Status;
+
+/// Constant of the augmented mass-flow term of (P13).
+pub const AUGMENTATION: f32 = 2.72;
+/// Iteration bound of [`solve`]; the tests prove on a dense grid that it is never reached.
+pub const MAX_ITERATIONS: u8 = 16;
+/// Relative step size at which [`solve`] stops.
+pub const TOLERANCE: f32 = 1.0e-6;
+
+/// (P3), helicopter branch, all η: ν = (−η + sqrt(η² + 4)) / 2 (written without cancellation
+/// in climb).
+pub fn helicopter_branch(eta: f32) -> f32 {
+    let r = libm::sqrtf(eta * eta + 4.0);
+    if eta > 0.0 {
+        2.0 / (eta + r)
+    } else {
+        0.5 * (r - eta)
+    }
+}
+
+/// (P4), the middle (vortex-ring) root for η ≤ −2: ν = (−η + sqrt(η² − 4)) / 2.
+pub fn vortex_ring_branch(eta: f32) -> Option<f32> {
+    (eta <= -2.0).then(|| 0.5 * (libm::sqrtf(eta * eta - 4.0) - eta))
+}
+
+/// (P5), windmill branch for η ≤ −2: ν = (−η − sqrt(η² − 4)) / 2 = 2 / (−η + sqrt(η² − 4)).
+pub fn windmill_branch(eta: f32) -> Option<f32> {
+    (eta <= -2.0).then(|| 2.0 / (libm::sqrtf(eta * eta - 4.0) - eta))
+}
+
+/// Which mass-flow equation [`solve`] uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MassFlow {
+    /// (P1): ν · sqrt(μ̄² + (ν + η)²) = 1 (the root reached from the helicopter branch).
+    Plain,
+    /// (P13): ν · sqrt((η / (2.72 (1 + μ̄²)))² + μ̄² + (η + ν)²) = 1 (one positive root).
+    Augmented,
+}
+
+/// A momentum-theory root with its derivatives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MomentumSolution {
+    /// ν = V_i / V_h.
+    pub nu: f32,
+    /// ∂ν/∂η at fixed μ̄.
+    pub nu_eta: f32,
+    /// ∂ν/∂μ̄ at fixed η.
+    pub nu_mu: f32,
+    /// Newton steps used (≤ [`MAX_ITERATIONS`]).
+    pub iterations: u8,
+    /// Input and solver flags.
+    pub status: Status,
+}
+
+impl MomentumSolution {
+    /// The value returned for unusable (non-finite) inputs.
+    pub const UNUSABLE: MomentumSolution = MomentumSolution {
+        nu: f32::NAN,
+        nu_eta: f32::NAN,
+        nu_mu: f32::NAN,
+        iterations: 0,
+        status: Status::INPUT_NOT_FINITE,
+    };
+}
+
+/// Solves (P1) or (P13) for ν at (η, μ̄) (inputs checked against [`crate::limits`]).
+///
+/// h(ν) = ν² ((ν + η)² + c) − 1 with c = a² + μ̄², a = η / (2.72 (1 + μ̄²)) (a = 0 for (P1)).
+/// The root lies in (0, min(ν_hel, 1/sqrt(c))], ν_hel from (P3); Newton starts at that upper
+/// bound and keeps a sign-change bracket, bisecting whenever a step would leave it. At most
+/// [`MAX_ITERATIONS`] steps; stops when a step is below [`TOLERANCE`] · ν.
+pub fn solve(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> MomentumSolution {
+    let (eta, s_eta) = limits::eta(eta);
+    let (mu, s_mu) = limits::mu_bar(mu_bar);
+    let status = s_eta | s_mu;
+    if status.is_unusable() {
+        return MomentumSolution::UNUSABLE;
+    }
+    let inv_aug = match mass_flow {
+        MassFlow::Plain => 0.0,
+        MassFlow::Augmented => 1.0 / (AUGMENTATION * (1.0 + mu * mu)),
+    };
+    let a = eta * inv_aug;
+    let c = a * a + mu * mu;
+    let mut hi = helicopter_branch(eta);
+    if c > 0.0 {
+        let cap = 1.0 / libm::sqrtf(c);
+        if cap < hi {
+            hi = cap;
+        }
+    }
+    let mut lo = 0.0_f32;
+    let mut nu = hi;
+    let mut iterations = 0;
+    let mut converged = false;
+    while iterations < MAX_ITERATIONS {
+        iterations += 1;
+        let w = nu + eta;
+        let h = nu * nu * (w * w + c) - 1.0;
+        let dh = 2.0 * nu * (w * w + c) + 2.0 * nu * nu * w;
+        if h > 0.0 {
+            hi = nu;
+        } else {
+            lo = nu;
+        }
+        let newton = if dh > 0.0 { nu - h / dh } else { f32::NAN };
+        let next = if newton >= lo && newton <= hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        let step = libm::fabsf(next - nu);
+        nu = next;
+        if step <= TOLERANCE * nu || h == 0.0 {
+            converged = true;
+            break;
+        }
+    }
+    // Implicit derivatives of G(ν, η, μ̄) = ν² (a² + μ̄² + (η + ν)²) − 1 = 0.
+    let w = nu + eta;
+    let g_nu = 2.0 * nu * (c + w * w) + 2.0 * nu * nu * w;
+    let da_deta = inv_aug;
+    let da_dmu = -2.0 * mu * a * inv_aug * AUGMENTATION; // ∂a/∂μ̄ = −2 μ̄ a / (1 + μ̄²)
+    let g_eta = nu * nu * (2.0 * a * da_deta + 2.0 * w);
+    let g_mu = nu * nu * (2.0 * a * da_dmu + 2.0 * mu);
+    let (nu_eta, nu_mu) = if g_nu > 0.0 {
+        (-g_eta / g_nu, -g_mu / g_nu)
+    } else {
+        (0.0, 0.0)
+    };
+    MomentumSolution {
+        nu,
+        nu_eta,
+        nu_mu,
+        iterations,
+        status: status.with_if(Status::NOT_CONVERGED, !converged),
+    }
+}

@@ -1,0 +1,196 @@
+//! Validated model parameters (MODEL.md §3): the four RVM constants, the ring count and
+//! spacing, the blade count; typed errors that name the field and its accepted range.
+
+use crate::ring_tables::K_RING;
+
+/// Most rings the model carries (the capacity of every ring array).
+pub const MAX_RINGS: usize = 4;
+
+/// The four constants of the ring vortex model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RvmConstants {
+    /// k_Γ, ring strength factor of (P8): Γ = k_Γ R V_i. Paper: 0.2667 / 2 (P12).
+    pub k_gamma: f32,
+    /// ν_peak of (P6): the peak of ν in the data. Paper: 2.5.
+    pub nu_peak: f32,
+    /// η_peak of (P6): where the rings sit in the disk plane. Paper: −1.5.
+    pub eta_peak: f32,
+    /// δ / R, the core radius of (M5). 0.1034 gives k_ring(0, 0) = 0.75, the paper's value.
+    pub core_radius: f32,
+}
+
+impl RvmConstants {
+    /// The paper's constants (MODEL.md §3 "Defaults from the paper").
+    pub const PAPER: RvmConstants = RvmConstants {
+        k_gamma: 0.13335,
+        nu_peak: 2.5,
+        eta_peak: -1.5,
+        core_radius: 0.1034,
+    };
+
+    /// ν_ver,con of (P6) per unit η beyond ν: ν_ver,con = ν + conv_slope · η,
+    /// conv_slope = −ν_peak / η_peak.
+    pub fn conv_slope(&self) -> f32 {
+        -self.nu_peak / self.eta_peak
+    }
+}
+
+/// Everything that configures the RVM for one rotor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RvmConfig {
+    /// The model constants.
+    pub constants: RvmConstants,
+    /// N, the number of rings (0 ..= [`MAX_RINGS`]); paper: 2 nominal, 3 worst case.
+    pub rings: u8,
+    /// N_b, number of blades (2 ..= 12): a ring is shed per blade passage (M1).
+    pub blades: u8,
+    /// Ring spacing in units of one blade passage (M1): 1 is the formula of the paper,
+    /// N_b is one ring per rotor revolution. Accepted 0.25 ..= 16.
+    pub spacing_factor: f32,
+}
+
+impl RvmConfig {
+    /// The paper's model with `rings` rings on a rotor of `blades` blades.
+    pub const fn paper(rings: u8, blades: u8) -> RvmConfig {
+        RvmConfig {
+            constants: RvmConstants::PAPER,
+            rings,
+            blades,
+            spacing_factor: 1.0,
+        }
+    }
+}
+
+/// A parameter named in a [`ParamError`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Field {
+    /// [`RvmConstants::k_gamma`].
+    KGamma,
+    /// [`RvmConstants::nu_peak`].
+    NuPeak,
+    /// [`RvmConstants::eta_peak`].
+    EtaPeak,
+    /// [`RvmConstants::core_radius`].
+    CoreRadius,
+    /// [`RvmConfig::rings`].
+    Rings,
+    /// [`RvmConfig::blades`].
+    Blades,
+    /// [`RvmConfig::spacing_factor`].
+    SpacingFactor,
+}
+
+impl Field {
+    /// The field's name as written in configuration files.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Field::KGamma => "k_gamma",
+            Field::NuPeak => "nu_peak",
+            Field::EtaPeak => "eta_peak",
+            Field::CoreRadius => "core_radius",
+            Field::Rings => "rings",
+            Field::Blades => "blades",
+            Field::SpacingFactor => "spacing_factor",
+        }
+    }
+}
+
+/// Why a configuration was rejected.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamError {
+    /// `field` = `value` is outside [`min`, `max`] (or not finite).
+    OutOfRange {
+        /// The offending field.
+        field: Field,
+        /// Its value.
+        value: f32,
+        /// Smallest accepted value.
+        min: f32,
+        /// Largest accepted value.
+        max: f32,
+    },
+    /// The ring loop gain N · k_Γ · k_ring,max(δ) must stay below `max` so that (M3) has a
+    /// bracketed root: ν = ν0 / (1 − k_Γ Σ k_ring) stays finite and positive.
+    LoopGainTooLarge {
+        /// N · k_Γ · k_ring(0, 0) with the configured core.
+        gain: f32,
+        /// Largest accepted gain.
+        max: f32,
+    },
+}
+
+impl core::fmt::Display for ParamError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self {
+            ParamError::OutOfRange { field, value, min, max } => {
+                write!(f, "{} = {} is outside the accepted range [{}, {}]", field.name(), value, min, max)
+            }
+            ParamError::LoopGainTooLarge { gain, max } => write!(
+                f,
+                "rings · k_gamma · k_ring(0, 0) = {gain} must be below {max} (lower k_gamma or rings, or enlarge core_radius)"
+            ),
+        }
+    }
+}
+
+/// Accepted ranges (inclusive).
+pub mod range {
+    /// k_Γ.
+    pub const K_GAMMA: (f32, f32) = (0.0, 1.0);
+    /// ν_peak.
+    pub const NU_PEAK: (f32, f32) = (0.5, 5.0);
+    /// η_peak (descent, negative).
+    pub const ETA_PEAK: (f32, f32) = (-3.0, -0.5);
+    /// δ/R: from the tables' smallest ζ to one rotor radius.
+    pub const CORE_RADIUS: (f32, f32) = (super::K_RING.b.min, 1.0);
+    /// N_b.
+    pub const BLADES: (u8, u8) = (2, 12);
+    /// Spacing factor.
+    pub const SPACING_FACTOR: (f32, f32) = (0.25, 16.0);
+    /// Largest ring loop gain N · k_Γ · k_ring(0, 0).
+    pub const MAX_LOOP_GAIN: f32 = 0.9;
+}
+
+/// Checks that `value` is finite and inside `(min, max)`.
+pub fn check(field: Field, value: f32, (min, max): (f32, f32)) -> Result<f32, ParamError> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(value)
+    } else {
+        Err(ParamError::OutOfRange {
+            field,
+            value,
+            min,
+            max,
+        })
+    }
+}
+
+impl RvmConfig {
+    /// Validates every field; the first error found is returned.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let c = &self.constants;
+        check(Field::KGamma, c.k_gamma, range::K_GAMMA)?;
+        check(Field::NuPeak, c.nu_peak, range::NU_PEAK)?;
+        check(Field::EtaPeak, c.eta_peak, range::ETA_PEAK)?;
+        check(Field::CoreRadius, c.core_radius, range::CORE_RADIUS)?;
+        check(Field::Rings, f32::from(self.rings), (0.0, MAX_RINGS as f32))?;
+        check(
+            Field::Blades,
+            f32::from(self.blades),
+            (f32::from(range::BLADES.0), f32::from(range::BLADES.1)),
+        )?;
+        check(
+            Field::SpacingFactor,
+            self.spacing_factor,
+            range::SPACING_FACTOR,
+        )?;
+        let gain = f32::from(self.rings) * c.k_gamma * K_RING.lookup(0.0, c.core_radius).value;
+        if gain >= range::MAX_LOOP_GAIN {
+            return Err(ParamError::LoopGainTooLarge {
+                gain,
+                max: range::MAX_LOOP_GAIN,
+            });
+        }
+        Ok(())
+    }
+}

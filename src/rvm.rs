@@ -1,0 +1,351 @@
+//! The ring vortex model with uniform inflow (MODEL.md §3): the self-consistent induced
+//! velocity (M3) ν = ν0(η, μ̄) + k_Γ ν Σ k_ring(x_m, z_m), ν0 from (P13), solved by a bounded,
+//! bracketed Newton iteration, with ν_η = ∂ν/∂η and ν_μ = ∂ν/∂μ̄ of the root.
+//!
+//! Root bracket: every k_ring lies in [k_min, k_max], so ν ∈ [ν0/(1 − k_Γ N k_min),
+//! ν0/(1 − k_Γ N k_max)] and F(ν) = ν (1 − k_Γ S(ν)) − ν0 changes sign across it. The root is
+//! unique when F' > 0 on the whole bracket; a cheap sufficient test (slope bounds of the
+//! table) proves that at most points. Where it fails, F is sampled at [`SCAN_INTERVALS`] + 1
+//! points; more than one sign change sets [`Status::ROOT_NOT_UNIQUE`] and [`RootChoice`]
+//! picks the root (two roots closer than the bracket / [`SCAN_INTERVALS`] are not resolved).
+
+use crate::limits;
+use crate::momentum::{self, MassFlow};
+use crate::params::{ParamError, RvmConfig, MAX_RINGS};
+use crate::ring_tables::K_RING;
+use crate::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
+use crate::Status;
+
+/// Iteration bound of the ring Newton solver (proven not reached on a dense grid by the tests).
+pub const MAX_ITERATIONS: u8 = 16;
+/// Relative step size at which the ring solver stops.
+pub const TOLERANCE: f32 = 1.0e-6;
+/// Sub-intervals of the uniqueness scan.
+pub const SCAN_INTERVALS: usize = 16;
+/// Margin added to the table's bounds on k_ring when bracketing (covers interpolation
+/// overshoot between nodes; only widens the bracket).
+const K_BOUND_MARGIN: f32 = 0.01;
+/// Safety factor on the node maximum of |∂k/∂ζ| in the uniqueness test.
+const SLOPE_BOUND_FACTOR: f32 = 1.25;
+
+/// An operating point: η = V_z / V_h (climb positive), μ̄ = V_x / V_h, C_T.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlightPoint {
+    /// η = V_z / V_h, positive in climb.
+    pub eta: f32,
+    /// μ̄ = V_x / V_h (only |μ̄| matters).
+    pub mu_bar: f32,
+    /// Thrust coefficient T / (ρ A (Ω R)²); sets the ring spacing (M1).
+    pub ct: f32,
+}
+
+/// Which root of (M3) to return where there are several.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RootChoice {
+    /// The largest root: the branch continuous with hover (stateless use).
+    HoverSide,
+    /// The root nearest this ν (a monitor with state passes its previous root, to stay on
+    /// the branch it is on).
+    Near(f32),
+}
+
+/// One ring of the solution.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Ring {
+    /// In-plane offset of the ring centre, x / R (swept aft).
+    pub x: f32,
+    /// Axial offset, z / R, positive below the disk.
+    pub z: f32,
+    /// k_ring(x, z) of (M2).
+    pub k_ring: f32,
+}
+
+/// Work done by the solvers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Iterations {
+    /// Newton steps of the (P13) solver.
+    pub momentum: u8,
+    /// Newton steps of the ring equation (M3).
+    pub rings: u8,
+    /// Whether the uniqueness scan ran (uniqueness not proven by the slope bound).
+    pub scanned: bool,
+}
+
+/// The result of one evaluation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InflowSolution {
+    /// η used (after clamping).
+    pub eta: f32,
+    /// |μ̄| used (after clamping).
+    pub mu_bar: f32,
+    /// ν = V_i / V_h, total mean induced velocity (M3).
+    pub nu: f32,
+    /// ν0 from (P13), the baseline without rings.
+    pub nu0: f32,
+    /// η + ν, total normalised flow through the disk (positive down).
+    pub eta_plus_nu: f32,
+    /// ∂ν/∂η at fixed μ̄ and C_T.
+    pub nu_eta: f32,
+    /// ∂ν/∂μ̄ at fixed η and C_T.
+    pub nu_mu: f32,
+    /// The rings, youngest first; entries past `ring_count` are zero.
+    pub rings: [Ring; MAX_RINGS],
+    /// Number of rings N.
+    pub ring_count: u8,
+    /// Solver work.
+    pub iterations: Iterations,
+    /// Flags.
+    pub status: Status,
+}
+
+impl InflowSolution {
+    fn unusable(ring_count: u8) -> InflowSolution {
+        InflowSolution {
+            eta: f32::NAN,
+            mu_bar: f32::NAN,
+            nu: f32::NAN,
+            nu0: f32::NAN,
+            eta_plus_nu: f32::NAN,
+            nu_eta: f32::NAN,
+            nu_mu: f32::NAN,
+            rings: [Ring::default(); MAX_RINGS],
+            ring_count,
+            iterations: Iterations::default(),
+            status: Status::INPUT_NOT_FINITE,
+        }
+    }
+}
+
+/// The sum over rings S = Σ k_ring(x_m, z_m) and its partial derivatives, at one ν.
+#[derive(Clone, Copy, Debug, Default)]
+struct RingSum {
+    sum: f32,
+    /// ∂S/∂ν (through z_m).
+    d_nu: f32,
+    /// ∂S/∂η (through z_m, ν fixed).
+    d_eta: f32,
+    /// ∂S/∂μ̄ (through x_m).
+    d_mu: f32,
+    outside: bool,
+    rings: [Ring; MAX_RINGS],
+}
+
+/// The ring vortex model, configured and validated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RingVortexModel {
+    config: RvmConfig,
+    conv_slope: f32,
+    k_min: f32,
+    k_max: f32,
+    kz_max: f32,
+}
+
+impl RingVortexModel {
+    /// Validates `config` (see [`RvmConfig::validate`]) and precomputes the bounds the solver
+    /// uses.
+    pub fn new(config: RvmConfig) -> Result<RingVortexModel, ParamError> {
+        config.validate()?;
+        let core = config.constants.core_radius;
+        // Largest node |∂k/∂ζ| on rows at or below the core (ζ ≥ core − one cell).
+        let nb = K_RING.b.nodes;
+        let mut kz_max = 0.0_f32;
+        for (k, &bits) in K_RING.fb.iter().enumerate() {
+            if K_RING.b.node(k % nb) + K_RING.b.max_step() >= core {
+                kz_max = kz_max.max(libm::fabsf(f32::from(bits) * K_RING.scale[2]));
+            }
+        }
+        Ok(RingVortexModel {
+            config,
+            conv_slope: config.constants.conv_slope(),
+            k_min: K_RING.min_value - K_BOUND_MARGIN,
+            k_max: k_ring(0.0, 0.0, core).value + K_BOUND_MARGIN,
+            kz_max: kz_max * SLOPE_BOUND_FACTOR,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &RvmConfig {
+        &self.config
+    }
+
+    fn ring_sum(&self, nu: f32, eta: f32, mu: f32, spacing: f32) -> RingSum {
+        let n = usize::from(self.config.rings);
+        let core = self.config.constants.core_radius;
+        let mut out = RingSum::default();
+        let nu_ver = vertical_convection(nu, eta, self.conv_slope);
+        for m in 1..=MAX_RINGS {
+            if m > n {
+                break;
+            }
+            let (x, z) = ring_position(m, spacing, mu, nu_ver);
+            let k = k_ring(x, z, core);
+            let dz = spacing * m as f32; // ∂z_m/∂ν; ∂z_m/∂η = conv_slope · dz; ∂x_m/∂μ̄ = dz
+            out.sum += k.value;
+            out.d_nu += k.d_b * dz;
+            out.d_eta += k.d_b * dz * self.conv_slope;
+            out.d_mu += k.d_a * dz;
+            out.outside |= k.outside;
+            if let Some(r) = out.rings.get_mut(m - 1) {
+                *r = Ring {
+                    x,
+                    z,
+                    k_ring: k.value,
+                };
+            }
+        }
+        out
+    }
+
+    /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 and F'(ν).
+    fn residual(&self, nu: f32, nu0: f32, eta: f32, mu: f32, spacing: f32) -> (f32, f32, RingSum) {
+        let kg = self.config.constants.k_gamma;
+        let s = self.ring_sum(nu, eta, mu, spacing);
+        (
+            nu * (1.0 - kg * s.sum) - nu0,
+            1.0 - kg * s.sum - kg * nu * s.d_nu,
+            s,
+        )
+    }
+
+    /// Solves (M3) at `point`. Never panics; non-finite inputs give NaN outputs flagged
+    /// [`Status::INPUT_NOT_FINITE`], out-of-range inputs are clamped and flagged.
+    pub fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution {
+        let (eta, s_eta) = limits::eta(point.eta);
+        let (mu, s_mu) = limits::mu_bar(point.mu_bar);
+        let (ct, s_ct) = limits::ct(point.ct);
+        let mut status = s_eta | s_mu | s_ct;
+        let choice = match choice {
+            RootChoice::Near(p) if !p.is_finite() => RootChoice::HoverSide,
+            c => c,
+        };
+        if status.is_unusable() {
+            return InflowSolution::unusable(self.config.rings);
+        }
+        let base = momentum::solve(MassFlow::Augmented, eta, mu);
+        status |= base.status;
+        let nu0 = base.nu;
+        let spacing = ring_spacing(ct, self.config.blades, self.config.spacing_factor);
+        let kg = self.config.constants.k_gamma;
+        let n = f32::from(self.config.rings);
+
+        // Bracket and uniqueness.
+        let mut lo = nu0 / (1.0 - kg * n * self.k_min);
+        let mut hi = nu0 / (1.0 - kg * n * self.k_max);
+        let weight = 0.5 * n * (n + 1.0) * spacing; // Σ_m ∂z_m/∂ν
+        let min_slope = 1.0 - kg * n * self.k_max - kg * hi * self.kz_max * weight;
+        let mut scanned = false;
+        if min_slope <= 0.0 {
+            scanned = true;
+            let (a, b, roots) = self.scan(lo, hi, nu0, eta, mu, spacing, choice);
+            lo = a;
+            hi = b;
+            status = status.with_if(Status::ROOT_NOT_UNIQUE, roots > 1);
+        }
+
+        // Bracketed Newton from the choice's start point.
+        let start = match choice {
+            RootChoice::Near(prev) => prev,
+            RootChoice::HoverSide => nu0,
+        };
+        let mut nu = start.clamp(lo, hi);
+        let mut iterations = 0;
+        let mut converged = false;
+        for _ in 0..MAX_ITERATIONS {
+            iterations += 1;
+            let (f, df, _) = self.residual(nu, nu0, eta, mu, spacing);
+            if f > 0.0 {
+                hi = nu;
+            } else {
+                lo = nu;
+            }
+            let newton = if df > 0.0 { nu - f / df } else { f32::NAN };
+            let next = if newton >= lo && newton <= hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            let step = libm::fabsf(next - nu);
+            nu = next;
+            if step <= TOLERANCE * nu || f == 0.0 {
+                converged = true;
+                break;
+            }
+        }
+        status = status.with_if(Status::NOT_CONVERGED, !converged);
+
+        // Implicit derivatives of F(ν, η, μ̄) = ν (1 − k_Γ S) − ν0(η, μ̄) = 0 at the root.
+        let (_, f_nu, s) = self.residual(nu, nu0, eta, mu, spacing);
+        let f_nu = if libm::fabsf(f_nu) < 1e-6 { 1e-6 } else { f_nu };
+        let f_eta = -kg * nu * s.d_eta - base.nu_eta;
+        let f_mu = -kg * nu * s.d_mu - base.nu_mu;
+        InflowSolution {
+            eta,
+            mu_bar: mu,
+            nu,
+            nu0,
+            eta_plus_nu: eta + nu,
+            nu_eta: -f_eta / f_nu,
+            nu_mu: -f_mu / f_nu,
+            rings: s.rings,
+            ring_count: self.config.rings,
+            iterations: Iterations {
+                momentum: base.iterations,
+                rings: iterations,
+                scanned,
+            },
+            status: status.with_if(Status::TABLE_DOMAIN_LEFT, s.outside),
+        }
+    }
+
+    /// Samples F on the bracket; returns the sub-bracket of the chosen root and the number of
+    /// sign changes seen.
+    #[allow(clippy::too_many_arguments)]
+    fn scan(
+        &self,
+        lo: f32,
+        hi: f32,
+        nu0: f32,
+        eta: f32,
+        mu: f32,
+        spacing: f32,
+        choice: RootChoice,
+    ) -> (f32, f32, u8) {
+        let h = (hi - lo) / SCAN_INTERVALS as f32;
+        let mut prev_nu = lo;
+        let mut prev_f = self.residual(lo, nu0, eta, mu, spacing).0;
+        let mut roots = 0u8;
+        let mut best = (lo, hi);
+        let mut best_dist = f32::INFINITY;
+        for i in 1..=SCAN_INTERVALS {
+            let nu = if i == SCAN_INTERVALS {
+                hi
+            } else {
+                lo + h * i as f32
+            };
+            let f = self.residual(nu, nu0, eta, mu, spacing).0;
+            if (prev_f <= 0.0) != (f <= 0.0) || (i == SCAN_INTERVALS && roots == 0) {
+                roots = roots.saturating_add(1);
+                let dist = match choice {
+                    // Later sub-intervals are higher: the last one found wins.
+                    RootChoice::HoverSide => -(i as f32),
+                    RootChoice::Near(p) => {
+                        if p < prev_nu {
+                            prev_nu - p
+                        } else if p > nu {
+                            p - nu
+                        } else {
+                            0.0
+                        }
+                    }
+                };
+                if dist <= best_dist {
+                    best = (prev_nu, nu);
+                    best_dist = dist;
+                }
+            }
+            prev_nu = nu;
+            prev_f = f;
+        }
+        (best.0, best.1, roots)
+    }
+}

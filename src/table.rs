@@ -1,0 +1,239 @@
+//! Bicubic Hermite lookup in the generated ring-vortex tables (MODEL.md §3.1).
+//!
+//! A table stores f, ∂f/∂a, ∂f/∂b and ∂²f/∂a∂b at the nodes of a piecewise-uniform grid
+//! (four uniform segments per axis) as i16 with a power-of-two scale. The interpolant is C¹,
+//! so the value and both slopes are continuous — the solvers use the slopes for Newton steps
+//! and for ν_η, ν_μ.
+//!
+//! Outside the domain (a > a_max or b > b_max) the tabulated fields are dipole-like far
+//! fields, homogeneous of degree −3: the lookup scales along the ray from the origin,
+//! f(p) = t⁻³ f(p / t) with t = max(a / a_max, b / b_max), and reports that it left the domain.
+//! Below b_min (never, for a validated core) the lookup clamps b and reports it.
+
+/// One uniform piece of an axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    /// First node of the piece.
+    pub start: f32,
+    /// Cell width.
+    pub step: f32,
+    /// 1 / step.
+    pub inv_step: f32,
+    /// Index of the piece's first cell on the whole axis.
+    pub first_cell: usize,
+    /// Number of cells.
+    pub cells: usize,
+}
+
+/// Number of segments of every axis.
+pub const SEGMENTS: usize = 4;
+
+/// A piecewise-uniform table axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Axis {
+    /// The pieces, in increasing order, each starting where the previous ends.
+    pub segments: [Segment; SEGMENTS],
+    /// First node.
+    pub min: f32,
+    /// Last node.
+    pub max: f32,
+    /// Number of nodes.
+    pub nodes: usize,
+}
+
+/// A cell found on an axis: first node index, cell width and position t ∈ [0, 1] in it.
+#[derive(Clone, Copy, Debug)]
+struct Cell {
+    index: usize,
+    width: f32,
+    t: f32,
+}
+
+impl Axis {
+    /// Coordinate of node `i` (the last node for `i` past the end).
+    pub fn node(&self, i: usize) -> f32 {
+        let mut v = self.max;
+        for s in self.segments.iter().rev() {
+            if i >= s.first_cell && i <= s.first_cell + s.cells {
+                v = s.start + s.step * (i - s.first_cell) as f32;
+            }
+        }
+        v
+    }
+
+    /// Largest cell width.
+    pub fn max_step(&self) -> f32 {
+        self.segments
+            .iter()
+            .fold(0.0, |m, s| if s.step > m { s.step } else { m })
+    }
+
+    /// Cell of `v`, which the caller has clamped to [min, max]. `SEGMENTS` comparisons.
+    fn locate(&self, v: f32) -> Cell {
+        let mut seg = self.segments[0];
+        for s in self.segments.iter().skip(1) {
+            if v >= s.start {
+                seg = *s;
+            }
+        }
+        let u = (v - seg.start) * seg.inv_step;
+        // `as` saturates (and maps NaN to 0): no panic, index stays in the segment.
+        let i = libm::floorf(u) as usize;
+        let i = if i >= seg.cells { seg.cells - 1 } else { i };
+        Cell {
+            index: seg.first_cell + i,
+            width: seg.step,
+            t: u - i as f32,
+        }
+    }
+}
+
+/// Node data of a table (see the generated file for grids, errors and CRC).
+#[derive(Debug)]
+pub struct HermiteTable {
+    /// First axis (x for k_ring, ρ for the ring field), in rotor radii.
+    pub a: Axis,
+    /// Second axis: effective axial offset ζ = sqrt(z² + δ²), in rotor radii.
+    pub b: Axis,
+    /// f at the nodes (row-major, b fastest), scaled by `scale[0]`.
+    pub f: &'static [i16],
+    /// ∂f/∂a, scaled by `scale[1]`.
+    pub fa: &'static [i16],
+    /// ∂f/∂b, scaled by `scale[2]`.
+    pub fb: &'static [i16],
+    /// ∂²f/∂a∂b, scaled by `scale[3]`.
+    pub fab: &'static [i16],
+    /// Value of one least significant bit of each array.
+    pub scale: [f32; 4],
+    /// Smallest node value.
+    pub min_value: f32,
+    /// Largest node value.
+    pub max_value: f32,
+    /// Worst interpolation error of this table against the f64 function, measured by the
+    /// generator on a 6 × 6 sub-grid of every cell.
+    pub max_error: f32,
+    /// CRC-32 (ISO-HDLC) of f, fa, fb, fab as little-endian bytes.
+    pub crc32: u32,
+}
+
+/// A table value with its slopes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// f(a, b).
+    pub value: f32,
+    /// ∂f/∂a.
+    pub d_a: f32,
+    /// ∂f/∂b.
+    pub d_b: f32,
+    /// The point was outside the tabulated domain (far-field scaling or clamping used).
+    pub outside: bool,
+}
+
+/// Cubic Hermite basis (h00, h10, h01, h11) and its derivatives in t.
+fn basis(t: f32) -> ([f32; 4], [f32; 4]) {
+    let t2 = t * t;
+    let t3 = t2 * t;
+    (
+        [
+            2.0 * t3 - 3.0 * t2 + 1.0,
+            t3 - 2.0 * t2 + t,
+            -2.0 * t3 + 3.0 * t2,
+            t3 - t2,
+        ],
+        [
+            6.0 * t2 - 6.0 * t,
+            3.0 * t2 - 4.0 * t + 1.0,
+            -6.0 * t2 + 6.0 * t,
+            3.0 * t2 - 2.0 * t,
+        ],
+    )
+}
+
+fn node(arr: &[i16], k: usize, scale: f32) -> f32 {
+    // `get` keeps the lookup free of panicking paths; indices are in range by construction.
+    f32::from(arr.get(k).copied().unwrap_or(0)) * scale
+}
+
+impl HermiteTable {
+    /// Interpolated value and slopes at (a, b) with a ≥ 0 inside [a.min, a.max] × [b.min, b.max]
+    /// (clamped otherwise).
+    fn interpolate(&self, a: f32, b: f32) -> Sample {
+        let ca = self.a.locate(a.clamp(self.a.min, self.a.max));
+        let cb = self.b.locate(b.clamp(self.b.min, self.b.max));
+        let (pa, qa) = basis(ca.t);
+        let (pb, qb) = basis(cb.t);
+        let [s0, s1, s2, s3] = self.scale;
+        let (ha, hb) = (ca.width, cb.width);
+        let nb = self.b.nodes;
+        let mut v = 0.0;
+        let mut va = 0.0;
+        let mut vb = 0.0;
+        for di in 0..2 {
+            // Hermite weights of corner di on axis a: value weight, slope weight (× h).
+            let (wa, wda, dwa, dwda) = (
+                pa[2 * di],
+                pa[2 * di + 1] * ha,
+                qa[2 * di],
+                qa[2 * di + 1] * ha,
+            );
+            for dj in 0..2 {
+                let (wb, wdb, dwb, dwdb) = (
+                    pb[2 * dj],
+                    pb[2 * dj + 1] * hb,
+                    qb[2 * dj],
+                    qb[2 * dj + 1] * hb,
+                );
+                let k = (ca.index + di) * nb + cb.index + dj;
+                let f = node(self.f, k, s0);
+                let fa = node(self.fa, k, s1);
+                let fb = node(self.fb, k, s2);
+                let fab = node(self.fab, k, s3);
+                v += f * wa * wb + fa * wda * wb + fb * wa * wdb + fab * wda * wdb;
+                // d/dt on axis a, then / h: the slope in physical units.
+                va += f * dwa * wb + fa * dwda * wb + fb * dwa * wdb + fab * dwda * wdb;
+                vb += f * wa * dwb + fa * wda * dwb + fb * wa * dwdb + fab * wda * dwdb;
+            }
+        }
+        Sample {
+            value: v,
+            d_a: va / ha,
+            d_b: vb / hb,
+            outside: false,
+        }
+    }
+
+    /// f(a, b) and its slopes for a ≥ 0, b ≥ 0 (finite). Inside the domain: bicubic Hermite.
+    /// Beyond a.max or b.max: far-field scaling f = t⁻³ f(a/t, b/t) along the ray from the
+    /// origin, continuous with the table at the domain's edge. Below b.min: clamped.
+    pub fn lookup(&self, a: f32, b: f32) -> Sample {
+        let ta = a / self.a.max;
+        let tb = b / self.b.max;
+        if ta <= 1.0 && tb <= 1.0 {
+            let mut s = self.interpolate(a, b);
+            s.outside = b < self.b.min;
+            return s;
+        }
+        // Face of the domain the ray leaves through; dt/da, dt/db.
+        let (t, dt_da, dt_db) = if ta >= tb {
+            (ta, 1.0 / self.a.max, 0.0)
+        } else {
+            (tb, 0.0, 1.0 / self.b.max)
+        };
+        let (u, v) = (a / t, b / t);
+        let g = self.interpolate(u, v);
+        let inv_t = 1.0 / t;
+        let inv_t3 = inv_t * inv_t * inv_t;
+        // u = a/t, v = b/t: du/da = 1/t − a dt/da / t², etc.
+        let du_da = inv_t - u * inv_t * dt_da;
+        let du_db = -u * inv_t * dt_db;
+        let dv_da = -v * inv_t * dt_da;
+        let dv_db = inv_t - v * inv_t * dt_db;
+        let value = inv_t3 * g.value;
+        Sample {
+            value,
+            d_a: inv_t3 * (g.d_a * du_da + g.d_b * dv_da) - 3.0 * value * inv_t * dt_da,
+            d_b: inv_t3 * (g.d_a * du_db + g.d_b * dv_db) - 3.0 * value * inv_t * dt_db,
+            outside: true,
+        }
+    }
+}

@@ -1,0 +1,142 @@
+//! The f32 ring vortex model against the f64 reference (direct quadrature, no tables) on the
+//! dense grid of issue #2: η ∈ [−4, 2], μ̄ ∈ [0, 3], C_T ∈ {0.002, 0.006, 0.012},
+//! N_b ∈ {2, 3, 4, 5, 7}, N = 0..=4, paper constants.
+
+use vrs_monitor::params::RvmConfig;
+use vrs_monitor::rvm::{self, FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::Status;
+use vrs_tables_gen::reference::ReferenceConfig;
+use vrs_tables_gen::tables::parallel_map;
+
+const CTS: [f64; 3] = [0.002, 0.006, 0.012];
+const BLADES: [u8; 5] = [2, 3, 4, 5, 7];
+/// Issue #2 budget for N = 0..=3 where the root is unique: the table budget (1e-3 in k_ring)
+/// times the ring gain ν k_Γ N ≤ 2.5 · 0.133 · 3 ≈ 1, amplified by 1 / F'(ν) ≲ 3.
+const BUDGET: f64 = 3e-3;
+
+fn grid() -> Vec<(f64, f64, f64, u8)> {
+    let mut v = Vec::new();
+    for i in 0..=60 {
+        for j in 0..=12 {
+            for &ct in &CTS {
+                for &nb in &BLADES {
+                    v.push((-4.0 + 0.1 * i as f64, 0.25 * j as f64, ct, nb));
+                }
+            }
+        }
+    }
+    v
+}
+
+#[derive(Clone, Default)]
+struct Row {
+    err: f64,
+    unique: bool,
+    flagged: bool,
+    iterations: u8,
+    converged: bool,
+    scanned: bool,
+}
+
+fn compare(rings: u8) -> Vec<((f64, f64, f64, u8), Row)> {
+    let pts = grid();
+    let rows = parallel_map(&pts, |&(eta, mu, ct, nb)| {
+        let model =
+            RingVortexModel::new(RvmConfig::paper(rings, nb)).expect("paper config is valid");
+        let (e32, m32, c32) = (eta as f32, mu as f32, ct as f32);
+        let s = model.solve(
+            FlightPoint {
+                eta: e32,
+                mu_bar: m32,
+                ct: c32,
+            },
+            RootChoice::HoverSide,
+        );
+        let r = ReferenceConfig::paper(rings as usize, nb as usize)
+            .solve(e32 as f64, m32 as f64, c32 as f64);
+        Row {
+            err: (s.nu as f64 - r.nu).abs(),
+            unique: r.roots.len() == 1,
+            flagged: s.status.contains(Status::ROOT_NOT_UNIQUE),
+            iterations: s.iterations.rings,
+            converged: !s.status.contains(Status::NOT_CONVERGED),
+            scanned: s.iterations.scanned,
+        }
+    });
+    pts.into_iter().zip(rows).collect()
+}
+
+fn report(rings: u8, rows: &[((f64, f64, f64, u8), Row)]) -> (f64, usize) {
+    let unique: Vec<_> = rows.iter().filter(|r| r.1.unique).collect();
+    let worst = unique
+        .iter()
+        .max_by(|a, b| a.1.err.total_cmp(&b.1.err))
+        .expect("grid not empty");
+    let worst_any = rows
+        .iter()
+        .max_by(|a, b| a.1.err.total_cmp(&b.1.err))
+        .expect("grid not empty");
+    let max_iter = rows.iter().map(|r| r.1.iterations).max().unwrap_or(0);
+    let non_unique = rows.len() - unique.len();
+    let flagged = rows.iter().filter(|r| r.1.flagged).count();
+    let scanned = rows.iter().filter(|r| r.1.scanned).count();
+    let (p, w) = worst;
+    let (pa, wa) = worst_any;
+    println!(
+        "N = {rings}: grid eta -4..2 step 0.1 x mu_bar 0..3 step 0.25 x C_T {CTS:?} x N_b {BLADES:?} = {} points; \
+         unique roots {}; worst |dnu| where unique {:.2e} at eta {:.1}, mu_bar {:.2}, C_T {}, N_b {}; \
+         worst overall {:.2e} at eta {:.1}, mu_bar {:.2}, C_T {}, N_b {} (reference roots unique: {}); \
+         non-unique (reference) {non_unique}, flagged by the crate {flagged}, scans {scanned}; most Newton steps {max_iter} (bound {})",
+        rows.len(),
+        unique.len(),
+        w.err,
+        p.0,
+        p.1,
+        p.2,
+        p.3,
+        wa.err,
+        pa.0,
+        pa.1,
+        pa.2,
+        pa.3,
+        wa.unique,
+        rvm::MAX_ITERATIONS
+    );
+    assert!(
+        rows.iter().all(|r| r.1.converged),
+        "N = {rings}: a solve hit its iteration bound"
+    );
+    assert!(max_iter < rvm::MAX_ITERATIONS);
+    (w.err, non_unique)
+}
+
+#[test]
+fn no_rings_is_p13() {
+    let rows = compare(0);
+    let (worst, _) = report(0, &rows);
+    assert!(worst <= 1e-5, "{worst}");
+}
+
+#[test]
+fn one_ring_within_budget() {
+    let (worst, _) = report(1, &compare(1));
+    assert!(worst <= BUDGET, "{worst}");
+}
+
+#[test]
+fn two_rings_within_budget() {
+    let (worst, _) = report(2, &compare(2));
+    assert!(worst <= BUDGET, "{worst}");
+}
+
+#[test]
+fn three_rings_within_budget() {
+    let (worst, _) = report(3, &compare(3));
+    assert!(worst <= BUDGET, "{worst}");
+}
+
+/// N = 4: reported, not bounded (issue #2); the iteration bound still holds.
+#[test]
+fn four_rings_reported() {
+    report(4, &compare(4));
+}
