@@ -2,7 +2,7 @@
 //!
 //! `#![no_std]`, no heap, `f32` only, no `unsafe`, no panicking path. The physics is the ring
 //! vortex model (RVM) of Chen & Prasad, "Simplified Rotor Inflow Model for Descent Flight";
-//! every equation is stated in `MODEL.md` (shipped in `docs/MODEL.md` of the repository), and
+//! every equation is stated in `MODEL.md` (shipped as `src/MODEL.md`), and
 //! each item's doc names its equation: (Pn) in the paper, (Mn) in MODEL.md.
 //!
 //! ## Layers

@@ -15,6 +15,18 @@ pub const CT_MIN: f32 = 1.0e-4;
 /// See [`CT_MIN`].
 pub const CT_MAX: f32 = 0.05;
 
+/// `v` limited to [lo, hi] without `f32::clamp`'s panic on lo > hi or NaN bounds: the
+/// result is `lo` when v < lo, else `hi` when v > hi, else `v` (NaN stays NaN).
+pub fn clamp(v: f32, lo: f32, hi: f32) -> f32 {
+    if v < lo {
+        lo
+    } else if v > hi {
+        hi
+    } else {
+        v
+    }
+}
+
 /// Clamps `v` into [lo, hi]; flags a clamp, or a non-finite value (returned unchanged).
 pub fn clamp_input(v: f32, lo: f32, hi: f32) -> (f32, Status) {
     if !v.is_finite() {

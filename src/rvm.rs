@@ -10,7 +10,7 @@
 //! picks the root (two roots closer than the bracket / [`SCAN_INTERVALS`] are not resolved).
 
 use crate::limits;
-use crate::momentum::{self, MassFlow};
+use crate::momentum::{self, MassFlow, MomentumSolution};
 use crate::params::{ParamError, RvmConfig, MAX_RINGS};
 use crate::ring_tables::K_RING;
 use crate::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
@@ -99,6 +99,31 @@ pub struct InflowSolution {
 }
 
 impl InflowSolution {
+    /// A momentum-theory result (P1 or P13) in the same form, with no rings.
+    pub fn from_momentum(m: MomentumSolution, eta: f32, mu_bar: f32) -> InflowSolution {
+        if m.status.is_unusable() {
+            return InflowSolution::unusable(0);
+        }
+        let eta = limits::eta(eta).0;
+        InflowSolution {
+            eta,
+            mu_bar: limits::mu_bar(mu_bar).0,
+            nu: m.nu,
+            nu0: m.nu,
+            eta_plus_nu: eta + m.nu,
+            nu_eta: m.nu_eta,
+            nu_mu: m.nu_mu,
+            rings: [Ring::default(); MAX_RINGS],
+            ring_count: 0,
+            iterations: Iterations {
+                momentum: m.iterations,
+                rings: 0,
+                scanned: false,
+            },
+            status: m.status,
+        }
+    }
+
     fn unusable(ring_count: u8) -> InflowSolution {
         InflowSolution {
             eta: f32::NAN,
@@ -247,7 +272,7 @@ impl RingVortexModel {
             RootChoice::Near(prev) => prev,
             RootChoice::HoverSide => nu0,
         };
-        let mut nu = start.clamp(lo, hi);
+        let mut nu = limits::clamp(start, lo, hi);
         let mut iterations = 0;
         let mut converged = false;
         for _ in 0..MAX_ITERATIONS {

@@ -10,6 +10,8 @@
 //! f(p) = t⁻³ f(p / t) with t = max(a / a_max, b / b_max), and reports that it left the domain.
 //! Below b_min (never, for a validated core) the lookup clamps b and reports it.
 
+use crate::limits::clamp;
+
 /// One uniform piece of an axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
@@ -158,8 +160,8 @@ impl HermiteTable {
     /// Interpolated value and slopes at (a, b) with a ≥ 0 inside [a.min, a.max] × [b.min, b.max]
     /// (clamped otherwise).
     fn interpolate(&self, a: f32, b: f32) -> Sample {
-        let ca = self.a.locate(a.clamp(self.a.min, self.a.max));
-        let cb = self.b.locate(b.clamp(self.b.min, self.b.max));
+        let ca = self.a.locate(clamp(a, self.a.min, self.a.max));
+        let cb = self.b.locate(clamp(b, self.b.min, self.b.max));
         let (pa, qa) = basis(ca.t);
         let (pb, qb) = basis(cb.t);
         let [s0, s1, s2, s3] = self.scale;

@@ -14,7 +14,10 @@ const BLADES: [u8; 5] = [2, 3, 4, 5, 7];
 /// times the ring gain ν k_Γ N ≤ 2.5 · 0.133 · 3 ≈ 1, amplified by 1 / F'(ν) ≲ 3.
 const BUDGET: f64 = 3e-3;
 
-fn grid() -> Vec<(f64, f64, f64, u8)> {
+/// A grid point: (η, μ̄, C_T, N_b).
+type Point = (f64, f64, f64, u8);
+
+fn grid() -> Vec<Point> {
     let mut v = Vec::new();
     for i in 0..=60 {
         for j in 0..=12 {
@@ -38,7 +41,7 @@ struct Row {
     scanned: bool,
 }
 
-fn compare(rings: u8) -> Vec<((f64, f64, f64, u8), Row)> {
+fn compare(rings: u8) -> Vec<(Point, Row)> {
     let pts = grid();
     let rows = parallel_map(&pts, |&(eta, mu, ct, nb)| {
         let model =
@@ -66,7 +69,7 @@ fn compare(rings: u8) -> Vec<((f64, f64, f64, u8), Row)> {
     pts.into_iter().zip(rows).collect()
 }
 
-fn report(rings: u8, rows: &[((f64, f64, f64, u8), Row)]) -> (f64, usize) {
+fn report(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
     let unique: Vec<_> = rows.iter().filter(|r| r.1.unique).collect();
     let worst = unique
         .iter()

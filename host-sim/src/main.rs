@@ -1,1 +1,47 @@
-fn main() {}
+//! host-sim: the std harness of vrs-monitor. Evaluates the no_std model, compares it with the
+//! f64 reference, and writes curves and plots. `host-sim --help` lists the commands.
+
+mod curve;
+mod inflow;
+mod kring;
+mod plot;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "host-sim",
+    version,
+    about = "Ring-vortex-model harness for the vrs-monitor crate"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// One inflow evaluation (crate f32 and f64 reference) at a normalised flight condition.
+    Inflow(inflow::Args),
+    /// The k_ring table lookup (M2 with core M5) and its f64 reference.
+    Kring(kring::Args),
+    /// ν(η) for η ∈ [−3, 1] per ring count, with momentum theory and (P13), as CSV and SVG.
+    Curve(curve::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Inflow(a) => inflow::run(&a),
+        Command::Kring(a) => kring::run(&a),
+        Command::Curve(a) => curve::run(&a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -49,7 +49,7 @@ mod tests {
         assert!((e0 - core::f64::consts::FRAC_PI_2).abs() < 1e-15);
         let (k, e) = complete_elliptic(0.5);
         // Γ(1/4) = 3.6256099082219083119
-        let gamma_quarter = 3.625_609_908_221_908_3_f64;
+        let gamma_quarter = 3.625_609_908_221_908_f64;
         let k_exact = gamma_quarter * gamma_quarter / (4.0 * core::f64::consts::PI.sqrt());
         assert!((k - k_exact).abs() < 1e-14, "K(1/2) = {k}, exact {k_exact}");
         // Legendre: 2 E K − K² = π/2 at m = 1/2.

@@ -1,0 +1,54 @@
+//! Entry points that firmware would call, so the LTO'd object holds their whole call graph.
+//! The panic handler calls a symbol that is defined nowhere: if any panicking path survives
+//! optimisation, the object references `vrs_monitor_panic_path_is_reachable`.
+#![no_std]
+
+use vrs_monitor::momentum::{self, MassFlow};
+use vrs_monitor::params::RvmConfig;
+use vrs_monitor::rings::k_ring;
+use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+
+extern "C" {
+    fn vrs_monitor_panic_path_is_reachable() -> !;
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    // SAFETY: never defined; only its presence as an undefined symbol is inspected.
+    unsafe { vrs_monitor_panic_path_is_reachable() }
+}
+
+/// RVM solve with a configuration validated at the call (as firmware does once).
+#[no_mangle]
+pub extern "C" fn vrs_check_rvm(eta: f32, mu_bar: f32, ct: f32, prev: f32, rings: u8, blades: u8) -> f32 {
+    match RingVortexModel::new(RvmConfig::paper(rings, blades)) {
+        Ok(m) => {
+            let choice = if prev > 0.0 { RootChoice::Near(prev) } else { RootChoice::HoverSide };
+            let s = m.solve(FlightPoint { eta, mu_bar, ct }, choice);
+            s.nu + s.nu_eta + s.nu_mu + f32::from(s.status.bits())
+        }
+        Err(_) => -1.0,
+    }
+}
+
+/// Momentum theory and (P13).
+#[no_mangle]
+pub extern "C" fn vrs_check_momentum(eta: f32, mu_bar: f32, plain: bool) -> f32 {
+    let s = momentum::solve(if plain { MassFlow::Plain } else { MassFlow::Augmented }, eta, mu_bar);
+    s.nu + s.nu_eta
+}
+
+/// Table lookup with core.
+#[no_mangle]
+pub extern "C" fn vrs_check_k_ring(x: f32, z: f32, core: f32) -> f32 {
+    let s = k_ring(x, z, core);
+    s.value + s.d_a + s.d_b
+}
+
+/// Deliberate faults (feature `demo-faults` only): f64 arithmetic and a bounds-checked index.
+#[cfg(feature = "demo-faults")]
+#[no_mangle]
+pub extern "C" fn vrs_check_demo_faults(i: usize, x: f32) -> f32 {
+    let a = [1.0f32, 2.0, 3.0, 4.0];
+    a[i] * (f64::from(x) * 1.1) as f32
+}

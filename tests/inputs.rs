@@ -1,0 +1,117 @@
+//! Property tests over arbitrary f32 inputs (NaN, ±inf, subnormal, negative, huge): no panic,
+//! a flag for every unusable or out-of-range input, and never a silent NaN.
+
+use proptest::prelude::*;
+use vrs_monitor::limits;
+use vrs_monitor::momentum::{self, MassFlow};
+use vrs_monitor::params::{Field, ParamError, RvmConfig, RvmConstants};
+use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::Status;
+
+fn any_f32() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        proptest::num::f32::ANY,
+        -40.0f32..15.0,
+        Just(f32::NAN),
+        Just(f32::INFINITY),
+        Just(f32::NEG_INFINITY),
+        Just(f32::MIN_POSITIVE / 4.0),
+        Just(-0.0f32),
+        Just(f32::MAX),
+    ]
+}
+
+fn in_range(eta: f32, mu: f32, ct: f32) -> bool {
+    (limits::ETA_MIN..=limits::ETA_MAX).contains(&eta)
+        && mu.abs() <= limits::MU_BAR_MAX
+        && (limits::CT_MIN..=limits::CT_MAX).contains(&ct)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 4000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn rvm_solve_never_panics_and_flags_bad_inputs(
+        eta in any_f32(), mu in any_f32(), ct in any_f32(), prev in any_f32(),
+        rings in 0u8..=4, blades in 2u8..=7, hover in any::<bool>(),
+    ) {
+        let model = RingVortexModel::new(RvmConfig::paper(rings, blades)).unwrap();
+        let choice = if hover { RootChoice::HoverSide } else { RootChoice::Near(prev) };
+        let s = model.solve(FlightPoint { eta, mu_bar: mu, ct }, choice);
+        let finite_inputs = eta.is_finite() && mu.is_finite() && ct.is_finite();
+        prop_assert_eq!(s.status.contains(Status::INPUT_NOT_FINITE), !finite_inputs);
+        if finite_inputs {
+            let outputs = [s.nu, s.nu0, s.eta_plus_nu, s.nu_eta, s.nu_mu];
+            prop_assert!(outputs.iter().all(|v| v.is_finite()), "non-finite output {:?} for finite inputs", outputs);
+            prop_assert!(s.nu > 0.0);
+            prop_assert_eq!(s.status.contains(Status::INPUT_CLAMPED), !in_range(eta, mu, ct));
+            prop_assert!(!s.status.contains(Status::NOT_CONVERGED));
+        } else {
+            // Clearly marked: NaN values and the flag, never a plausible-looking number.
+            prop_assert!(s.nu.is_nan() && s.status.is_unusable());
+        }
+        prop_assert!(!s.nu.is_nan() || s.status.is_unusable(), "silent NaN");
+    }
+
+    #[test]
+    fn momentum_solve_never_panics(eta in any_f32(), mu in any_f32(), plain in any::<bool>()) {
+        let flow = if plain { MassFlow::Plain } else { MassFlow::Augmented };
+        let s = momentum::solve(flow, eta, mu);
+        if eta.is_finite() && mu.is_finite() {
+            prop_assert!(s.nu.is_finite() && s.nu > 0.0 && s.nu_eta.is_finite() && s.nu_mu.is_finite());
+        } else {
+            prop_assert!(s.status.is_unusable() && s.nu.is_nan());
+        }
+    }
+
+    #[test]
+    fn configuration_is_accepted_or_rejected_with_a_named_field(
+        k_gamma in any_f32(), nu_peak in any_f32(), eta_peak in any_f32(), core in any_f32(),
+        rings in any::<u8>(), blades in any::<u8>(), spacing in any_f32(),
+    ) {
+        let cfg = RvmConfig {
+            constants: RvmConstants { k_gamma, nu_peak, eta_peak, core_radius: core },
+            rings, blades, spacing_factor: spacing,
+        };
+        match RingVortexModel::new(cfg) {
+            Ok(m) => {
+                let s = m.solve(FlightPoint { eta: -1.5, mu_bar: 0.0, ct: 0.006 }, RootChoice::HoverSide);
+                prop_assert!(s.nu.is_finite() && s.status.is_ok() || s.status.contains(Status::ROOT_NOT_UNIQUE));
+            }
+            Err(ParamError::OutOfRange { field, value, min, max }) => {
+                let v = match field {
+                    Field::KGamma => k_gamma, Field::NuPeak => nu_peak, Field::EtaPeak => eta_peak,
+                    Field::CoreRadius => core, Field::SpacingFactor => spacing,
+                    Field::Rings => f32::from(rings), Field::Blades => f32::from(blades),
+                };
+                prop_assert!(v.to_bits() == value.to_bits());
+                prop_assert!(!(v >= min && v <= max), "{} = {} reported out of [{}, {}]", field.name(), v, min, max);
+            }
+            Err(ParamError::LoopGainTooLarge { gain, max }) => prop_assert!(gain >= max),
+        }
+    }
+}
+
+/// Errors name the field and its range in their message.
+#[test]
+fn error_messages_name_field_and_range() {
+    let mut cfg = RvmConfig::paper(2, 4);
+    cfg.constants.eta_peak = 1.0;
+    let e = RingVortexModel::new(cfg).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "eta_peak = 1 is outside the accepted range [-3, -0.5]"
+    );
+    let mut cfg = RvmConfig::paper(5, 4);
+    assert_eq!(
+        RingVortexModel::new(cfg).unwrap_err().to_string(),
+        "rings = 5 is outside the accepted range [0, 4]"
+    );
+    cfg.rings = 4;
+    cfg.constants.k_gamma = 0.5;
+    let msg = RingVortexModel::new(cfg).unwrap_err().to_string();
+    assert!(
+        msg.starts_with("rings · k_gamma · k_ring(0, 0) = 1.5"),
+        "{msg}"
+    );
+}
