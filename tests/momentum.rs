@@ -4,6 +4,8 @@ use vrs_monitor::momentum::{self, MassFlow, MAX_ITERATIONS};
 use vrs_monitor::Status;
 use vrs_tables_gen::reference;
 
+mod report;
+
 /// MODEL.md §2: ideal autorotation (η + ν = 0) of (P13) at μ̄ = 0 is at η = −sqrt(2.72).
 #[test]
 fn p13_ideal_autorotation() {
@@ -96,13 +98,15 @@ fn p13_matches_reference_and_iteration_bound_holds() {
             );
         }
     }
-    println!(
+    report::report(
+        "momentum",
+        &format!(
         "P13 f32 vs f64 over {} points: worst relative error {:.2e} at η = {}, μ̄ = {}; most iterations {max_iter} (bound {MAX_ITERATIONS})",
         etas.len() * mus.len(),
         worst.0,
         worst.1,
         worst.2
-    );
+    ));
     assert!(worst.0 <= 2e-6);
     assert!(max_iter < MAX_ITERATIONS);
 }
@@ -149,7 +153,10 @@ fn p13_is_monotonic() {
             min_slope = min_slope.min(1.0 + s.nu_eta);
         }
     }
-    println!("min d(η+ν)/dη of (P13) on η ∈ [−4, 2], μ̄ ∈ [0, 3]: {min_slope}");
+    report::report(
+        "momentum",
+        &format!("min d(η+ν)/dη of (P13) on η ∈ [−4, 2], μ̄ ∈ [0, 3]: {min_slope}"),
+    );
     // MODEL.md reports 0.44 to two digits.
     assert!((min_slope - 0.44).abs() < 0.01, "{min_slope}");
 }

@@ -8,6 +8,8 @@ use vrs_monitor::Status;
 use vrs_tables_gen::reference::ReferenceConfig;
 use vrs_tables_gen::tables::parallel_map;
 
+mod report;
+
 const CTS: [f64; 3] = [0.002, 0.006, 0.012];
 const BLADES: [u8; 5] = [2, 3, 4, 5, 7];
 /// Issue #2 budget for N = 0..=3 where the root is unique: the table budget (1e-3 in k_ring)
@@ -69,7 +71,7 @@ fn compare(rings: u8) -> Vec<(Point, Row)> {
     pts.into_iter().zip(rows).collect()
 }
 
-fn report(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
+fn summarise(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
     let unique: Vec<_> = rows.iter().filter(|r| r.1.unique).collect();
     let worst = unique
         .iter()
@@ -85,7 +87,9 @@ fn report(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
     let scanned = rows.iter().filter(|r| r.1.scanned).count();
     let (p, w) = worst;
     let (pa, wa) = worst_any;
-    println!(
+    report::report(
+        "rvm_reference",
+        &format!(
         "N = {rings}: grid eta -4..2 step 0.1 x mu_bar 0..3 step 0.25 x C_T {CTS:?} x N_b {BLADES:?} = {} points; \
          unique roots {}; worst |dnu| where unique {:.2e} at eta {:.1}, mu_bar {:.2}, C_T {}, N_b {}; \
          worst overall {:.2e} at eta {:.1}, mu_bar {:.2}, C_T {}, N_b {} (reference roots unique: {}); \
@@ -104,7 +108,7 @@ fn report(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
         pa.3,
         wa.unique,
         rvm::MAX_ITERATIONS
-    );
+    ));
     assert!(
         rows.iter().all(|r| r.1.converged),
         "N = {rings}: a solve hit its iteration bound"
@@ -116,30 +120,88 @@ fn report(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
 #[test]
 fn no_rings_is_p13() {
     let rows = compare(0);
-    let (worst, _) = report(0, &rows);
+    let (worst, _) = summarise(0, &rows);
     assert!(worst <= 1e-5, "{worst}");
 }
 
 #[test]
 fn one_ring_within_budget() {
-    let (worst, _) = report(1, &compare(1));
+    let (worst, _) = summarise(1, &compare(1));
     assert!(worst <= BUDGET, "{worst}");
 }
 
 #[test]
 fn two_rings_within_budget() {
-    let (worst, _) = report(2, &compare(2));
+    let (worst, _) = summarise(2, &compare(2));
     assert!(worst <= BUDGET, "{worst}");
 }
 
 #[test]
 fn three_rings_within_budget() {
-    let (worst, _) = report(3, &compare(3));
+    let (worst, _) = summarise(3, &compare(3));
     assert!(worst <= BUDGET, "{worst}");
 }
 
 /// N = 4: reported, not bounded (issue #2); the iteration bound still holds.
 #[test]
 fn four_rings_reported() {
-    report(4, &compare(4));
+    summarise(4, &compare(4));
+}
+
+/// ν_η and ν_μ of (M3) (implicit differentiation with the table's slopes) against central
+/// differences (h = 1e-4) of the f64 reference root, N = 2 and 3, at unique roots.
+/// Tolerance 5e-3 absolute: the table's slope error (≈ 1e-2 in the worst cells near ζ = δ;
+/// `tests/tables.rs` bounds it by 2e-2) times the ring gain k_Γ ν Σ ∂z_m/∂η ≲ 0.3, divided by
+/// F' ≳ 0.6; the differences' O(h²) and root-tolerance errors are ≲ 1e-6. Measured: ≈ 2.5e-4.
+#[test]
+fn derivatives_match_reference_differences() {
+    let h = 1e-4;
+    let mut pts = Vec::new();
+    for rings in [2u8, 3] {
+        for i in 0..=24 {
+            for &mu in &[0.0, 0.4, 0.8, 1.5] {
+                pts.push((rings, -4.0 + 0.25 * i as f64, mu));
+            }
+        }
+    }
+    let rows = parallel_map(&pts, |&(rings, eta, mu)| {
+        let m = RingVortexModel::new(RvmConfig::paper(rings, 4)).unwrap();
+        let s = m.solve(
+            FlightPoint {
+                eta: eta as f32,
+                mu_bar: mu as f32,
+                ct: 0.006,
+            },
+            RootChoice::HoverSide,
+        );
+        let r = ReferenceConfig::paper(rings as usize, 4);
+        let nu = |e: f64, u: f64| r.solve(e, u, 0.006).nu;
+        let d_eta = (nu(eta + h, mu) - nu(eta - h, mu)) / (2.0 * h);
+        let d_mu = if mu > 0.0 {
+            (nu(eta, mu + h) - nu(eta, mu - h)) / (2.0 * h)
+        } else {
+            0.0
+        };
+        (
+            (s.nu_eta as f64 - d_eta).abs(),
+            (s.nu_mu as f64 - d_mu).abs(),
+        )
+    });
+    let (mut we, mut wm) = ((0.0, 0.0, 0), (0.0, 0.0, 0));
+    for (&(rings, eta, _), &(ee, em)) in pts.iter().zip(&rows) {
+        if ee > we.0 {
+            we = (ee, eta, rings);
+        }
+        if em > wm.0 {
+            wm = (em, eta, rings);
+        }
+    }
+    report::report(
+        "rvm_reference",
+        &format!(
+            "derivatives, N = 2, 3, C_T 0.006, N_b 4, eta -4..2 step 0.25 x mu_bar {{0, 0.4, 0.8, 1.5}}: worst |d nu_eta| {:.2e} (eta {}, N = {}), worst |d nu_mu| {:.2e} (eta {}, N = {})",
+            we.0, we.1, we.2, wm.0, wm.1, wm.2
+        ),
+    );
+    assert!(we.0 <= 5e-3 && wm.0 <= 5e-3);
 }

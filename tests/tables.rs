@@ -9,6 +9,8 @@ use vrs_tables_gen::reference;
 use vrs_tables_gen::ring_field::ring_axial_velocity;
 use vrs_tables_gen::tables::crc32_of;
 
+mod report;
+
 /// The interpolation budget of MODEL.md §3.1 and issue #2.
 const BUDGET: f64 = 1e-3;
 
@@ -97,9 +99,12 @@ fn check_budget(table: &HermiteTable, exact: impl Fn(f64, f64) -> f64, n: usize)
             worst = (e, a, b);
         }
     }
-    println!(
-        "worst table error {:.2e} at ({:.4}, {:.4}) over {n} random points",
-        worst.0, worst.1, worst.2
+    report::report(
+        "tables",
+        &format!(
+            "worst table error {:.2e} at ({:.4}, {:.4}) over {n} random points (budget 1e-3)",
+            worst.0, worst.1, worst.2
+        ),
     );
     assert!(
         worst.0 <= BUDGET,
