@@ -13,6 +13,7 @@
 //! - [`rings`]: ring geometry (M1), (P6), (P7) and k_ring with the core (M5).
 //! - [`rvm`]: the self-consistent induced velocity with rings (M3) and its derivatives
 //!   ν_η, ν_μ, for N = 0 ..= [`params::MAX_RINGS`] rings.
+//! - [`solver`]: the bounded, bracketed Newton iteration both solvers use.
 //! - [`params`]: the validated configuration ([`params::RvmConfig`]) and its typed errors.
 //! - [`limits`] and [`Status`]: accepted input ranges and the flags every result carries.
 //!
@@ -38,6 +39,7 @@ pub mod params;
 pub mod ring_tables;
 pub mod rings;
 pub mod rvm;
+pub mod solver;
 pub mod status;
 pub mod table;
 

@@ -3,6 +3,7 @@
 //! derivatives ν_η = ∂ν/∂η and ν_μ = ∂ν/∂μ̄ of the root.
 
 use crate::limits;
+use crate::solver::bracketed_newton;
 use crate::Status;
 
 /// Constant of the augmented mass-flow term of (P13).
@@ -94,33 +95,15 @@ pub fn solve(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> MomentumSolution {
             hi = cap;
         }
     }
-    let mut lo = 0.0_f32;
-    let mut nu = hi;
-    let mut iterations = 0;
-    let mut converged = false;
-    while iterations < MAX_ITERATIONS {
-        iterations += 1;
+    let h = |nu: f32| {
         let w = nu + eta;
-        let h = nu * nu * (w * w + c) - 1.0;
-        let dh = 2.0 * nu * (w * w + c) + 2.0 * nu * nu * w;
-        if h > 0.0 {
-            hi = nu;
-        } else {
-            lo = nu;
-        }
-        let newton = if dh > 0.0 { nu - h / dh } else { f32::NAN };
-        let next = if newton >= lo && newton <= hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        let step = libm::fabsf(next - nu);
-        nu = next;
-        if step <= TOLERANCE * nu || h == 0.0 {
-            converged = true;
-            break;
-        }
-    }
+        (
+            nu * nu * (w * w + c) - 1.0,
+            2.0 * nu * (w * w + c) + 2.0 * nu * nu * w,
+        )
+    };
+    let root = bracketed_newton(h, hi, 0.0, hi, MAX_ITERATIONS, TOLERANCE);
+    let (nu, iterations, converged) = (root.x, root.iterations, root.converged);
     // Implicit derivatives of G(ν, η, μ̄) = ν² (a² + μ̄² + (η + ν)²) − 1 = 0.
     let w = nu + eta;
     let g_nu = 2.0 * nu * (c + w * w) + 2.0 * nu * nu * w;

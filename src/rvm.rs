@@ -14,6 +14,7 @@ use crate::momentum::{self, MassFlow, MomentumSolution};
 use crate::params::{ParamError, RvmConfig, MAX_RINGS};
 use crate::ring_tables::K_RING;
 use crate::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
+use crate::solver::bracketed_newton;
 use crate::Status;
 
 /// Iteration bound of the ring Newton solver (proven not reached on a dense grid by the tests).
@@ -272,30 +273,18 @@ impl RingVortexModel {
             RootChoice::Near(prev) => prev,
             RootChoice::HoverSide => nu0,
         };
-        let mut nu = limits::clamp(start, lo, hi);
-        let mut iterations = 0;
-        let mut converged = false;
-        for _ in 0..MAX_ITERATIONS {
-            iterations += 1;
-            let (f, df, _) = self.residual(nu, nu0, eta, mu, spacing);
-            if f > 0.0 {
-                hi = nu;
-            } else {
-                lo = nu;
-            }
-            let newton = if df > 0.0 { nu - f / df } else { f32::NAN };
-            let next = if newton >= lo && newton <= hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            let step = libm::fabsf(next - nu);
-            nu = next;
-            if step <= TOLERANCE * nu || f == 0.0 {
-                converged = true;
-                break;
-            }
-        }
+        let root = bracketed_newton(
+            |nu| {
+                let (f, df, _) = self.residual(nu, nu0, eta, mu, spacing);
+                (f, df)
+            },
+            start,
+            lo,
+            hi,
+            MAX_ITERATIONS,
+            TOLERANCE,
+        );
+        let (nu, iterations, converged) = (root.x, root.iterations, root.converged);
         status = status.with_if(Status::NOT_CONVERGED, !converged);
 
         // Implicit derivatives of F(ν, η, μ̄) = ν (1 − k_Γ S) − ν0(η, μ̄) = 0 at the root.

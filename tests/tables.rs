@@ -4,7 +4,7 @@
 use vrs_monitor::ring_tables::{K_RING, K_RING_GOLDEN, RING_FIELD, RING_FIELD_GOLDEN};
 use vrs_monitor::rings::k_ring;
 use vrs_monitor::table::HermiteTable;
-use vrs_tables_gen::disk_mean::{k_ring_bare, PAPER_CORE_RADIUS};
+use vrs_tables_gen::disk_mean::{k_ring_bare, MODEL_MD_K_RING_VALUES, PAPER_CORE_RADIUS};
 use vrs_tables_gen::reference;
 use vrs_tables_gen::ring_field::ring_axial_velocity;
 use vrs_tables_gen::tables::crc32_of;
@@ -49,18 +49,8 @@ fn model_md_reference_values() {
     let core = PAPER_CORE_RADIUS as f32;
     let k00 = k_ring(0.0, 0.0, core).value;
     assert!((k00 - 0.750).abs() <= 1e-3, "k_ring(0, 0) = {k00}");
-    let cases = [
-        (0.0, 0.1, 0.647),
-        (0.0, 0.2, 0.510),
-        (0.0, 0.5, 0.276),
-        (0.25, 0.0, 0.557),
-        (0.5, 0.0, 0.389),
-        (1.0, 0.0, 0.168),
-        (0.5, 0.2, 0.326),
-        (1.0, 0.5, 0.110),
-        (1.75, 0.0, -0.052),
-    ];
-    for (x, z, want) in cases {
+    for (x, z, want) in MODEL_MD_K_RING_VALUES.into_iter().skip(1) {
+        let (x, z, want) = (x as f32, z as f32, want as f32);
         let got = k_ring(x, z, core).value;
         assert!(
             (got - want).abs() <= 2e-3,

@@ -19,6 +19,21 @@ use core::f64::consts::PI;
 /// Core radius δ/R that gives k_ring(0, 0) = 0.75, the paper's in-plane value (MODEL.md (M5)).
 pub const PAPER_CORE_RADIUS: f64 = 0.1034;
 
+/// MODEL.md §3.1 reference values of k_ring with the paper's core: (x, |z|, k_ring), three
+/// decimals (the first is the calibration point of the core).
+pub const MODEL_MD_K_RING_VALUES: [(f64, f64, f64); 10] = [
+    (0.0, 0.0, 0.750),
+    (0.0, 0.1, 0.647),
+    (0.0, 0.2, 0.510),
+    (0.0, 0.5, 0.276),
+    (0.25, 0.0, 0.557),
+    (0.5, 0.0, 0.389),
+    (1.0, 0.0, 0.168),
+    (0.5, 0.2, 0.326),
+    (1.0, 0.5, 0.110),
+    (1.75, 0.0, -0.052),
+];
+
 /// Absolute error target of each quadrature piece.
 pub const PIECE_TARGET_ERROR: f64 = 1e-13;
 
@@ -137,19 +152,7 @@ mod tests {
     /// MODEL.md (M5): δ = 0.1034 gives k_ring(0, 0) = 0.75, and its table of reference values.
     #[test]
     fn model_md_reference_values() {
-        let cases = [
-            (0.0, 0.0, 0.750),
-            (0.0, 0.1, 0.647),
-            (0.0, 0.2, 0.510),
-            (0.0, 0.5, 0.276),
-            (0.25, 0.0, 0.557),
-            (0.5, 0.0, 0.389),
-            (1.0, 0.0, 0.168),
-            (0.5, 0.2, 0.326),
-            (1.0, 0.5, 0.110),
-            (1.75, 0.0, -0.052),
-        ];
-        for (x, z, want) in cases {
+        for (x, z, want) in MODEL_MD_K_RING_VALUES {
             let k = k_ring(x, z, PAPER_CORE_RADIUS);
             // MODEL.md gives three decimals: ±5e-4 rounding plus 5e-4 for the core radius
             // being given to four digits.

@@ -1,7 +1,7 @@
 //! The two tables the crate ships (MODEL.md §3.1): their grids, their f64 node data, their
 //! quantisation to i16 and the error of the interpolated, quantised table.
 
-use crate::disk_mean::{k_ring_bare, PAPER_CORE_RADIUS};
+use crate::disk_mean::{k_ring_bare, MODEL_MD_K_RING_VALUES, PAPER_CORE_RADIUS};
 use crate::grid::{Axis, HermiteTable};
 use crate::ring_field::ring_axial_velocity;
 
@@ -61,21 +61,10 @@ impl TableId {
     pub fn golden_points(self) -> Vec<(f64, f64)> {
         let d = PAPER_CORE_RADIUS;
         match self {
-            TableId::KRing => [
-                (0.0, 0.0),
-                (0.0, 0.1),
-                (0.0, 0.2),
-                (0.0, 0.5),
-                (0.25, 0.0),
-                (0.5, 0.0),
-                (1.0, 0.0),
-                (0.5, 0.2),
-                (1.0, 0.5),
-                (1.75, 0.0),
-            ]
-            .iter()
-            .map(|&(x, z): &(f64, f64)| (x, (z * z + d * d).sqrt()))
-            .collect(),
+            TableId::KRing => MODEL_MD_K_RING_VALUES
+                .iter()
+                .map(|&(x, z, _)| (x, (z * z + d * d).sqrt()))
+                .collect(),
             TableId::RingField => vec![(0.0, d), (0.5, 0.3), (1.0, d), (1.2, 0.2), (3.0, 1.0)],
         }
     }
