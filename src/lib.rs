@@ -33,13 +33,18 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod boundary;
+pub mod inflow;
+pub mod johnson2005;
 pub mod limits;
 pub mod momentum;
 pub mod params;
 pub mod ring_tables;
 pub mod rings;
+pub mod rotor;
 pub mod rvm;
 pub mod solver;
+pub mod stability;
 pub mod status;
 pub mod table;
 

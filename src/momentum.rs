@@ -97,10 +97,7 @@ pub fn solve(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> MomentumSolution {
     }
     let h = |nu: f32| {
         let w = nu + eta;
-        (
-            nu * nu * (w * w + c) - 1.0,
-            2.0 * nu * (w * w + c) + 2.0 * nu * nu * w,
-        )
+        (nu * nu * (w * w + c) - 1.0, 2.0 * nu * (w * w + c) + 2.0 * nu * nu * w)
     };
     let root = bracketed_newton(h, hi, 0.0, hi, MAX_ITERATIONS, TOLERANCE);
     let (nu, iterations, converged) = (root.x, root.iterations, root.converged);
@@ -111,16 +108,6 @@ pub fn solve(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> MomentumSolution {
     let da_dmu = -2.0 * mu * a * inv_aug * AUGMENTATION; // ∂a/∂μ̄ = −2 μ̄ a / (1 + μ̄²)
     let g_eta = nu * nu * (2.0 * a * da_deta + 2.0 * w);
     let g_mu = nu * nu * (2.0 * a * da_dmu + 2.0 * mu);
-    let (nu_eta, nu_mu) = if g_nu > 0.0 {
-        (-g_eta / g_nu, -g_mu / g_nu)
-    } else {
-        (0.0, 0.0)
-    };
-    MomentumSolution {
-        nu,
-        nu_eta,
-        nu_mu,
-        iterations,
-        status: status.with_if(Status::NOT_CONVERGED, !converged),
-    }
+    let (nu_eta, nu_mu) = if g_nu > 0.0 { (-g_eta / g_nu, -g_mu / g_nu) } else { (0.0, 0.0) };
+    MomentumSolution { nu, nu_eta, nu_mu, iterations, status: status.with_if(Status::NOT_CONVERGED, !converged) }
 }

@@ -6,7 +6,7 @@ use crate::ring_tables::K_RING;
 /// Most rings the model carries (the capacity of every ring array).
 pub const MAX_RINGS: usize = 4;
 
-/// The four constants of the ring vortex model.
+/// The constants of the ring vortex model: the four of the paper and the ring spacing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RvmConstants {
     /// k_Γ, ring strength factor of (P8): Γ = k_Γ R V_i. Paper: 0.2667 / 2 (P12).
@@ -17,15 +17,25 @@ pub struct RvmConstants {
     pub eta_peak: f32,
     /// δ / R, the core radius of (M5). 0.1034 gives k_ring(0, 0) = 0.75, the paper's value.
     pub core_radius: f32,
+    /// Ring spacing in units of one blade passage (M1): 1 is the formula of the paper,
+    /// N_b is one ring per rotor revolution (MODEL.md §3). Accepted 0.25 ..= 16.
+    pub spacing_factor: f32,
 }
 
 impl RvmConstants {
     /// The paper's constants (MODEL.md §3 "Defaults from the paper").
-    pub const PAPER: RvmConstants = RvmConstants {
-        k_gamma: 0.13335,
-        nu_peak: 2.5,
-        eta_peak: -1.5,
-        core_radius: 0.1034,
+    pub const PAPER: RvmConstants =
+        RvmConstants { k_gamma: 0.13335, nu_peak: 2.5, eta_peak: -1.5, core_radius: 0.1034, spacing_factor: 1.0 };
+
+    /// The calibrated constants, the monitor's default: fitted by `host-sim calibrate` to the
+    /// Castles & Gray data (N = 2) and to Johnson's 2005 zero-damping region on the Dauphin
+    /// rotor (see README "Calibration"; the same values as `host-sim/presets/calibrated.toml`).
+    pub const CALIBRATED: RvmConstants = RvmConstants {
+        k_gamma: 0.21476,
+        nu_peak: 2.49439,
+        eta_peak: -1.32426,
+        core_radius: 0.06712,
+        spacing_factor: 1.89483,
     };
 
     /// ν_ver,con of (P6) per unit η beyond ν: ν_ver,con = ν + conv_slope · η,
@@ -44,20 +54,12 @@ pub struct RvmConfig {
     pub rings: u8,
     /// N_b, number of blades (2 ..= 12): a ring is shed per blade passage (M1).
     pub blades: u8,
-    /// Ring spacing in units of one blade passage (M1): 1 is the formula of the paper,
-    /// N_b is one ring per rotor revolution. Accepted 0.25 ..= 16.
-    pub spacing_factor: f32,
 }
 
 impl RvmConfig {
     /// The paper's model with `rings` rings on a rotor of `blades` blades.
     pub const fn paper(rings: u8, blades: u8) -> RvmConfig {
-        RvmConfig {
-            constants: RvmConstants::PAPER,
-            rings,
-            blades,
-            spacing_factor: 1.0,
-        }
+        RvmConfig { constants: RvmConstants::PAPER, rings, blades }
     }
 }
 
@@ -76,7 +78,7 @@ pub enum Field {
     Rings,
     /// [`RvmConfig::blades`].
     Blades,
-    /// [`RvmConfig::spacing_factor`].
+    /// [`RvmConstants::spacing_factor`].
     SpacingFactor,
 }
 
@@ -156,12 +158,7 @@ pub fn check(field: Field, value: f32, (min, max): (f32, f32)) -> Result<f32, Pa
     if value.is_finite() && value >= min && value <= max {
         Ok(value)
     } else {
-        Err(ParamError::OutOfRange {
-            field,
-            value,
-            min,
-            max,
-        })
+        Err(ParamError::OutOfRange { field, value, min, max })
     }
 }
 
@@ -174,22 +171,11 @@ impl RvmConfig {
         check(Field::EtaPeak, c.eta_peak, range::ETA_PEAK)?;
         check(Field::CoreRadius, c.core_radius, range::CORE_RADIUS)?;
         check(Field::Rings, f32::from(self.rings), (0.0, MAX_RINGS as f32))?;
-        check(
-            Field::Blades,
-            f32::from(self.blades),
-            (f32::from(range::BLADES.0), f32::from(range::BLADES.1)),
-        )?;
-        check(
-            Field::SpacingFactor,
-            self.spacing_factor,
-            range::SPACING_FACTOR,
-        )?;
+        check(Field::Blades, f32::from(self.blades), (f32::from(range::BLADES.0), f32::from(range::BLADES.1)))?;
+        check(Field::SpacingFactor, c.spacing_factor, range::SPACING_FACTOR)?;
         let gain = f32::from(self.rings) * c.k_gamma * K_RING.lookup(0.0, c.core_radius).value;
         if gain >= range::MAX_LOOP_GAIN {
-            return Err(ParamError::LoopGainTooLarge {
-                gain,
-                max: range::MAX_LOOP_GAIN,
-            });
+            return Err(ParamError::LoopGainTooLarge { gain, max: range::MAX_LOOP_GAIN });
         }
         Ok(())
     }

@@ -5,7 +5,4 @@
 //! Both are functions of the effective axial offset ζ = sqrt(z² + δ²) of the core-less ring.
 #![allow(clippy::all)]
 
-include!(concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/tables/generated/ring_tables.rs"
-));
+include!(concat!(env!("CARGO_MANIFEST_DIR"), "/tables/generated/ring_tables.rs"));

@@ -35,10 +35,5 @@ pub fn k_ring(x: f32, z: f32, core: f32) -> Sample {
     let s = K_RING.lookup(libm::fabsf(x), zeta);
     let sign_x = if x < 0.0 { -1.0 } else { 1.0 };
     let dz = if zeta > 0.0 { s.d_b * z / zeta } else { 0.0 };
-    Sample {
-        value: s.value,
-        d_a: s.d_a * sign_x,
-        d_b: dz,
-        outside: s.outside,
-    }
+    Sample { value: s.value, d_a: s.d_a * sign_x, d_b: dz, outside: s.outside }
 }

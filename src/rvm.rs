@@ -116,11 +116,7 @@ impl InflowSolution {
             nu_mu: m.nu_mu,
             rings: [Ring::default(); MAX_RINGS],
             ring_count: 0,
-            iterations: Iterations {
-                momentum: m.iterations,
-                rings: 0,
-                scanned: false,
-            },
+            iterations: Iterations { momentum: m.iterations, rings: 0, scanned: false },
             status: m.status,
         }
     }
@@ -212,11 +208,7 @@ impl RingVortexModel {
             out.d_mu += k.d_a * dz;
             out.outside |= k.outside;
             if let Some(r) = out.rings.get_mut(m - 1) {
-                *r = Ring {
-                    x,
-                    z,
-                    k_ring: k.value,
-                };
+                *r = Ring { x, z, k_ring: k.value };
             }
         }
         out
@@ -226,11 +218,7 @@ impl RingVortexModel {
     fn residual(&self, nu: f32, nu0: f32, eta: f32, mu: f32, spacing: f32) -> (f32, f32, RingSum) {
         let kg = self.config.constants.k_gamma;
         let s = self.ring_sum(nu, eta, mu, spacing);
-        (
-            nu * (1.0 - kg * s.sum) - nu0,
-            1.0 - kg * s.sum - kg * nu * s.d_nu,
-            s,
-        )
+        (nu * (1.0 - kg * s.sum) - nu0, 1.0 - kg * s.sum - kg * nu * s.d_nu, s)
     }
 
     /// Solves (M3) at `point`. Never panics; non-finite inputs give NaN outputs flagged
@@ -250,7 +238,7 @@ impl RingVortexModel {
         let base = momentum::solve(MassFlow::Augmented, eta, mu);
         status |= base.status;
         let nu0 = base.nu;
-        let spacing = ring_spacing(ct, self.config.blades, self.config.spacing_factor);
+        let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
         let kg = self.config.constants.k_gamma;
         let n = f32::from(self.config.rings);
 
@@ -302,11 +290,7 @@ impl RingVortexModel {
             nu_mu: -f_mu / f_nu,
             rings: s.rings,
             ring_count: self.config.rings,
-            iterations: Iterations {
-                momentum: base.iterations,
-                rings: iterations,
-                scanned,
-            },
+            iterations: Iterations { momentum: base.iterations, rings: iterations, scanned },
             status: status.with_if(Status::TABLE_DOMAIN_LEFT, s.outside),
         }
     }
@@ -314,16 +298,7 @@ impl RingVortexModel {
     /// Samples F on the bracket; returns the sub-bracket of the chosen root and the number of
     /// sign changes seen.
     #[allow(clippy::too_many_arguments)]
-    fn scan(
-        &self,
-        lo: f32,
-        hi: f32,
-        nu0: f32,
-        eta: f32,
-        mu: f32,
-        spacing: f32,
-        choice: RootChoice,
-    ) -> (f32, f32, u8) {
+    fn scan(&self, lo: f32, hi: f32, nu0: f32, eta: f32, mu: f32, spacing: f32, choice: RootChoice) -> (f32, f32, u8) {
         let h = (hi - lo) / SCAN_INTERVALS as f32;
         let mut prev_nu = lo;
         let mut prev_f = self.residual(lo, nu0, eta, mu, spacing).0;
@@ -331,11 +306,7 @@ impl RingVortexModel {
         let mut best = (lo, hi);
         let mut best_dist = f32::INFINITY;
         for i in 1..=SCAN_INTERVALS {
-            let nu = if i == SCAN_INTERVALS {
-                hi
-            } else {
-                lo + h * i as f32
-            };
+            let nu = if i == SCAN_INTERVALS { hi } else { lo + h * i as f32 };
             let f = self.residual(nu, nu0, eta, mu, spacing).0;
             if (prev_f <= 0.0) != (f <= 0.0) || (i == SCAN_INTERVALS && roots == 0) {
                 roots = roots.saturating_add(1);

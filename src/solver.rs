@@ -37,24 +37,12 @@ pub fn bracketed_newton(
             lo = x;
         }
         let newton = if dfx > 0.0 { x - fx / dfx } else { f32::NAN };
-        let next = if newton >= lo && newton <= hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
+        let next = if newton >= lo && newton <= hi { newton } else { 0.5 * (lo + hi) };
         let step = libm::fabsf(next - x);
         x = next;
         if step <= tolerance * libm::fabsf(x) || fx == 0.0 {
-            return Root {
-                x,
-                iterations,
-                converged: true,
-            };
+            return Root { x, iterations, converged: true };
         }
     }
-    Root {
-        x,
-        iterations,
-        converged: false,
-    }
+    Root { x, iterations, converged: false }
 }

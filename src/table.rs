@@ -65,9 +65,7 @@ impl Axis {
 
     /// Largest cell width.
     pub fn max_step(&self) -> f32 {
-        self.segments
-            .iter()
-            .fold(0.0, |m, s| if s.step > m { s.step } else { m })
+        self.segments.iter().fold(0.0, |m, s| if s.step > m { s.step } else { m })
     }
 
     /// Cell of `v`, which the caller has clamped to [min, max]. `SEGMENTS` comparisons.
@@ -82,11 +80,7 @@ impl Axis {
         // `as` saturates (and maps NaN to 0): no panic, index stays in the segment.
         let i = libm::floorf(u) as usize;
         let i = if i >= seg.cells { seg.cells - 1 } else { i };
-        Cell {
-            index: seg.first_cell + i,
-            width: seg.step,
-            t: u - i as f32,
-        }
+        Cell { index: seg.first_cell + i, width: seg.step, t: u - i as f32 }
     }
 }
 
@@ -136,18 +130,8 @@ fn basis(t: f32) -> ([f32; 4], [f32; 4]) {
     let t2 = t * t;
     let t3 = t2 * t;
     (
-        [
-            2.0 * t3 - 3.0 * t2 + 1.0,
-            t3 - 2.0 * t2 + t,
-            -2.0 * t3 + 3.0 * t2,
-            t3 - t2,
-        ],
-        [
-            6.0 * t2 - 6.0 * t,
-            3.0 * t2 - 4.0 * t + 1.0,
-            -6.0 * t2 + 6.0 * t,
-            3.0 * t2 - 2.0 * t,
-        ],
+        [2.0 * t3 - 3.0 * t2 + 1.0, t3 - 2.0 * t2 + t, -2.0 * t3 + 3.0 * t2, t3 - t2],
+        [6.0 * t2 - 6.0 * t, 3.0 * t2 - 4.0 * t + 1.0, -6.0 * t2 + 6.0 * t, 3.0 * t2 - 2.0 * t],
     )
 }
 
@@ -172,19 +156,9 @@ impl HermiteTable {
         let mut vb = 0.0;
         for di in 0..2 {
             // Hermite weights of corner di on axis a: value weight, slope weight (× h).
-            let (wa, wda, dwa, dwda) = (
-                pa[2 * di],
-                pa[2 * di + 1] * ha,
-                qa[2 * di],
-                qa[2 * di + 1] * ha,
-            );
+            let (wa, wda, dwa, dwda) = (pa[2 * di], pa[2 * di + 1] * ha, qa[2 * di], qa[2 * di + 1] * ha);
             for dj in 0..2 {
-                let (wb, wdb, dwb, dwdb) = (
-                    pb[2 * dj],
-                    pb[2 * dj + 1] * hb,
-                    qb[2 * dj],
-                    qb[2 * dj + 1] * hb,
-                );
+                let (wb, wdb, dwb, dwdb) = (pb[2 * dj], pb[2 * dj + 1] * hb, qb[2 * dj], qb[2 * dj + 1] * hb);
                 let k = (ca.index + di) * nb + cb.index + dj;
                 let f = node(self.f, k, s0);
                 let fa = node(self.fa, k, s1);
@@ -196,12 +170,7 @@ impl HermiteTable {
                 vb += f * wa * dwb + fa * wda * dwb + fb * wa * dwdb + fab * wda * dwdb;
             }
         }
-        Sample {
-            value: v,
-            d_a: va / ha,
-            d_b: vb / hb,
-            outside: false,
-        }
+        Sample { value: v, d_a: va / ha, d_b: vb / hb, outside: false }
     }
 
     /// f(a, b) and its slopes for a ≥ 0, b ≥ 0 (finite). Inside the domain: bicubic Hermite.
@@ -216,11 +185,7 @@ impl HermiteTable {
             return s;
         }
         // Face of the domain the ray leaves through; dt/da, dt/db.
-        let (t, dt_da, dt_db) = if ta >= tb {
-            (ta, 1.0 / self.a.max, 0.0)
-        } else {
-            (tb, 0.0, 1.0 / self.b.max)
-        };
+        let (t, dt_da, dt_db) = if ta >= tb { (ta, 1.0 / self.a.max, 0.0) } else { (tb, 0.0, 1.0 / self.b.max) };
         let (u, v) = (a / t, b / t);
         let g = self.interpolate(u, v);
         let inv_t = 1.0 / t;

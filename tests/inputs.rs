@@ -70,8 +70,8 @@ proptest! {
         rings in any::<u8>(), blades in any::<u8>(), spacing in any_f32(),
     ) {
         let cfg = RvmConfig {
-            constants: RvmConstants { k_gamma, nu_peak, eta_peak, core_radius: core },
-            rings, blades, spacing_factor: spacing,
+            constants: RvmConstants { k_gamma, nu_peak, eta_peak, core_radius: core, spacing_factor: spacing },
+            rings, blades,
         };
         match RingVortexModel::new(cfg) {
             Ok(m) => {
@@ -98,20 +98,11 @@ fn error_messages_name_field_and_range() {
     let mut cfg = RvmConfig::paper(2, 4);
     cfg.constants.eta_peak = 1.0;
     let e = RingVortexModel::new(cfg).unwrap_err();
-    assert_eq!(
-        e.to_string(),
-        "eta_peak = 1 is outside the accepted range [-3, -0.5]"
-    );
+    assert_eq!(e.to_string(), "eta_peak = 1 is outside the accepted range [-3, -0.5]");
     let mut cfg = RvmConfig::paper(5, 4);
-    assert_eq!(
-        RingVortexModel::new(cfg).unwrap_err().to_string(),
-        "rings = 5 is outside the accepted range [0, 4]"
-    );
+    assert_eq!(RingVortexModel::new(cfg).unwrap_err().to_string(), "rings = 5 is outside the accepted range [0, 4]");
     cfg.rings = 4;
     cfg.constants.k_gamma = 0.5;
     let msg = RingVortexModel::new(cfg).unwrap_err().to_string();
-    assert!(
-        msg.starts_with("rings · k_gamma · k_ring(0, 0) = 1.5"),
-        "{msg}"
-    );
+    assert!(msg.starts_with("rings · k_gamma · k_ring(0, 0) = 1.5"), "{msg}");
 }

@@ -13,11 +13,7 @@ fn p13_ideal_autorotation() {
     assert!((eta + 1.6492).abs() < 1e-4);
     let s = momentum::solve(MassFlow::Augmented, -1.6492, 0.0);
     assert!(s.status.is_ok());
-    assert!(
-        (s.nu - 1.6492).abs() <= 1e-3,
-        "eta + nu = {}",
-        -1.6492 + s.nu
-    );
+    assert!((s.nu - 1.6492).abs() <= 1e-3, "eta + nu = {}", -1.6492 + s.nu);
     assert!((-1.6492 + s.nu).abs() <= 1e-3);
 }
 
@@ -27,11 +23,7 @@ fn p13_at_eta_minus_1_5() {
     let s = momentum::solve(MassFlow::Augmented, -1.5, 0.0);
     assert!((s.nu - 1.7024).abs() <= 1e-3, "nu0 = {}", s.nu);
     let p = momentum::solve(MassFlow::Plain, -1.5, 0.0);
-    assert!(
-        (p.nu - 2.0).abs() <= 1e-5,
-        "P1 helicopter branch = {}",
-        p.nu
-    );
+    assert!((p.nu - 2.0).abs() <= 1e-5, "P1 helicopter branch = {}", p.nu);
 }
 
 /// (P3)–(P5) against their f64 closed forms; the three roots satisfy (P2) ν²(ν+η)² = 1.
@@ -52,10 +44,7 @@ fn closed_form_branches() {
             assert!((vr - (-eta + d) / 2.0).abs() <= tol, "P4 at {eta}");
             assert!((wm - (-eta - d) / 2.0).abs() <= tol, "P5 at {eta}");
             // Vieta: the P4 and P5 roots of ν² + ην + 1 = 0 multiply to 1.
-            assert!(
-                (vr * wm - 1.0).abs() <= 1e-6 * vr.max(1.0),
-                "P4·P5 at {eta}"
-            );
+            assert!((vr * wm - 1.0).abs() <= 1e-6 * vr.max(1.0), "P4·P5 at {eta}");
         } else {
             assert!(momentum::vortex_ring_branch(eta as f32).is_none());
             assert!(momentum::windmill_branch(eta as f32).is_none());
@@ -73,29 +62,19 @@ fn p13_matches_reference_and_iteration_bound_holds() {
     let mut etas: Vec<f64> = (0..=600).map(|i| -4.0 + 0.01 * i as f64).collect();
     etas.extend((0..=52).map(|i| -30.0 + 0.5 * i as f64));
     etas.extend((0..=16).map(|i| 2.0 + 0.5 * i as f64));
-    let mus: Vec<f64> = (0..=60)
-        .map(|i| 0.05 * i as f64)
-        .chain((1..=14).map(|i| 3.0 + 0.5 * i as f64))
-        .collect();
+    let mus: Vec<f64> = (0..=60).map(|i| 0.05 * i as f64).chain((1..=14).map(|i| 3.0 + 0.5 * i as f64)).collect();
     for &eta in &etas {
         for &mu in &mus {
             let (e32, m32) = (eta as f32, mu as f32);
             let s = momentum::solve(MassFlow::Augmented, e32, m32);
             let roots = reference::momentum_roots(e32 as f64, m32 as f64, true);
-            assert_eq!(
-                roots.len(),
-                1,
-                "(P13) must have one root at η = {eta}, μ̄ = {mu}: {roots:?}"
-            );
+            assert_eq!(roots.len(), 1, "(P13) must have one root at η = {eta}, μ̄ = {mu}: {roots:?}");
             let rel = (s.nu as f64 - roots[0]).abs() / roots[0];
             if rel > worst.0 {
                 worst = (rel, eta, mu);
             }
             max_iter = max_iter.max(s.iterations);
-            assert!(
-                !s.status.contains(Status::NOT_CONVERGED),
-                "no convergence at η = {eta}, μ̄ = {mu}"
-            );
+            assert!(!s.status.contains(Status::NOT_CONVERGED), "no convergence at η = {eta}, μ̄ = {mu}");
         }
     }
     report::report(
@@ -122,19 +101,10 @@ fn p13_derivatives_match_finite_differences() {
             let (eta, mu) = (-4.0 + 0.1 * i as f64, 0.25 * j as f64);
             let s = momentum::solve(MassFlow::Augmented, eta as f32, mu as f32);
             let de = (reference::p13(eta + h, mu) - reference::p13(eta - h, mu)) / (2.0 * h);
-            let dm =
-                (reference::p13(eta, mu + h) - reference::p13(eta, (mu - h).abs())) / (2.0 * h);
-            assert!(
-                (s.nu_eta as f64 - de).abs() < 1e-4,
-                "ν_η at ({eta}, {mu}): {} vs {de}",
-                s.nu_eta
-            );
+            let dm = (reference::p13(eta, mu + h) - reference::p13(eta, (mu - h).abs())) / (2.0 * h);
+            assert!((s.nu_eta as f64 - de).abs() < 1e-4, "ν_η at ({eta}, {mu}): {} vs {de}", s.nu_eta);
             if mu > 0.0 {
-                assert!(
-                    (s.nu_mu as f64 - dm).abs() < 1e-4,
-                    "ν_μ at ({eta}, {mu}): {} vs {dm}",
-                    s.nu_mu
-                );
+                assert!((s.nu_mu as f64 - dm).abs() < 1e-4, "ν_μ at ({eta}, {mu}): {} vs {dm}", s.nu_mu);
             } else {
                 assert!(s.nu_mu.abs() < 1e-6);
             }
@@ -153,10 +123,7 @@ fn p13_is_monotonic() {
             min_slope = min_slope.min(1.0 + s.nu_eta);
         }
     }
-    report::report(
-        "momentum",
-        &format!("min d(η+ν)/dη of (P13) on η ∈ [−4, 2], μ̄ ∈ [0, 3]: {min_slope}"),
-    );
+    report::report("momentum", &format!("min d(η+ν)/dη of (P13) on η ∈ [−4, 2], μ̄ ∈ [0, 3]: {min_slope}"));
     // MODEL.md reports 0.44 to two digits.
     assert!((min_slope - 0.44).abs() < 0.01, "{min_slope}");
 }

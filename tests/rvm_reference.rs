@@ -46,19 +46,10 @@ struct Row {
 fn compare(rings: u8) -> Vec<(Point, Row)> {
     let pts = grid();
     let rows = parallel_map(&pts, |&(eta, mu, ct, nb)| {
-        let model =
-            RingVortexModel::new(RvmConfig::paper(rings, nb)).expect("paper config is valid");
+        let model = RingVortexModel::new(RvmConfig::paper(rings, nb)).expect("paper config is valid");
         let (e32, m32, c32) = (eta as f32, mu as f32, ct as f32);
-        let s = model.solve(
-            FlightPoint {
-                eta: e32,
-                mu_bar: m32,
-                ct: c32,
-            },
-            RootChoice::HoverSide,
-        );
-        let r = ReferenceConfig::paper(rings as usize, nb as usize)
-            .solve(e32 as f64, m32 as f64, c32 as f64);
+        let s = model.solve(FlightPoint { eta: e32, mu_bar: m32, ct: c32 }, RootChoice::HoverSide);
+        let r = ReferenceConfig::paper(rings as usize, nb as usize).solve(e32 as f64, m32 as f64, c32 as f64);
         Row {
             err: (s.nu as f64 - r.nu).abs(),
             unique: r.roots.len() == 1,
@@ -73,14 +64,8 @@ fn compare(rings: u8) -> Vec<(Point, Row)> {
 
 fn summarise(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
     let unique: Vec<_> = rows.iter().filter(|r| r.1.unique).collect();
-    let worst = unique
-        .iter()
-        .max_by(|a, b| a.1.err.total_cmp(&b.1.err))
-        .expect("grid not empty");
-    let worst_any = rows
-        .iter()
-        .max_by(|a, b| a.1.err.total_cmp(&b.1.err))
-        .expect("grid not empty");
+    let worst = unique.iter().max_by(|a, b| a.1.err.total_cmp(&b.1.err)).expect("grid not empty");
+    let worst_any = rows.iter().max_by(|a, b| a.1.err.total_cmp(&b.1.err)).expect("grid not empty");
     let max_iter = rows.iter().map(|r| r.1.iterations).max().unwrap_or(0);
     let non_unique = rows.len() - unique.len();
     let flagged = rows.iter().filter(|r| r.1.flagged).count();
@@ -109,10 +94,7 @@ fn summarise(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
         wa.unique,
         rvm::MAX_ITERATIONS
     ));
-    assert!(
-        rows.iter().all(|r| r.1.converged),
-        "N = {rings}: a solve hit its iteration bound"
-    );
+    assert!(rows.iter().all(|r| r.1.converged), "N = {rings}: a solve hit its iteration bound");
     assert!(max_iter < rvm::MAX_ITERATIONS);
     (w.err, non_unique)
 }
@@ -166,26 +148,12 @@ fn derivatives_match_reference_differences() {
     }
     let rows = parallel_map(&pts, |&(rings, eta, mu)| {
         let m = RingVortexModel::new(RvmConfig::paper(rings, 4)).unwrap();
-        let s = m.solve(
-            FlightPoint {
-                eta: eta as f32,
-                mu_bar: mu as f32,
-                ct: 0.006,
-            },
-            RootChoice::HoverSide,
-        );
+        let s = m.solve(FlightPoint { eta: eta as f32, mu_bar: mu as f32, ct: 0.006 }, RootChoice::HoverSide);
         let r = ReferenceConfig::paper(rings as usize, 4);
         let nu = |e: f64, u: f64| r.solve(e, u, 0.006).nu;
         let d_eta = (nu(eta + h, mu) - nu(eta - h, mu)) / (2.0 * h);
-        let d_mu = if mu > 0.0 {
-            (nu(eta, mu + h) - nu(eta, mu - h)) / (2.0 * h)
-        } else {
-            0.0
-        };
-        (
-            (s.nu_eta as f64 - d_eta).abs(),
-            (s.nu_mu as f64 - d_mu).abs(),
-        )
+        let d_mu = if mu > 0.0 { (nu(eta, mu + h) - nu(eta, mu - h)) / (2.0 * h) } else { 0.0 };
+        ((s.nu_eta as f64 - d_eta).abs(), (s.nu_mu as f64 - d_mu).abs())
     });
     let (mut we, mut wm) = ((0.0, 0.0, 0), (0.0, 0.0, 0));
     for (&(rings, eta, _), &(ee, em)) in pts.iter().zip(&rows) {

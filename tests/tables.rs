@@ -27,16 +27,10 @@ fn crc_of_the_shipped_data_matches_the_header() {
 
 #[test]
 fn golden_values_within_budget() {
-    for (table, golden) in [
-        (&K_RING, &K_RING_GOLDEN[..]),
-        (&RING_FIELD, &RING_FIELD_GOLDEN[..]),
-    ] {
+    for (table, golden) in [(&K_RING, &K_RING_GOLDEN[..]), (&RING_FIELD, &RING_FIELD_GOLDEN[..])] {
         for &[a, zeta, want] in golden {
             let got = table.lookup(a, zeta).value;
-            assert!(
-                (got - want).abs() as f64 <= BUDGET,
-                "({a}, {zeta}): table {got}, golden {want}"
-            );
+            assert!((got - want).abs() as f64 <= BUDGET, "({a}, {zeta}): table {got}, golden {want}");
         }
     }
 }
@@ -52,17 +46,11 @@ fn model_md_reference_values() {
     for (x, z, want) in MODEL_MD_K_RING_VALUES.into_iter().skip(1) {
         let (x, z, want) = (x as f32, z as f32, want as f32);
         let got = k_ring(x, z, core).value;
-        assert!(
-            (got - want).abs() <= 2e-3,
-            "k_ring({x}, {z}) = {got}, MODEL.md {want}"
-        );
+        assert!((got - want).abs() <= 2e-3, "k_ring({x}, {z}) = {got}, MODEL.md {want}");
         // Symmetry: k_ring is even in x and z.
         assert_eq!(k_ring(-x, -z, core).value, got);
         let exact = reference::k_ring(x as f64, z as f64, PAPER_CORE_RADIUS);
-        assert!(
-            (got as f64 - exact).abs() <= BUDGET,
-            "k_ring({x}, {z}) = {got}, f64 {exact}"
-        );
+        assert!((got as f64 - exact).abs() <= BUDGET, "k_ring({x}, {z}) = {got}, f64 {exact}");
     }
 }
 
@@ -96,13 +84,7 @@ fn check_budget(table: &HermiteTable, exact: impl Fn(f64, f64) -> f64, n: usize)
             worst.0, worst.1, worst.2
         ),
     );
-    assert!(
-        worst.0 <= BUDGET,
-        "table error {:.2e} at ({}, {}) exceeds 1e-3",
-        worst.0,
-        worst.1,
-        worst.2
-    );
+    assert!(worst.0 <= BUDGET, "table error {:.2e} at ({}, {}) exceeds 1e-3", worst.0, worst.1, worst.2);
 }
 
 #[test]
@@ -127,16 +109,8 @@ fn k_ring_slopes_match_finite_differences() {
         let s = K_RING.lookup(x as f32, z as f32);
         let dx = (f(x + h, z) - f(x - h, z)) / (2.0 * h);
         let dz = (f(x, z + h) - f(x, z - h)) / (2.0 * h);
-        assert!(
-            (s.d_a as f64 - dx).abs() <= 0.02 * dx.abs() + 2e-2,
-            "∂k/∂x at ({x}, {z}): {} vs {dx}",
-            s.d_a
-        );
-        assert!(
-            (s.d_b as f64 - dz).abs() <= 0.02 * dz.abs() + 2e-2,
-            "∂k/∂ζ at ({x}, {z}): {} vs {dz}",
-            s.d_b
-        );
+        assert!((s.d_a as f64 - dx).abs() <= 0.02 * dx.abs() + 2e-2, "∂k/∂x at ({x}, {z}): {} vs {dx}", s.d_a);
+        assert!((s.d_b as f64 - dz).abs() <= 0.02 * dz.abs() + 2e-2, "∂k/∂ζ at ({x}, {z}): {} vs {dz}", s.d_b);
     }
 }
 
@@ -149,25 +123,12 @@ fn far_field_is_continuous_and_decays() {
         let inside = K_RING.lookup(xm * (1.0 - 1e-6), z).value;
         let outside = K_RING.lookup(xm * (1.0 + 1e-6), z);
         assert!(outside.outside);
-        assert!(
-            (inside - outside.value).abs() < 1e-5,
-            "discontinuity at x = x_max, z = {z}"
-        );
+        assert!((inside - outside.value).abs() < 1e-5, "discontinuity at x = x_max, z = {z}");
     }
-    for &(x, z) in &[
-        (7.5_f64, 0.2_f64),
-        (0.0, 7.5),
-        (6.0, 6.0),
-        (15.0, 1.0),
-        (1.0, 15.0),
-    ] {
+    for &(x, z) in &[(7.5_f64, 0.2_f64), (0.0, 7.5), (6.0, 6.0), (15.0, 1.0), (1.0, 15.0)] {
         let got = K_RING.lookup(x as f32, z as f32);
         let exact = k_ring_bare(x, z).value;
         assert!(got.outside);
-        assert!(
-            (got.value as f64 - exact).abs() <= BUDGET,
-            "far field ({x}, {z}): {} vs {exact}",
-            got.value
-        );
+        assert!((got.value as f64 - exact).abs() <= BUDGET, "far field ({x}, {z}): {} vs {exact}", got.value);
     }
 }

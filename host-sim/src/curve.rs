@@ -31,54 +31,28 @@ pub struct Args {
 pub const ETA_STEPS: usize = 400;
 
 pub fn run(a: &Args) -> Result<(), String> {
-    let models = a
-        .rings
-        .iter()
-        .map(|&n| rvm_model(n, a.blades).map(|m| (n, m)))
-        .collect::<Result<Vec<_>, _>>()?;
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+    let models = a.rings.iter().map(|&n| rvm_model(n, a.blades).map(|m| (n, m))).collect::<Result<Vec<_>, _>>()?;
+    std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let csv_path = a.out.join("curve.csv");
-    let mut w = csv::Writer::from_path(&csv_path)
-        .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
-    let mut header = vec![
-        "eta".to_string(),
-        "nu_momentum".into(),
-        "nu_windmill".into(),
-        "nu_p13".into(),
-    ];
+    let mut w = csv::Writer::from_path(&csv_path).map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    let mut header = vec!["eta".to_string(), "nu_momentum".into(), "nu_windmill".into(), "nu_p13".into()];
     header.extend(models.iter().map(|(n, _)| format!("nu_rvm_{n}_rings")));
     w.write_record(&header).map_err(|e| e.to_string())?;
     let mut series: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 3 + models.len()];
     for i in 0..=ETA_STEPS {
         let eta = -3.0 + 4.0 * i as f32 / ETA_STEPS as f32;
         let mt = momentum::solve(MassFlow::Plain, eta, a.mu_bar).nu;
-        let windmill = if a.mu_bar == 0.0 {
-            momentum::windmill_branch(eta)
-        } else {
-            None
-        };
+        let windmill = if a.mu_bar == 0.0 { momentum::windmill_branch(eta) } else { None };
         let p13 = momentum::solve(MassFlow::Augmented, eta, a.mu_bar).nu;
-        let mut row = vec![
-            eta.to_string(),
-            mt.to_string(),
-            windmill.map(|v| v.to_string()).unwrap_or_default(),
-            p13.to_string(),
-        ];
+        let mut row =
+            vec![eta.to_string(), mt.to_string(), windmill.map(|v| v.to_string()).unwrap_or_default(), p13.to_string()];
         series[0].push((eta.into(), mt.into()));
         if let Some(v) = windmill {
             series[1].push((eta.into(), v.into()));
         }
         series[2].push((eta.into(), p13.into()));
         for (k, (_, m)) in models.iter().enumerate() {
-            let s = m.solve(
-                FlightPoint {
-                    eta,
-                    mu_bar: a.mu_bar,
-                    ct: a.ct,
-                },
-                RootChoice::HoverSide,
-            );
+            let s = m.solve(FlightPoint { eta, mu_bar: a.mu_bar, ct: a.ct }, RootChoice::HoverSide);
             row.push(s.nu.to_string());
             series[3 + k].push((eta.into(), s.nu.into()));
         }
@@ -115,17 +89,8 @@ pub fn run(a: &Args) -> Result<(), String> {
         });
     }
     let svg = a.out.join("curve.svg");
-    let title = format!(
-        "Induced velocity, μ̄ = {}, C_T = {}, N_b = {} (paper constants)",
-        a.mu_bar, a.ct, a.blades
-    );
-    line_plot(
-        &svg,
-        &title,
-        "η = V_z / V_h (climb positive)",
-        "ν = V_i / V_h",
-        &plot,
-    )?;
+    let title = format!("Induced velocity, μ̄ = {}, C_T = {}, N_b = {} (paper constants)", a.mu_bar, a.ct, a.blades);
+    line_plot(&svg, &title, "η = V_z / V_h (climb positive)", "ν = V_i / V_h", &plot)?;
     println!("wrote {} and {}", csv_path.display(), svg.display());
     Ok(())
 }

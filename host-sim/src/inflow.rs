@@ -85,49 +85,28 @@ pub struct InflowOut {
 }
 
 pub fn status_names(s: Status) -> Vec<&'static str> {
-    Status::NAMED
-        .iter()
-        .filter(|(f, _)| s.contains(*f))
-        .map(|(_, n)| *n)
-        .collect()
+    Status::NAMED.iter().filter(|(f, _)| s.contains(*f)).map(|(_, n)| *n).collect()
 }
 
 /// Builds the validated model, with the configuration error's message on failure.
 pub fn rvm_model(rings: u8, blades: u8) -> Result<RingVortexModel, String> {
-    RingVortexModel::new(RvmConfig::paper(rings, blades))
-        .map_err(|e| format!("invalid configuration: {e}"))
+    RingVortexModel::new(RvmConfig::paper(rings, blades)).map_err(|e| format!("invalid configuration: {e}"))
 }
 
 /// Evaluates `model` at one point in f32 (crate) and f64 (reference).
-pub fn evaluate(
-    model: Model,
-    eta: f32,
-    mu_bar: f32,
-    ct: f32,
-    rings: u8,
-    blades: u8,
-) -> Result<InflowOut, String> {
+pub fn evaluate(model: Model, eta: f32, mu_bar: f32, ct: f32, rings: u8, blades: u8) -> Result<InflowOut, String> {
     let (e, m) = (f64::from(eta), f64::from(mu_bar.abs()));
     let (sol, ring_count, roots): (InflowSolution, u8, Vec<f64>) = match model {
         Model::Mt | Model::Augmented => {
-            let flow = if model == Model::Mt {
-                MassFlow::Plain
-            } else {
-                MassFlow::Augmented
-            };
+            let flow = if model == Model::Mt { MassFlow::Plain } else { MassFlow::Augmented };
             let s = momentum::solve(flow, eta, mu_bar);
             let sol = InflowSolution::from_momentum(s, eta, mu_bar);
-            (
-                sol,
-                0,
-                reference::momentum_roots(e, m, model == Model::Augmented),
-            )
+            (sol, 0, reference::momentum_roots(e, m, model == Model::Augmented))
         }
         Model::Rvm => {
             let rvm = rvm_model(rings, blades)?;
             let s = rvm.solve(FlightPoint { eta, mu_bar, ct }, RootChoice::HoverSide);
-            let r =
-                ReferenceConfig::paper(rings as usize, blades as usize).solve(e, m, f64::from(ct));
+            let r = ReferenceConfig::paper(rings as usize, blades as usize).solve(e, m, f64::from(ct));
             (s, rings, r.roots)
         }
     };
@@ -147,11 +126,7 @@ pub fn evaluate(
             .rings
             .iter()
             .take(ring_count as usize)
-            .map(|r| RingOut {
-                x: r.x,
-                z: r.z,
-                k_ring: r.k_ring,
-            })
+            .map(|r| RingOut { x: r.x, z: r.z, k_ring: r.k_ring })
             .collect(),
         iterations: IterationsOut {
             momentum: sol.iterations.momentum,
@@ -168,10 +143,7 @@ pub fn evaluate(
 pub fn run(a: &Args) -> Result<(), String> {
     let out = evaluate(a.model, a.eta, a.mu_bar, a.ct, a.rings, a.blades)?;
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-        );
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
         return Ok(());
     }
     println!(
@@ -186,37 +158,17 @@ pub fn run(a: &Args) -> Result<(), String> {
     );
     println!("  nu0 (P13)   = {:.6}", out.nu0);
     println!("  eta + nu    = {:.6}", out.eta_plus_nu);
-    println!(
-        "  d nu/d eta  = {:.6}, d nu/d mu_bar = {:.6}",
-        out.nu_eta, out.nu_mu
-    );
+    println!("  d nu/d eta  = {:.6}, d nu/d mu_bar = {:.6}", out.nu_eta, out.nu_mu);
     for (i, r) in out.rings.iter().enumerate() {
-        println!(
-            "  ring {}: x = {:.4} R, z = {:.4} R, k_ring = {:.5}",
-            i + 1,
-            r.x,
-            r.z,
-            r.k_ring
-        );
+        println!("  ring {}: x = {:.4} R, z = {:.4} R, k_ring = {:.5}", i + 1, r.x, r.z, r.k_ring);
     }
     println!(
         "  iterations: P13 {}, rings {}{}",
         out.iterations.momentum,
         out.iterations.rings,
-        if out.iterations.scanned {
-            " (uniqueness scan)"
-        } else {
-            ""
-        }
+        if out.iterations.scanned { " (uniqueness scan)" } else { "" }
     );
-    println!(
-        "  status: {}",
-        if out.status.is_empty() {
-            "ok".to_string()
-        } else {
-            out.status.join(", ")
-        }
-    );
+    println!("  status: {}", if out.status.is_empty() { "ok".to_string() } else { out.status.join(", ") });
     if out.roots_reference.len() > 1 {
         println!("  reference roots: {:?} (not unique)", out.roots_reference);
     }

@@ -37,17 +37,11 @@ struct Out {
 
 pub fn run(a: &Args) -> Result<(), String> {
     if !(a.x.is_finite() && a.z.is_finite()) {
-        return Err(format!(
-            "--x and --z must be finite numbers (got x = {}, z = {})",
-            a.x, a.z
-        ));
+        return Err(format!("--x and --z must be finite numbers (got x = {}, z = {})", a.x, a.z));
     }
     let range = vrs_monitor::params::range::CORE_RADIUS;
     if !(a.core >= range.0 && a.core <= range.1) {
-        return Err(format!(
-            "--core = {} is outside the accepted range [{}, {}]",
-            a.core, range.0, range.1
-        ));
+        return Err(format!("--core = {} is outside the accepted range [{}, {}]", a.core, range.0, range.1));
     }
     let s = k_ring(a.x, a.z, a.core);
     let out = Out {
@@ -61,10 +55,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         k_ring_reference: reference::k_ring(f64::from(a.x), f64::from(a.z), f64::from(a.core)),
     };
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-        );
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
     } else {
         println!(
             "k_ring({}, {}) with core {} = {:.6} (f64 reference {:.6}, difference {:.2e}){}",
@@ -74,11 +65,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             out.k_ring,
             out.k_ring_reference,
             f64::from(out.k_ring) - out.k_ring_reference,
-            if out.outside_table {
-                "; outside the table: far-field scaling"
-            } else {
-                ""
-            }
+            if out.outside_table { "; outside the table: far-field scaling" } else { "" }
         );
         println!("  dk/dx = {:.5}, dk/dz = {:.5}", out.dk_dx, out.dk_dz);
     }

@@ -1,20 +1,19 @@
 //! host-sim: the std harness of vrs-monitor. Evaluates the no_std model, compares it with the
 //! f64 reference, and writes curves and plots. `host-sim --help` lists the commands.
 
+mod calibrate;
+mod castles_gray;
 mod curve;
 mod inflow;
 mod kring;
 mod plot;
+mod presets;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(
-    name = "host-sim",
-    version,
-    about = "Ring-vortex-model harness for the vrs-monitor crate"
-)]
+#[command(name = "host-sim", version, about = "Ring-vortex-model harness for the vrs-monitor crate")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -28,6 +27,8 @@ enum Command {
     Kring(kring::Args),
     /// ν(η) for η ∈ [−3, 1] per ring count, with momentum theory and (P13), as CSV and SVG.
     Curve(curve::Args),
+    /// Fit the RVM constants to the Castles & Gray data and to Johnson's zero-damping region.
+    Calibrate(calibrate::Args),
 }
 
 fn main() -> ExitCode {
@@ -36,6 +37,7 @@ fn main() -> ExitCode {
         Command::Inflow(a) => inflow::run(&a),
         Command::Kring(a) => kring::run(&a),
         Command::Curve(a) => curve::run(&a),
+        Command::Calibrate(a) => calibrate::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,10 +4,7 @@ use serde_json::Value;
 use std::process::Command;
 
 fn host_sim(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_host-sim"))
-        .args(args)
-        .output()
-        .expect("host-sim runs");
+    let out = Command::new(env!("CARGO_BIN_EXE_host-sim")).args(args).output().expect("host-sim runs");
     (
         out.status.success(),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -24,22 +21,10 @@ fn json(args: &[&str]) -> Value {
 /// Issue #2: ideal autorotation of (P13) at η = −sqrt(2.72) = −1.6492 (MODEL.md §2).
 #[test]
 fn inflow_ideal_autorotation() {
-    let v = json(&[
-        "inflow", "--eta", "-1.6492", "--mu-bar", "0", "--rings", "0", "--json",
-    ]);
+    let v = json(&["inflow", "--eta", "-1.6492", "--mu-bar", "0", "--rings", "0", "--json"]);
     let epn = v["eta_plus_nu"].as_f64().unwrap();
     assert!(epn.abs() <= 1e-3, "eta_plus_nu = {epn}");
-    for key in [
-        "eta",
-        "mu_bar",
-        "nu",
-        "nu0",
-        "eta_plus_nu",
-        "rings",
-        "iterations",
-        "status",
-        "nu_reference",
-    ] {
+    for key in ["eta", "mu_bar", "nu", "nu0", "eta_plus_nu", "rings", "iterations", "status", "nu_reference"] {
         assert!(v.get(key).is_some(), "missing key {key}");
     }
 }
@@ -54,10 +39,7 @@ fn inflow_rvm_json_matches_reference() {
     for r in rings {
         assert!(r["x"].is_number() && r["z"].is_number() && r["k_ring"].is_number());
     }
-    let (nu, reference) = (
-        v["nu"].as_f64().unwrap(),
-        v["nu_reference"].as_f64().unwrap(),
-    );
+    let (nu, reference) = (v["nu"].as_f64().unwrap(), v["nu_reference"].as_f64().unwrap());
     assert!((nu - reference).abs() <= 3e-3, "{nu} vs {reference}");
     assert_eq!(v["status"].as_array().unwrap().len(), 0);
 }
@@ -82,10 +64,7 @@ fn kring_json() {
 fn bad_configuration_is_reported_with_field_and_range() {
     let (ok, _, stderr) = host_sim(&["inflow", "--eta", "-1", "--rings", "7"]);
     assert!(!ok);
-    assert!(
-        stderr.contains("rings = 7 is outside the accepted range [0, 4]"),
-        "{stderr}"
-    );
+    assert!(stderr.contains("rings = 7 is outside the accepted range [0, 4]"), "{stderr}");
 }
 
 /// `curve` writes a CSV with a column per ring count and an SVG.
@@ -96,10 +75,7 @@ fn curve_writes_csv_and_svg() {
     assert!(ok, "{stderr}");
     let csv = std::fs::read_to_string(dir.join("curve.csv")).unwrap();
     let header = csv.lines().next().unwrap();
-    assert_eq!(
-        header,
-        "eta,nu_momentum,nu_windmill,nu_p13,nu_rvm_0_rings,nu_rvm_2_rings"
-    );
+    assert_eq!(header, "eta,nu_momentum,nu_windmill,nu_p13,nu_rvm_0_rings,nu_rvm_2_rings");
     assert_eq!(csv.lines().count(), 1 + 401);
     // The 0-ring RVM column is (P13) itself.
     for line in csv.lines().skip(1) {

@@ -9,11 +9,7 @@ pub fn report(name: &str, line: &str) {
     println!("{line}");
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("reports");
     if std::fs::create_dir_all(&dir).is_ok() {
-        if let Ok(mut f) = std::fs::OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(dir.join(format!("{name}.txt")))
-        {
+        if let Ok(mut f) = std::fs::OpenOptions::new().create(true).append(true).open(dir.join(format!("{name}.txt"))) {
             let _ = writeln!(f, "{line}");
         }
     }

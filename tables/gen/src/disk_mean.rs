@@ -76,18 +76,8 @@ pub fn k_ring_bare_tol(x: f64, zeta: f64, tol: f64) -> DiskMean {
     let lo = if x > 1.0 { x - 1.0 } else { 0.0 };
     let hi = x + 1.0;
     // Breakpoints: kinks of Θ and the neighbourhood of the ring line (ρ = 1).
-    let mut breaks: [f64; 10] = [
-        lo,
-        (1.0 - x).abs(),
-        1.0 - 3.0 * zeta,
-        1.0 - zeta,
-        1.0,
-        1.0 + zeta,
-        1.0 + 3.0 * zeta,
-        hi,
-        hi,
-        hi,
-    ];
+    let mut breaks: [f64; 10] =
+        [lo, (1.0 - x).abs(), 1.0 - 3.0 * zeta, 1.0 - zeta, 1.0, 1.0 + zeta, 1.0 + 3.0 * zeta, hi, hi, hi];
     breaks.sort_by(|a, b| a.total_cmp(b));
     let integrand = |rho: f64| ring_axial_velocity(rho, zeta) * rho * angle_inside(rho, x);
     let mut value = 0.0;
@@ -102,10 +92,7 @@ pub fn k_ring_bare_tol(x: f64, zeta: f64, tol: f64) -> DiskMean {
             prev = b;
         }
     }
-    DiskMean {
-        value: value / PI,
-        error_estimate: error_estimate / PI,
-    }
+    DiskMean { value: value / PI, error_estimate: error_estimate / PI }
 }
 
 /// (M2) with the core (M5): k_ring(x, z) for core radius δ/R = `core`.
@@ -142,10 +129,7 @@ mod tests {
             let k = k_ring_bare(x, zeta).value;
             let b = k_ring_bare_area_sum(x, zeta, 800, 1600);
             // Midpoint rule error ~ (Δ/ζ)² · |k|: 1/800 step, ζ ≥ 0.15 → ≲ 1e-4 relative.
-            assert!(
-                (k - b).abs() < 2e-4 * k.abs().max(0.01),
-                "({x}, {zeta}): {k} vs {b}"
-            );
+            assert!((k - b).abs() < 2e-4 * k.abs().max(0.01), "({x}, {zeta}): {k} vs {b}");
         }
     }
 
@@ -156,10 +140,7 @@ mod tests {
             let k = k_ring(x, z, PAPER_CORE_RADIUS);
             // MODEL.md gives three decimals: ±5e-4 rounding plus 5e-4 for the core radius
             // being given to four digits.
-            assert!(
-                (k - want).abs() < 1e-3,
-                "k_ring({x}, {z}) = {k:.5}, MODEL.md {want}"
-            );
+            assert!((k - want).abs() < 1e-3, "k_ring({x}, {z}) = {k:.5}, MODEL.md {want}");
         }
     }
 }

@@ -68,10 +68,7 @@ mod tests {
             let (k, e) = complete_elliptic(m);
             let (kp, ep) = complete_elliptic(1.0 - m);
             let lhs = e * kp + ep * k - k * kp;
-            assert!(
-                (lhs - core::f64::consts::FRAC_PI_2).abs() < 1e-13,
-                "m = {m}: {lhs}"
-            );
+            assert!((lhs - core::f64::consts::FRAC_PI_2).abs() < 1e-13, "m = {m}: {lhs}");
         }
     }
 }

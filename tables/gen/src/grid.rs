@@ -36,11 +36,7 @@ impl Axis {
         let segments = cells
             .iter()
             .enumerate()
-            .map(|(i, &n)| Segment {
-                start: breaks[i],
-                step: (breaks[i + 1] - breaks[i]) / n as f64,
-                cells: n,
-            })
+            .map(|(i, &n)| Segment { start: breaks[i], step: (breaks[i + 1] - breaks[i]) / n as f64, cells: n })
             .collect();
         Axis { name, segments }
     }
@@ -104,22 +100,14 @@ pub struct HermiteTable {
 pub fn hermite_basis(t: f64) -> [f64; 4] {
     let t2 = t * t;
     let t3 = t2 * t;
-    [
-        2.0 * t3 - 3.0 * t2 + 1.0,
-        t3 - 2.0 * t2 + t,
-        -2.0 * t3 + 3.0 * t2,
-        t3 - t2,
-    ]
+    [2.0 * t3 - 3.0 * t2 + 1.0, t3 - 2.0 * t2 + t, -2.0 * t3 + 3.0 * t2, t3 - t2]
 }
 
 impl HermiteTable {
     /// Tabulates `node(a, b)` = (f, f_a, f_b, f_ab) on the grid (in parallel).
     pub fn build(a: Axis, b: Axis, node: impl Fn(f64, f64) -> [f64; 4] + Sync) -> HermiteTable {
-        let points: Vec<(f64, f64)> = a
-            .nodes()
-            .into_iter()
-            .flat_map(|x| b.nodes().into_iter().map(move |z| (x, z)))
-            .collect();
+        let points: Vec<(f64, f64)> =
+            a.nodes().into_iter().flat_map(|x| b.nodes().into_iter().map(move |z| (x, z))).collect();
         let rows = crate::tables::parallel_map(&points, |&(x, z)| node(x, z));
         HermiteTable {
             a,

@@ -10,9 +10,7 @@ use vrs_tables_gen::tables::{GeneratedTable, TableId};
 
 fn main() -> ExitCode {
     let mut check = false;
-    let mut file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(OUTPUT_PATH);
+    let mut file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").join(OUTPUT_PATH);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -29,17 +27,12 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             other => {
-                eprintln!(
-                    "error: unknown argument `{other}` (accepted: --check, --file PATH, --help)"
-                );
+                eprintln!("error: unknown argument `{other}` (accepted: --check, --file PATH, --help)");
                 return ExitCode::from(2);
             }
         }
     }
-    let tables: Vec<GeneratedTable> = TableId::ALL
-        .iter()
-        .map(|&id| GeneratedTable::generate(id))
-        .collect();
+    let tables: Vec<GeneratedTable> = TableId::ALL.iter().map(|&id| GeneratedTable::generate(id)).collect();
     for t in &tables {
         let r = &t.report;
         println!(
@@ -62,11 +55,7 @@ fn main() -> ExitCode {
                 ExitCode::SUCCESS
             }
             Ok(current) => {
-                let line = current
-                    .lines()
-                    .zip(text.lines())
-                    .position(|(a, b)| a != b)
-                    .map(|i| i + 1);
+                let line = current.lines().zip(text.lines()).position(|(a, b)| a != b).map(|i| i + 1);
                 eprintln!(
                     "error: {} differs from the generator's output (first differing line: {}); regenerate with `cargo run --release -p vrs-tables-gen`",
                     file.display(),

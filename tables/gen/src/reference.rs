@@ -79,11 +79,7 @@ pub fn bracketed_root(g: impl Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) 
 /// (P13) (or (P1) when `augmented` is false) h(ν) = ν²((ν+η)² + c) − 1: all positive roots,
 /// ascending, found by a 4000-point scan of (0, min(ν_hel, 1/sqrt(c))] and bracketing.
 pub fn momentum_roots(eta: f64, mu: f64, augmented: bool) -> Vec<f64> {
-    let a = if augmented {
-        eta / (AUGMENTATION * (1.0 + mu * mu))
-    } else {
-        0.0
-    };
+    let a = if augmented { eta / (AUGMENTATION * (1.0 + mu * mu)) } else { 0.0 };
     let c = a * a + mu * mu;
     let h = |nu: f64| nu * nu * ((nu + eta) * (nu + eta) + c) - 1.0;
     let mut hi = (-eta + (eta * eta + 4.0).sqrt()) / 2.0;
@@ -105,11 +101,7 @@ pub fn scan_roots(g: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> Vec<f64> 
         if g1 == 0.0 {
             roots.push(x1);
         } else if (g0 < 0.0 && g1 > 0.0) || (g0 > 0.0 && g1 < 0.0) {
-            let r = if g0 < 0.0 {
-                bracketed_root(&g, x0, x1, 1e-14)
-            } else {
-                bracketed_root(|x| -g(x), x0, x1, 1e-14)
-            };
+            let r = if g0 < 0.0 { bracketed_root(&g, x0, x1, 1e-14) } else { bracketed_root(|x| -g(x), x0, x1, 1e-14) };
             roots.push(r);
         }
         x0 = x1;
@@ -174,12 +166,7 @@ impl ReferenceConfig {
     pub fn solve(&self, eta: f64, mu: f64, ct: f64) -> ReferenceSolution {
         let nu0 = p13(eta, mu);
         if self.rings == 0 || self.k_gamma == 0.0 {
-            return ReferenceSolution {
-                nu0,
-                roots: vec![nu0],
-                nu: nu0,
-                rings: self.rings_at(nu0, eta, mu, ct),
-            };
+            return ReferenceSolution { nu0, roots: vec![nu0], nu: nu0, rings: self.rings_at(nu0, eta, mu, ct) };
         }
         let n = self.rings as f64;
         let k_max = k_ring(0.0, 0.0, self.core_radius) + 1e-9;
@@ -189,11 +176,6 @@ impl ReferenceConfig {
         let f = |nu: f64| nu * (1.0 - self.k_gamma * self.ring_sum(nu, eta, mu, ct)) - nu0;
         let roots = scan_roots(f, lo, hi, REFERENCE_SCAN);
         let nu = *roots.last().unwrap_or(&f64::NAN);
-        ReferenceSolution {
-            nu0,
-            rings: self.rings_at(nu, eta, mu, ct),
-            roots,
-            nu,
-        }
+        ReferenceSolution { nu0, rings: self.rings_at(nu, eta, mu, ct), roots, nu }
     }
 }

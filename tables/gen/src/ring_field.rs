@@ -60,21 +60,10 @@ mod tests {
             let w = ring_axial_velocity(0.0, z);
             assert!((w - on_axis_velocity(z)).abs() < 1e-9, "axis z = {z}");
         }
-        for &(rho, z) in &[
-            (0.0, 0.3),
-            (0.5, 0.0),
-            (0.8, 0.2),
-            (1.0, 0.3),
-            (1.5, 0.0),
-            (2.5, 1.0),
-            (0.3, -0.7),
-        ] {
+        for &(rho, z) in &[(0.0, 0.3), (0.5, 0.0), (0.8, 0.2), (1.0, 0.3), (1.5, 0.0), (2.5, 1.0), (0.3, -0.7)] {
             let w = ring_axial_velocity(rho, z);
             let b = biot_savart_axial_velocity(rho, z, 4096);
-            assert!(
-                (w - b).abs() < 1e-9,
-                "(rho, z) = ({rho}, {z}): M4 {w}, Biot–Savart {b}"
-            );
+            assert!((w - b).abs() < 1e-9, "(rho, z) = ({rho}, {z}): M4 {w}, Biot–Savart {b}");
         }
     }
 

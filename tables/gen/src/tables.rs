@@ -61,10 +61,7 @@ impl TableId {
     pub fn golden_points(self) -> Vec<(f64, f64)> {
         let d = PAPER_CORE_RADIUS;
         match self {
-            TableId::KRing => MODEL_MD_K_RING_VALUES
-                .iter()
-                .map(|&(x, z, _)| (x, (z * z + d * d).sqrt()))
-                .collect(),
+            TableId::KRing => MODEL_MD_K_RING_VALUES.iter().map(|&(x, z, _)| (x, (z * z + d * d).sqrt())).collect(),
             TableId::RingField => vec![(0.0, d), (0.5, 0.3), (1.0, d), (1.2, 0.2), (3.0, 1.0)],
         }
     }
@@ -77,8 +74,7 @@ impl TableId {
             f(a, zeta),
             (f(a + h, zeta) - f(a - h, zeta)) / (2.0 * h),
             (f(a, zeta + h) - f(a, zeta - h)) / (2.0 * h),
-            (f(a + h, zeta + h) - f(a - h, zeta + h) - f(a + h, zeta - h) + f(a - h, zeta - h))
-                / (4.0 * h * h),
+            (f(a + h, zeta + h) - f(a - h, zeta + h) - f(a + h, zeta - h) + f(a - h, zeta - h)) / (4.0 * h * h),
         ]
     }
 }
@@ -149,29 +145,11 @@ impl GeneratedTable {
         let fa = Quantised::new(&exact_nodes.fa);
         let fb = Quantised::new(&exact_nodes.fb);
         let fab = Quantised::new(&exact_nodes.fab);
-        let quantised = HermiteTable {
-            f: f.decode(),
-            fa: fa.decode(),
-            fb: fb.decode(),
-            fab: fab.decode(),
-            ..exact_nodes.clone()
-        };
+        let quantised =
+            HermiteTable { f: f.decode(), fa: fa.decode(), fb: fb.decode(), fab: fab.decode(), ..exact_nodes.clone() };
         let report = measure(id, &exact_nodes, &quantised);
-        let golden = id
-            .golden_points()
-            .into_iter()
-            .map(|(x, z)| (x, z, id.exact(x, z)))
-            .collect();
-        GeneratedTable {
-            id,
-            exact_nodes,
-            f,
-            fa,
-            fb,
-            fab,
-            report,
-            golden,
-        }
+        let golden = id.golden_points().into_iter().map(|(x, z)| (x, z, id.exact(x, z))).collect();
+        GeneratedTable { id, exact_nodes, f, fa, fb, fab, report, golden }
     }
 
     /// Bytes of node data (four i16 arrays).
@@ -206,20 +184,15 @@ fn measure(id: TableId, exact_nodes: &HermiteTable, quantised: &HermiteTable) ->
             for u in 0..=CHECK_SUBDIVISIONS {
                 for v in 0..=CHECK_SUBDIVISIONS {
                     let s = CHECK_SUBDIVISIONS as f64;
-                    points.push((
-                        an[i] + (an[i + 1] - an[i]) * u as f64 / s,
-                        bn[j] + (bn[j + 1] - bn[j]) * v as f64 / s,
-                    ));
+                    points
+                        .push((an[i] + (an[i + 1] - an[i]) * u as f64 / s, bn[j] + (bn[j + 1] - bn[j]) * v as f64 / s));
                 }
             }
         }
     }
     let errors: Vec<(f64, f64)> = parallel_map(&points, |&(x, z)| {
         let e = id.exact(x, z);
-        (
-            (quantised.eval(x, z) - e).abs(),
-            (exact_nodes.eval(x, z) - e).abs(),
-        )
+        ((quantised.eval(x, z) - e).abs(), (exact_nodes.eval(x, z) - e).abs())
     });
     let mut max_error = 0.0;
     let mut max_error_at = (0.0, 0.0);
@@ -232,14 +205,13 @@ fn measure(id: TableId, exact_nodes: &HermiteTable, quantised: &HermiteTable) ->
         max_error_unquantised = max_error_unquantised.max(eu);
     }
     let max_quadrature_error = match id {
-        TableId::KRing => parallel_map(
-            &an.iter()
-                .flat_map(|&x| bn.iter().map(move |&z| (x, z)))
-                .collect::<Vec<_>>(),
-            |&(x, z)| k_ring_bare(x, z).error_estimate,
-        )
-        .into_iter()
-        .fold(0.0, f64::max),
+        TableId::KRing => {
+            parallel_map(&an.iter().flat_map(|&x| bn.iter().map(move |&z| (x, z))).collect::<Vec<_>>(), |&(x, z)| {
+                k_ring_bare(x, z).error_estimate
+            })
+            .into_iter()
+            .fold(0.0, f64::max)
+        }
         TableId::RingField => 0.0,
     };
     TableReport {
@@ -249,23 +221,14 @@ fn measure(id: TableId, exact_nodes: &HermiteTable, quantised: &HermiteTable) ->
         check_points: points.len(),
         max_quadrature_error,
         min_value: exact_nodes.f.iter().cloned().fold(f64::INFINITY, f64::min),
-        max_value: exact_nodes
-            .f
-            .iter()
-            .cloned()
-            .fold(f64::NEG_INFINITY, f64::max),
+        max_value: exact_nodes.f.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
     }
 }
 
 /// Maps `f` over `items` on all cores (std threads; order kept).
-pub fn parallel_map<T: Sync, R: Send + Default + Clone>(
-    items: &[T],
-    f: impl Fn(&T) -> R + Sync,
-) -> Vec<R> {
+pub fn parallel_map<T: Sync, R: Send + Default + Clone>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let mut out = vec![R::default(); items.len()];
-    let threads = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
+    let threads = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     let chunk = items.len().div_ceil(threads).max(1);
     std::thread::scope(|scope| {
         for (slot, part) in out.chunks_mut(chunk).zip(items.chunks(chunk)) {

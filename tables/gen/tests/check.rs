@@ -23,32 +23,16 @@ fn check_detects_an_edited_entry() {
     let same = dir.join("same.rs");
     std::fs::write(&same, &text).unwrap();
     let out = check(&same);
-    assert!(
-        out.status.success(),
-        "unchanged copy must pass: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "unchanged copy must pass: {}", String::from_utf8_lossy(&out.stderr));
 
     // Edit the first value of the K_RING_F array by one bit.
     let start = text.find("static K_RING_F: ").expect("array present");
     let line_start = start + text[start..].find('\n').unwrap() + 1;
     let line_end = line_start + text[line_start..].find('\n').unwrap();
     let line = &text[line_start..line_end];
-    let first: i32 = line
-        .trim()
-        .split(',')
-        .next()
-        .unwrap()
-        .trim()
-        .parse()
-        .unwrap();
+    let first: i32 = line.trim().split(',').next().unwrap().trim().parse().unwrap();
     let edited_line = line.replacen(&first.to_string(), &(first - 1).to_string(), 1);
-    let edited = format!(
-        "{}{}{}",
-        &text[..line_start],
-        edited_line,
-        &text[line_end..]
-    );
+    let edited = format!("{}{}{}", &text[..line_start], edited_line, &text[line_end..]);
     assert_ne!(edited, text);
     let bad = dir.join("edited.rs");
     std::fs::write(&bad, edited).unwrap();

@@ -8,16 +8,8 @@ use vrs_tables_gen::tables::TableId;
 #[test]
 fn k_ring_is_largest_on_the_axis_and_decreasing_in_zeta() {
     let (xa, za) = TableId::KRing.axes();
-    let xs: Vec<f64> = xa
-        .nodes()
-        .windows(2)
-        .flat_map(|w| [w[0], 0.5 * (w[0] + w[1])])
-        .collect();
-    let zs: Vec<f64> = za
-        .nodes()
-        .windows(2)
-        .flat_map(|w| [w[0], 0.5 * (w[0] + w[1])])
-        .collect();
+    let xs: Vec<f64> = xa.nodes().windows(2).flat_map(|w| [w[0], 0.5 * (w[0] + w[1])]).collect();
+    let zs: Vec<f64> = za.nodes().windows(2).flat_map(|w| [w[0], 0.5 * (w[0] + w[1])]).collect();
     let mut prev_axis = f64::INFINITY;
     for &z in &zs {
         let axis = k_ring_bare(0.0, z).value;

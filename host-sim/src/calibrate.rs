@@ -1,0 +1,322 @@
+//! `host-sim calibrate`: fits the RVM constants to (a) the Castles & Gray mean induced
+//! velocity with N = 2 and (b) a boundary target built from Johnson's 2005 zero-damping region
+//! on the Dauphin rotor, by Nelder–Mead (argmin) from several starts, and writes the result as
+//! a model preset (TOML).
+
+use crate::castles_gray;
+use crate::presets::{self, RotorPreset};
+use argmin::core::{CostFunction, Error, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+use clap::Args as ClapArgs;
+use serde::Serialize;
+use std::path::PathBuf;
+use vrs_monitor::boundary::RegionTable;
+use vrs_monitor::johnson2005::zero_damping_points;
+use vrs_monitor::params::{RvmConfig, RvmConstants};
+use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// Where to write the preset (TOML).
+    #[arg(long, default_value = "out/calibrated.toml")]
+    pub out: PathBuf,
+    /// Nelder–Mead iterations per start.
+    #[arg(long, default_value_t = 250)]
+    pub iterations: u64,
+    /// Weight of the boundary target against the Castles & Gray target.
+    #[arg(long, default_value_t = 1.0)]
+    pub boundary_weight: f64,
+    /// Castles & Gray data (default: the shipped table).
+    #[arg(long)]
+    pub data: Option<PathBuf>,
+    /// Machine-readable output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Fitted parameters and their search ranges (physical limits, see README "Calibration").
+pub const NAMES: [&str; 5] = ["k_gamma", "nu_peak", "eta_peak", "core_radius", "spacing_factor"];
+pub const LOWER: [f64; 5] = [0.02, 1.5, -2.2, 0.05, 0.5];
+pub const UPPER: [f64; 5] = [0.35, 4.0, -0.8, 0.4, 4.0];
+/// μ̄ samples of the boundary target.
+pub const MU_SAMPLES: [f32; 13] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2];
+/// N = 3 entry at μ̄ = 0 must stay below this η (hover and slow descents Clear), with margin.
+pub const HOVER_CLEAR_ETA: f32 = -0.2;
+/// Weight of the hover-Clear term (a hard requirement, so heavily weighted).
+const HOVER_WEIGHT: f32 = 10.0;
+/// Weight of the "fill Johnson's region" pull relative to the "stay inside" terms.
+const FILL_WEIGHT: f32 = 0.3;
+
+fn constants(p: &[f64]) -> RvmConstants {
+    RvmConstants {
+        k_gamma: p[0] as f32,
+        nu_peak: p[1] as f32,
+        eta_peak: p[2] as f32,
+        core_radius: p[3] as f32,
+        spacing_factor: p[4] as f32,
+    }
+}
+
+/// Residuals of one parameter set.
+#[derive(Clone, Debug, Serialize)]
+pub struct Residuals {
+    /// RMS of ν − λ1 (thrust) over the Castles & Gray points with λ2 ≤ 2.4, N = 2.
+    pub castles_gray_rms: f64,
+    pub castles_gray_points: usize,
+    /// RMS of the boundary-target terms (η units), over the μ̄ samples.
+    pub boundary_rms: f64,
+    /// Boundary at μ̄ = 0 (η_entry, η_exit) for N = 2 and N = 3 (None: no region).
+    pub n2_at_0: Option<(f32, f32)>,
+    pub n3_at_0: Option<(f32, f32)>,
+    /// μ̄ where each region closes (None: empty or does not close by μ̄ = 3).
+    pub n2_closes_at: Option<f32>,
+    pub n3_closes_at: Option<f32>,
+    /// The two regions at every μ̄ sample are nested (N = 2 inside N = 3).
+    pub nested: bool,
+}
+
+/// The calibration problem.
+pub struct Problem {
+    pub points: Vec<(f32, f32, f32)>, // (η, C_T, λ1)
+    pub rotor: RotorPreset,
+    pub boundary_weight: f64,
+}
+
+impl Problem {
+    pub fn new(points: &[castles_gray::Point], rotor: RotorPreset, boundary_weight: f64) -> Problem {
+        let points = points
+            .iter()
+            .filter(|p| p.lambda2 <= 2.4)
+            .filter_map(|p| p.lambda1_thrust.map(|l1| (-p.lambda2 as f32, p.ct as f32, l1 as f32)))
+            .collect();
+        Problem { points, rotor, boundary_weight }
+    }
+
+    /// Residuals of `c`, or the configuration error.
+    pub fn residuals(&self, c: RvmConstants) -> Result<Residuals, String> {
+        let cg = RingVortexModel::new(RvmConfig { constants: c, rings: 2, blades: 3 }).map_err(|e| e.to_string())?;
+        let mut sq = 0.0;
+        for &(eta, ct, l1) in &self.points {
+            let s = cg.solve(FlightPoint { eta, mu_bar: 0.0, ct }, RootChoice::HoverSide);
+            sq += f64::from(s.nu - l1).powi(2);
+        }
+        let castles_gray_rms = (sq / self.points.len().max(1) as f64).sqrt();
+        let blades = self.rotor.rotor.blades;
+        let m2 = RingVortexModel::new(RvmConfig { constants: c, rings: 2, blades }).map_err(|e| e.to_string())?;
+        let m3 = RingVortexModel::new(RvmConfig { constants: c, rings: 3, blades }).map_err(|e| e.to_string())?;
+        let (sa, ct) = (self.rotor.sigma_a(), self.rotor.ct());
+        let t2 = RegionTable::compute(&m2, sa, ct);
+        let t3 = RegionTable::compute(&m3, sa, ct);
+        let (terms, nested) = boundary_terms(&t2, &t3);
+        let boundary_rms = (terms.iter().map(|t| f64::from(*t).powi(2)).sum::<f64>() / terms.len() as f64).sqrt();
+        let closes = |t: &RegionTable| (!t.empty && t.closes).then_some(t.mu_bar_max);
+        Ok(Residuals {
+            castles_gray_rms,
+            castles_gray_points: self.points.len(),
+            boundary_rms,
+            n2_at_0: t2.interval(0.0),
+            n3_at_0: t3.interval(0.0),
+            n2_closes_at: closes(&t2),
+            n3_closes_at: closes(&t3),
+            nested,
+        })
+    }
+}
+
+/// The boundary-target terms (η units) and whether N = 2 lies inside N = 3 at every sample.
+/// Johnson's interval J = [X', N'] where it exists (μ̄ < 0.95): N = 2 inside J (hinge, weight
+/// 1) and filling it (weight [`FILL_WEIGHT`]); N = 3 around J (hinge). Beyond J: no N = 2
+/// region (its width), and no N = 3 region at μ̄ ≥ 1.2. At μ̄ = 0 the N = 3 entry below
+/// [`HOVER_CLEAR_ETA`].
+pub fn boundary_terms(t2: &RegionTable, t3: &RegionTable) -> (Vec<f32>, bool) {
+    let mut terms = Vec::new();
+    let mut nested = true;
+    let asym = |d: f32| if d > 0.0 { d } else { FILL_WEIGHT * d };
+    for &mu in &MU_SAMPLES {
+        let (i2, i3) = (t2.interval(mu), t3.interval(mu));
+        if let Some((e2, x2)) = i2 {
+            match i3 {
+                Some((e3, x3)) if e3 >= e2 && x3 <= x2 => {}
+                _ => nested = false,
+            }
+        }
+        match zero_damping_points(mu) {
+            Some((n, x)) => {
+                let width = n - x;
+                match i2 {
+                    Some((e2, x2)) => {
+                        terms.push(asym(e2 - n));
+                        terms.push(asym(x - x2));
+                    }
+                    None => {
+                        terms.push(width);
+                        terms.push(width);
+                    }
+                }
+                match i3 {
+                    Some((e3, x3)) => {
+                        terms.push((n - e3).max(0.0));
+                        terms.push((x3 - x).max(0.0));
+                    }
+                    None => {
+                        terms.push(width);
+                        terms.push(width);
+                    }
+                }
+            }
+            None => {
+                terms.push(i2.map_or(0.0, |(e, x)| e - x));
+                terms.push(if mu >= 1.2 { i3.map_or(0.0, |(e, x)| e - x) } else { 0.0 });
+            }
+        }
+    }
+    let hover = t3.interval(0.0).map_or(0.0, |(e3, _)| (e3 - HOVER_CLEAR_ETA).max(0.0));
+    terms.push(HOVER_WEIGHT * hover);
+    (terms, nested)
+}
+
+impl CostFunction for Problem {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, p: &Vec<f64>) -> Result<f64, Error> {
+        let outside: f64 = p.iter().zip(LOWER.iter().zip(UPPER.iter())).map(|(v, (lo, hi))| (lo - v).max(0.0) + (v - hi).max(0.0)).sum();
+        if outside > 0.0 {
+            return Ok(10.0 + outside);
+        }
+        Ok(match self.residuals(constants(p)) {
+            Ok(r) => r.castles_gray_rms.powi(2) + self.boundary_weight * r.boundary_rms.powi(2),
+            Err(_) => 10.0,
+        })
+    }
+}
+
+/// Starting points of the multi-start search: the paper's constants, the issue's two
+/// exploratory points, and one-ring-per-revolution spacing.
+pub fn starts() -> Vec<Vec<f64>> {
+    vec![
+        vec![0.13335, 2.5, -1.5, 0.1034, 1.0],
+        vec![0.28, 2.5, -1.5, 0.1034, 1.0],
+        vec![0.22, 2.5, -1.2, 0.1034, 1.0],
+        vec![0.13335, 2.5, -1.5, 0.1034, 4.0],
+    ]
+}
+
+fn simplex(start: &[f64]) -> Vec<Vec<f64>> {
+    let mut s = vec![start.to_vec()];
+    for i in 0..start.len() {
+        let mut v = start.to_vec();
+        v[i] += 0.15 * (UPPER[i] - LOWER[i]) * if v[i] + 0.15 * (UPPER[i] - LOWER[i]) > UPPER[i] { -1.0 } else { 1.0 };
+        s.push(v);
+    }
+    s
+}
+
+/// Runs Nelder–Mead from `start`; returns (best parameters, best cost).
+pub fn fit(problem: Problem, start: &[f64], iterations: u64) -> Result<(Vec<f64>, f64), String> {
+    let solver = NelderMead::new(simplex(start)).with_sd_tolerance(1e-7).map_err(|e| e.to_string())?;
+    let res = Executor::new(problem, solver).configure(|s| s.max_iters(iterations)).run().map_err(|e| e.to_string())?;
+    let best = res.state().get_best_param().cloned().ok_or("no result")?;
+    Ok((best, res.state().get_best_cost()))
+}
+
+#[derive(Serialize)]
+struct Out {
+    constants: [(String, f64); 5],
+    cost: f64,
+    residuals: Residuals,
+    paper_residuals: Residuals,
+    starts: Vec<(Vec<f64>, f64)>,
+}
+
+pub fn run(a: &Args) -> Result<(), String> {
+    let (file, points, bad) = castles_gray::load(a.data.as_deref())?;
+    for b in &bad {
+        eprintln!("{file}:{}: skipped: {}", b.line, b.reason);
+    }
+    let rotor = presets::rotor("dauphin")?;
+    let make = || Problem::new(&points, rotor.clone(), a.boundary_weight);
+    let results: Vec<Result<(Vec<f64>, f64), String>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = starts().into_iter().map(|s| scope.spawn(move || fit(make(), &s, a.iterations))).collect();
+        handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("fit panicked".into()))).collect()
+    });
+    let results: Vec<(Vec<f64>, f64)> = results.into_iter().collect::<Result<_, _>>()?;
+    let (best, cost) = results.iter().min_by(|x, y| x.1.total_cmp(&y.1)).cloned().ok_or("no start")?;
+    let problem = make();
+    let c = constants(&best);
+    let residuals = problem.residuals(c)?;
+    let paper_residuals = problem.residuals(RvmConstants::PAPER)?;
+    let toml = preset_toml(c, &residuals, &file, a);
+    if let Some(dir) = a.out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    std::fs::write(&a.out, &toml).map_err(|e| format!("cannot write {}: {e}", a.out.display()))?;
+    if a.json {
+        let out = Out {
+            constants: std::array::from_fn(|i| (NAMES[i].to_string(), best[i])),
+            cost,
+            residuals,
+            paper_residuals,
+            starts: results,
+        };
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
+    } else {
+        println!("calibration of the RVM constants (Nelder–Mead, {} starts × {} iterations)", starts().len(), a.iterations);
+        for (i, n) in NAMES.iter().enumerate() {
+            println!("  {n:15} = {:.5}   (search range [{}, {}])", best[i], LOWER[i], UPPER[i]);
+        }
+        print_residuals("calibrated", &residuals);
+        print_residuals("paper", &paper_residuals);
+        println!("wrote {}", a.out.display());
+    }
+    Ok(())
+}
+
+fn fmt_interval(i: Option<(f32, f32)>) -> String {
+    i.map_or("none".into(), |(e, x)| format!("entry {e:.3}, exit {x:.3}"))
+}
+
+pub fn print_residuals(name: &str, r: &Residuals) {
+    println!(
+        "  {name}: Castles & Gray RMS(nu − lambda1) = {:.4} over {} points; boundary-target RMS = {:.4}",
+        r.castles_gray_rms, r.castles_gray_points, r.boundary_rms
+    );
+    println!(
+        "    mu_bar = 0: N = 2 {}; N = 3 {}; closes at mu_bar: N = 2 {:?}, N = 3 {:?}; nested: {}",
+        fmt_interval(r.n2_at_0),
+        fmt_interval(r.n3_at_0),
+        r.n2_closes_at,
+        r.n3_closes_at,
+        r.nested
+    );
+}
+
+fn preset_toml(c: RvmConstants, r: &Residuals, data: &str, a: &Args) -> String {
+    format!(
+        "# Model preset written by `host-sim calibrate --iterations {} --boundary-weight {}`.\n\
+         # Targets: (a) Castles & Gray λ1 (thrust), N = 2, data {data}; (b) the Dauphin boundary\n\
+         # against Johnson's 2005 zero-damping region (N = 2 inside, N = 3 around, hover Clear).\n\
+         name = \"calibrated\"\n\
+         k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\n\n\
+         [calibration]\n\
+         castles_gray_rms = {:.5}\ncastles_gray_points = {}\nboundary_rms = {:.5}\n\
+         n2_entry_at_0 = {}\nn2_exit_at_0 = {}\nn3_entry_at_0 = {}\nn3_exit_at_0 = {}\n\
+         n2_closes_at = {}\nn3_closes_at = {}\nnested = {}\n",
+        a.iterations,
+        a.boundary_weight,
+        c.k_gamma,
+        c.nu_peak,
+        c.eta_peak,
+        c.core_radius,
+        c.spacing_factor,
+        r.castles_gray_rms,
+        r.castles_gray_points,
+        r.boundary_rms,
+        r.n2_at_0.map_or(f32::NAN, |v| v.0),
+        r.n2_at_0.map_or(f32::NAN, |v| v.1),
+        r.n3_at_0.map_or(f32::NAN, |v| v.0),
+        r.n3_at_0.map_or(f32::NAN, |v| v.1),
+        r.n2_closes_at.unwrap_or(f32::NAN),
+        r.n3_closes_at.unwrap_or(f32::NAN),
+        r.nested,
+    )
+}

@@ -1,0 +1,156 @@
+//! Rotor and model presets: built-in names or user TOML files, validated with errors that
+//! name the field and its accepted range.
+
+use serde::Deserialize;
+use std::path::Path;
+use vrs_monitor::params::{RvmConfig, RvmConstants};
+use vrs_monitor::rotor::Rotor;
+use vrs_monitor::rvm::RingVortexModel;
+
+/// Standard gravity, m/s².
+pub const G: f32 = 9.80665;
+/// The shipped calibrated preset (written by `host-sim calibrate`).
+pub const CALIBRATED_TOML: &str = include_str!("../presets/calibrated.toml");
+
+/// A rotor with the nominal flight condition the boundary is computed for.
+#[derive(Clone, Debug)]
+pub struct RotorPreset {
+    pub name: String,
+    pub rotor: Rotor,
+    /// Nominal mass, kg.
+    pub mass_kg: f32,
+    /// Nominal air density, kg/m³.
+    pub density_kg_m3: f32,
+}
+
+impl RotorPreset {
+    /// Nominal thrust (weight), N.
+    pub fn thrust_n(&self) -> f32 {
+        self.mass_kg * G
+    }
+    /// Nominal C_T.
+    pub fn ct(&self) -> f32 {
+        self.rotor.thrust_coefficient(self.thrust_n(), self.density_kg_m3, self.rotor.rotor_speed_rad_s)
+    }
+    /// Nominal V_h, m/s.
+    pub fn v_h_m_s(&self) -> f32 {
+        self.rotor.hover_induced_velocity_m_s(self.thrust_n(), self.density_kg_m3)
+    }
+    /// σ a.
+    pub fn sigma_a(&self) -> f32 {
+        self.rotor.solidity * self.rotor.lift_slope_per_rad
+    }
+}
+
+/// A rotor file (TOML). Angles in degrees for readability.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RotorFile {
+    name: Option<String>,
+    radius_m: f32,
+    blades: u8,
+    solidity: f32,
+    lift_slope_per_rad: f32,
+    twist_deg: f32,
+    rotor_speed_rad_s: f32,
+    mass_kg: f32,
+    density_kg_m3: f32,
+}
+
+/// `dauphin`, `castles-gray`, or a TOML file.
+pub fn rotor(spec: &str) -> Result<RotorPreset, String> {
+    let p = match spec {
+        // MODEL.md §8: 3500 kg, sea level; Ω = 36.65 rad/s (350 rpm) is an assumption.
+        "dauphin" => RotorPreset { name: "dauphin".into(), rotor: Rotor::DAUPHIN, mass_kg: 3500.0, density_kg_m3: 1.225 },
+        // Wind-tunnel model at 1200 rpm; "mass" is the thrust for C_T = 0.004 (a mid-range run).
+        "castles-gray" => {
+            let r = Rotor::CASTLES_GRAY;
+            let tip = r.rotor_speed_rad_s * r.radius_m;
+            let thrust = 0.004 * 1.225 * r.disk_area_m2() * tip * tip;
+            RotorPreset { name: "castles-gray".into(), rotor: r, mass_kg: thrust / G, density_kg_m3: 1.225 }
+        }
+        path => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read rotor file {path}: {e} (or use dauphin, castles-gray)"))?;
+            let f: RotorFile = toml::from_str(&text).map_err(|e| format!("rotor file {path}: {e}"))?;
+            let name = f.name.unwrap_or_else(|| Path::new(path).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default());
+            RotorPreset {
+                name,
+                rotor: Rotor {
+                    radius_m: f.radius_m,
+                    blades: f.blades,
+                    solidity: f.solidity,
+                    lift_slope_per_rad: f.lift_slope_per_rad,
+                    twist_rad: f.twist_deg.to_radians(),
+                    rotor_speed_rad_s: f.rotor_speed_rad_s,
+                },
+                mass_kg: f.mass_kg,
+                density_kg_m3: f.density_kg_m3,
+            }
+        }
+    };
+    p.rotor.validate().map_err(|e| format!("rotor {}: {e}", p.name))?;
+    for (field, v, lo, hi) in [("mass_kg", p.mass_kg, 0.01, 1.0e5), ("density_kg_m3", p.density_kg_m3, 0.3, 1.5)] {
+        if !(v.is_finite() && v >= lo && v <= hi) {
+            return Err(format!("rotor {}: {field} = {v} is outside the accepted range [{lo}, {hi}]", p.name));
+        }
+    }
+    Ok(p)
+}
+
+/// A model-constants file (TOML), as written by `host-sim calibrate`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ModelFile {
+    name: Option<String>,
+    k_gamma: f32,
+    nu_peak: f32,
+    eta_peak: f32,
+    core_radius: f32,
+    spacing_factor: f32,
+    /// Free-form provenance (the calibration's targets and residuals).
+    #[allow(dead_code)]
+    calibration: Option<toml::Value>,
+}
+
+/// Model constants with a name.
+#[derive(Clone, Debug)]
+pub struct ModelPreset {
+    pub name: String,
+    pub constants: RvmConstants,
+}
+
+impl ModelPreset {
+    /// The validated model with `rings` rings on a rotor of `blades` blades.
+    pub fn model(&self, rings: u8, blades: u8) -> Result<RingVortexModel, String> {
+        RingVortexModel::new(RvmConfig { constants: self.constants, rings, blades })
+            .map_err(|e| format!("preset {}: {e}", self.name))
+    }
+}
+
+/// Parses a model-constants TOML text.
+pub fn parse_model(name: &str, text: &str) -> Result<ModelPreset, String> {
+    let f: ModelFile = toml::from_str(text).map_err(|e| format!("model preset {name}: {e}"))?;
+    let constants = RvmConstants {
+        k_gamma: f.k_gamma,
+        nu_peak: f.nu_peak,
+        eta_peak: f.eta_peak,
+        core_radius: f.core_radius,
+        spacing_factor: f.spacing_factor,
+    };
+    let p = ModelPreset { name: f.name.unwrap_or_else(|| name.to_string()), constants };
+    p.model(2, 4)?; // validates every constant
+    Ok(p)
+}
+
+/// `paper`, `calibrated`, or a TOML file.
+pub fn model(spec: &str) -> Result<ModelPreset, String> {
+    match spec {
+        "paper" => Ok(ModelPreset { name: "paper".into(), constants: RvmConstants::PAPER }),
+        "calibrated" => parse_model("calibrated", CALIBRATED_TOML),
+        path => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read model preset {path}: {e} (or use paper, calibrated)"))?;
+            parse_model(path, &text)
+        }
+    }
+}

@@ -1,0 +1,259 @@
+//! The VRS boundary (MODEL.md §4): for a ring count, the region of the (μ̄, η) plane where the
+//! quasi-steady heave eigenvalue Z_w of (M7) is positive, found by a bounded search and stored
+//! in a fixed-size table.
+//!
+//! Search (all loops of constant length):
+//! 1. At a given μ̄, η is scanned from [`ETA_TOP`] (climb) down to [`ETA_BOTTOM`] in
+//!    [`ETA_SCAN_STEPS`] steps, continuing the inflow root from one step to the next as a
+//!    descending rotor would ([`RootChoice::Near`]). The first stable → unstable change is the
+//!    entry, the next unstable → stable change the exit; each is refined by
+//!    [`BISECTION_STEPS`] bisections (η accuracy (top − bottom) / steps / 2^steps ≈ 1.2e-5).
+//!    Only the first unstable interval below hover is kept.
+//! 2. The region's extent in μ̄: a scan μ̄ = 0, 0.1, …, [`MU_BAR_SCAN_MAX`] of the minimum over
+//!    η of the stability indicator (scan, then golden-section refinement), then bisection of
+//!    that minimum's sign for the μ̄ where the region closes.
+//! 3. [`BOUNDARY_NODES`] nodes uniform in μ̄ ∈ [0, closes_at] hold (η_entry, η_exit); between
+//!    nodes the boundary is interpolated linearly. At the last node the region has shrunk to
+//!    the point where it closes.
+
+use crate::inflow::InflowModel;
+use crate::rvm::{FlightPoint, RootChoice};
+use crate::stability::heave_factors;
+
+/// Nodes in μ̄ of each boundary table.
+pub const BOUNDARY_NODES: usize = 12;
+/// Top of the η scan (climb), V_z / V_h.
+pub const ETA_TOP: f32 = 0.5;
+/// Bottom of the η scan (fast descent).
+pub const ETA_BOTTOM: f32 = -3.0;
+/// Scan steps in η (0.05 each).
+pub const ETA_SCAN_STEPS: usize = 70;
+/// Bisections refining each sign change (and each μ̄ closure).
+pub const BISECTION_STEPS: usize = 12;
+/// Largest μ̄ searched; a region still open there is reported as not closing.
+pub const MU_BAR_SCAN_MAX: f32 = 3.0;
+/// Coarse μ̄ scan steps (0.1 each).
+pub const MU_BAR_SCAN_STEPS: usize = 30;
+/// Golden-section steps refining the minimum of the indicator over η.
+const GOLDEN_STEPS: usize = 12;
+
+/// The stability indicator g = (1 + ν_η) / D: heave is unstable (Z_w > 0) exactly where g < 0
+/// (M7). Returns (g, ν) so that callers can continue the root.
+fn indicator<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, eta: f32, mu_bar: f32, prev_nu: f32) -> (f32, f32) {
+    let choice = if prev_nu.is_finite() { RootChoice::Near(prev_nu) } else { RootChoice::HoverSide };
+    let s = model.solve(FlightPoint { eta, mu_bar, ct }, choice);
+    let (a, d) = heave_factors(sigma_a, ct, &s);
+    (a / d, s.nu)
+}
+
+/// The unstable interval at one μ̄, and the minimum of the indicator over η.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Crossing {
+    /// η where heave becomes unstable going down from [`ETA_TOP`] (= ETA_TOP if already
+    /// unstable there); NaN when there is no unstable interval.
+    pub eta_entry: f32,
+    /// η where it becomes stable again (= ETA_BOTTOM if still unstable there); NaN if none.
+    pub eta_exit: f32,
+    /// Smallest indicator (1 + ν_η)/D over η, and where.
+    pub min_indicator: f32,
+    /// η of that minimum.
+    pub eta_at_min: f32,
+}
+
+impl Crossing {
+    /// Whether heave is unstable anywhere at this μ̄.
+    pub fn has_region(&self) -> bool {
+        self.min_indicator < 0.0
+    }
+}
+
+/// Scans η at one μ̄ (see the module docs).
+pub fn crossing<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32) -> Crossing {
+    let h = (ETA_TOP - ETA_BOTTOM) / ETA_SCAN_STEPS as f32;
+    let (mut g_prev, mut nu_prev) = indicator(model, sigma_a, ct, ETA_TOP, mu_bar, f32::NAN);
+    let mut entry = if g_prev < 0.0 { ETA_TOP } else { f32::NAN };
+    let mut exit = f32::NAN;
+    let (mut g_min, mut eta_min, mut nu_at_min) = (g_prev, ETA_TOP, nu_prev);
+    for i in 1..=ETA_SCAN_STEPS {
+        let eta = ETA_TOP - h * i as f32;
+        let (g, nu) = indicator(model, sigma_a, ct, eta, mu_bar, nu_prev);
+        if entry.is_nan() && g_prev >= 0.0 && g < 0.0 {
+            entry = bisect(model, sigma_a, ct, mu_bar, eta + h, eta, nu_prev);
+        } else if !entry.is_nan() && exit.is_nan() && g_prev < 0.0 && g >= 0.0 {
+            exit = bisect(model, sigma_a, ct, mu_bar, eta + h, eta, nu_prev);
+        }
+        if g < g_min {
+            g_min = g;
+            eta_min = eta;
+            nu_at_min = nu;
+        }
+        g_prev = g;
+        nu_prev = nu;
+    }
+    if !entry.is_nan() && exit.is_nan() {
+        exit = ETA_BOTTOM;
+    }
+    // Golden-section refinement of the minimum in [eta_min − h, eta_min + h].
+    let (mut a, mut b) = (eta_min - h, eta_min + h);
+    const R: f32 = 0.618_034;
+    for _ in 0..GOLDEN_STEPS {
+        let c = b - R * (b - a);
+        let d = a + R * (b - a);
+        let gc = indicator(model, sigma_a, ct, c, mu_bar, nu_at_min).0;
+        let gd = indicator(model, sigma_a, ct, d, mu_bar, nu_at_min).0;
+        if gc < gd {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let mid = 0.5 * (a + b);
+    let g_mid = indicator(model, sigma_a, ct, mid, mu_bar, nu_at_min).0;
+    if g_mid < g_min {
+        g_min = g_mid;
+        eta_min = mid;
+    }
+    Crossing { eta_entry: entry, eta_exit: exit, min_indicator: g_min, eta_at_min: eta_min }
+}
+
+/// Bisection of the indicator's sign change between η = `hi` (sign of g(hi)) and `lo`.
+fn bisect<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32, hi: f32, lo: f32, nu_hint: f32) -> f32 {
+    let s_hi = indicator(model, sigma_a, ct, hi, mu_bar, nu_hint).0 < 0.0;
+    let (mut a, mut b) = (hi, lo);
+    for _ in 0..BISECTION_STEPS {
+        let m = 0.5 * (a + b);
+        if (indicator(model, sigma_a, ct, m, mu_bar, nu_hint).0 < 0.0) == s_hi {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// The boundary of one unstable region, as a table over μ̄.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RegionTable {
+    /// μ̄ of the last node: where the region closes, or [`MU_BAR_SCAN_MAX`] if it does not.
+    pub mu_bar_max: f32,
+    /// Whether the region closes at `mu_bar_max` (false: still open at the end of the scan).
+    pub closes: bool,
+    /// No unstable point was found at all.
+    pub empty: bool,
+    /// η_entry at the nodes μ̄_i = mu_bar_max · i / (N − 1) (nearer hover).
+    pub eta_entry: [f32; BOUNDARY_NODES],
+    /// η_exit at the nodes (faster descent).
+    pub eta_exit: [f32; BOUNDARY_NODES],
+}
+
+impl RegionTable {
+    /// A table with no region.
+    pub const EMPTY: RegionTable = RegionTable {
+        mu_bar_max: 0.0,
+        closes: true,
+        empty: true,
+        eta_entry: [0.0; BOUNDARY_NODES],
+        eta_exit: [0.0; BOUNDARY_NODES],
+    };
+
+    /// Computes the table for `model` (σa = solidity × lift slope, C_T nominal).
+    pub fn compute<M: InflowModel>(model: &M, sigma_a: f32, ct: f32) -> RegionTable {
+        // Extent in μ̄.
+        let step = MU_BAR_SCAN_MAX / MU_BAR_SCAN_STEPS as f32;
+        let mut last_with = -1i32;
+        let mut first_without_after = -1i32;
+        for j in 0..=MU_BAR_SCAN_STEPS {
+            let has = crossing(model, sigma_a, ct, step * j as f32).has_region();
+            if has {
+                last_with = j as i32;
+                first_without_after = -1;
+            } else if last_with >= 0 && first_without_after < 0 {
+                first_without_after = j as i32;
+            }
+        }
+        if last_with < 0 {
+            return RegionTable::EMPTY;
+        }
+        let (mu_bar_max, closes) = if first_without_after < 0 {
+            (MU_BAR_SCAN_MAX, false)
+        } else {
+            let (mut a, mut b) = (step * last_with as f32, step * first_without_after as f32);
+            for _ in 0..BISECTION_STEPS {
+                let m = 0.5 * (a + b);
+                if crossing(model, sigma_a, ct, m).has_region() {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            (0.5 * (a + b), true)
+        };
+        let mut t = RegionTable { mu_bar_max, closes, empty: false, ..RegionTable::EMPTY };
+        for i in 0..BOUNDARY_NODES {
+            let mu = mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
+            let c = crossing(model, sigma_a, ct, mu);
+            let (entry, exit) = if c.has_region() && !c.eta_entry.is_nan() && !(closes && i == BOUNDARY_NODES - 1) {
+                (c.eta_entry, c.eta_exit)
+            } else {
+                (c.eta_at_min, c.eta_at_min) // degenerate: the region's closing point
+            };
+            t.eta_entry[i] = entry;
+            t.eta_exit[i] = exit;
+        }
+        t
+    }
+
+    /// (η_entry, η_exit) at μ̄ by linear interpolation, or None where there is no region.
+    pub fn interval(&self, mu_bar: f32) -> Option<(f32, f32)> {
+        let mu = libm::fabsf(mu_bar);
+        if self.empty || !mu.is_finite() || (self.closes && mu >= self.mu_bar_max) {
+            return None;
+        }
+        let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max * (BOUNDARY_NODES - 1) as f32 } else { 0.0 };
+        let u = if u > (BOUNDARY_NODES - 1) as f32 { (BOUNDARY_NODES - 1) as f32 } else { u };
+        let i = libm::floorf(u) as usize;
+        let i = if i >= BOUNDARY_NODES - 1 { BOUNDARY_NODES - 2 } else { i };
+        let f = u - i as f32;
+        let lerp = |a: &[f32; BOUNDARY_NODES]| {
+            let (p, q) = (a.get(i).copied().unwrap_or(0.0), a.get(i + 1).copied().unwrap_or(0.0));
+            p + (q - p) * f
+        };
+        let (entry, exit) = (lerp(&self.eta_entry), lerp(&self.eta_exit));
+        (entry > exit).then_some((entry, exit))
+    }
+
+    /// Whether (μ̄, η) lies inside the region (η_exit < η < η_entry).
+    pub fn contains(&self, mu_bar: f32, eta: f32) -> bool {
+        matches!(self.interval(mu_bar), Some((entry, exit)) if eta < entry && eta > exit)
+    }
+
+    /// Smallest μ̄ ≥ `mu_bar` at which η is outside the region (the forward speed that takes
+    /// the rotor out at constant η), searched over the nodes and refined by bisection.
+    pub fn mu_bar_to_leave(&self, mu_bar: f32, eta: f32) -> f32 {
+        if !self.contains(mu_bar, eta) {
+            return mu_bar;
+        }
+        let h = self.mu_bar_max / (BOUNDARY_NODES - 1) as f32;
+        let mut lo = mu_bar;
+        let mut hi = self.mu_bar_max;
+        for i in 0..BOUNDARY_NODES {
+            let m = h * i as f32;
+            if m > lo && !self.contains(m, eta) {
+                hi = m;
+                break;
+            }
+            if m > lo {
+                lo = m;
+            }
+        }
+        for _ in 0..BISECTION_STEPS {
+            let m = 0.5 * (lo + hi);
+            if self.contains(m, eta) {
+                lo = m;
+            } else {
+                hi = m;
+            }
+        }
+        hi
+    }
+}

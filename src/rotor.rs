@@ -1,0 +1,142 @@
+//! Rotor description (MODEL.md §4, §8): the data the thrust relation (M6) and the heave
+//! derivative (M7) need, validated once.
+
+/// A rotor (SI units; angles in radians).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rotor {
+    /// R, rotor radius, m (0.1 ..= 30).
+    pub radius_m: f32,
+    /// N_b, number of blades (2 ..= 12).
+    pub blades: u8,
+    /// σ, solidity (0.01 ..= 0.3).
+    pub solidity: f32,
+    /// a, blade-section lift slope, 1/rad (2 ..= 7).
+    pub lift_slope_per_rad: f32,
+    /// θ_tw, linear twist root to tip, rad (−0.5 ..= 0.2).
+    pub twist_rad: f32,
+    /// Ω, nominal rotor speed, rad/s (1 ..= 500).
+    pub rotor_speed_rad_s: f32,
+}
+
+/// A rotor field named in a [`RotorError`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RotorField {
+    /// [`Rotor::radius_m`].
+    RadiusM,
+    /// [`Rotor::blades`].
+    Blades,
+    /// [`Rotor::solidity`].
+    Solidity,
+    /// [`Rotor::lift_slope_per_rad`].
+    LiftSlopePerRad,
+    /// [`Rotor::twist_rad`].
+    TwistRad,
+    /// [`Rotor::rotor_speed_rad_s`].
+    RotorSpeedRadS,
+}
+
+impl RotorField {
+    /// The field's name as written in rotor files.
+    pub const fn name(self) -> &'static str {
+        match self {
+            RotorField::RadiusM => "radius_m",
+            RotorField::Blades => "blades",
+            RotorField::Solidity => "solidity",
+            RotorField::LiftSlopePerRad => "lift_slope_per_rad",
+            RotorField::TwistRad => "twist_rad",
+            RotorField::RotorSpeedRadS => "rotor_speed_rad_s",
+        }
+    }
+}
+
+/// A rejected rotor field: `field` = `value` outside [`min`, `max`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RotorError {
+    /// The field.
+    pub field: RotorField,
+    /// Its value.
+    pub value: f32,
+    /// Smallest accepted.
+    pub min: f32,
+    /// Largest accepted.
+    pub max: f32,
+}
+
+impl core::fmt::Display for RotorError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{} = {} is outside the accepted range [{}, {}]", self.field.name(), self.value, self.min, self.max)
+    }
+}
+
+fn range(field: RotorField, value: f32, min: f32, max: f32) -> Result<(), RotorError> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(RotorError { field, value, min, max })
+    }
+}
+
+impl Rotor {
+    /// SA 365N Dauphin main rotor (MODEL.md §8; Ω = 36.65 rad/s, 350 rpm, is an assumption).
+    pub const DAUPHIN: Rotor = Rotor {
+        radius_m: 5.6,
+        blades: 4,
+        solidity: 0.083,
+        lift_slope_per_rad: 5.73,
+        twist_rad: -10.2 * core::f32::consts::PI / 180.0,
+        rotor_speed_rad_s: 36.65,
+    };
+    /// Castles & Gray 6-ft model rotor, untwisted, 1200 rpm (MODEL.md §8; lift slope 5.73 is
+    /// an assumption for NACA 0015).
+    pub const CASTLES_GRAY: Rotor = Rotor {
+        radius_m: 0.9144,
+        blades: 3,
+        solidity: 0.05,
+        lift_slope_per_rad: 5.73,
+        twist_rad: 0.0,
+        rotor_speed_rad_s: 1200.0 * core::f32::consts::TAU / 60.0,
+    };
+
+    /// Checks every field against its accepted range.
+    pub fn validate(&self) -> Result<(), RotorError> {
+        range(RotorField::RadiusM, self.radius_m, 0.1, 30.0)?;
+        range(RotorField::Blades, f32::from(self.blades), 2.0, 12.0)?;
+        range(RotorField::Solidity, self.solidity, 0.01, 0.3)?;
+        range(RotorField::LiftSlopePerRad, self.lift_slope_per_rad, 2.0, 7.0)?;
+        range(RotorField::TwistRad, self.twist_rad, -0.5, 0.2)?;
+        range(RotorField::RotorSpeedRadS, self.rotor_speed_rad_s, 1.0, 500.0)
+    }
+
+    /// A = π R², m².
+    pub fn disk_area_m2(&self) -> f32 {
+        core::f32::consts::PI * self.radius_m * self.radius_m
+    }
+
+    /// Hover induced velocity V_h = sqrt(T / (2 ρ A)), m/s (MODEL.md §1).
+    pub fn hover_induced_velocity_m_s(&self, thrust_n: f32, density_kg_m3: f32) -> f32 {
+        libm::sqrtf(thrust_n / (2.0 * density_kg_m3 * self.disk_area_m2()))
+    }
+
+    /// C_T = T / (ρ A (Ω R)²) (MODEL.md §1).
+    pub fn thrust_coefficient(&self, thrust_n: f32, density_kg_m3: f32, rotor_speed_rad_s: f32) -> f32 {
+        let tip = rotor_speed_rad_s * self.radius_m;
+        thrust_n / (density_kg_m3 * self.disk_area_m2() * tip * tip)
+    }
+
+    /// (M6) Blade-element thrust with uniform inflow: C_T = (σ a / 2)·[θ_0 (1/3 + μ²/2) +
+    /// θ_tw (1/4 + μ²/4) − λ/2], for root collective θ_0 (rad), advance ratio μ = V_x/(ΩR)
+    /// and total inflow ratio λ = (V_z + V_i)/(ΩR).
+    pub fn thrust_coefficient_m6(&self, theta_0_rad: f32, mu: f32, lambda: f32) -> f32 {
+        let m2 = mu * mu;
+        0.5 * self.solidity
+            * self.lift_slope_per_rad
+            * (theta_0_rad * (1.0 / 3.0 + 0.5 * m2) + self.twist_rad * (0.25 + 0.25 * m2) - 0.5 * lambda)
+    }
+
+    /// (M6) solved for θ_0 (rad): the root collective that gives `ct` at (μ, λ).
+    pub fn collective_for_m6(&self, ct: f32, mu: f32, lambda: f32) -> f32 {
+        let m2 = mu * mu;
+        (2.0 * ct / (self.solidity * self.lift_slope_per_rad) - self.twist_rad * (0.25 + 0.25 * m2) + 0.5 * lambda)
+            / (1.0 / 3.0 + 0.5 * m2)
+    }
+}

@@ -1,0 +1,48 @@
+//! Quasi-steady heave stability (MODEL.md §4): the heave derivative (M7) and eigenvalue Z_w for
+//! any inflow model that gives ν, ν_η and ν_μ.
+
+use crate::rvm::InflowSolution;
+
+/// The heave derivative and its factors at one flight condition.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeaveStability {
+    /// 1 + ν_η = d(η + ν)/dη: negative means the flow through the disk grows as the descent
+    /// gets faster — the source of the instability.
+    pub one_plus_nu_eta: f32,
+    /// D = 1 + σ a (ν − η ν_η − μ̄ ν_μ) / (8 sqrt(2 C_T)) of (M7) (the V_h feedback).
+    pub d: f32,
+    /// ∂T/∂V_z of (M7), N per (m/s), V_z positive up.
+    pub dthrust_dvz_n_per_m_s: f32,
+    /// Z_w = (∂T/∂V_z) / m, 1/s. Stable when negative.
+    pub z_w_per_s: f32,
+}
+
+impl HeaveStability {
+    /// Heave is unstable (Z_w > 0).
+    pub fn is_unstable(&self) -> bool {
+        self.z_w_per_s > 0.0
+    }
+}
+
+/// The non-dimensional factors of (M7): (1 + ν_η, D), with σa = solidity × lift slope.
+pub fn heave_factors(sigma_a: f32, ct: f32, s: &InflowSolution) -> (f32, f32) {
+    let e = s.nu - s.eta * s.nu_eta - s.mu_bar * s.nu_mu;
+    (1.0 + s.nu_eta, 1.0 + sigma_a * e / (8.0 * libm::sqrtf(2.0 * ct)))
+}
+
+/// (M7): ∂T/∂V_z = −ρ A Ω R (σ a / 4) (1 + ν_η) / D and Z_w = (∂T/∂V_z) / m, for density ρ
+/// (kg/m³), disk area A (m²), tip speed Ω R (m/s), σa, C_T, and mass m (kg).
+#[allow(clippy::too_many_arguments)]
+pub fn heave_stability(
+    density_kg_m3: f32,
+    disk_area_m2: f32,
+    tip_speed_m_s: f32,
+    sigma_a: f32,
+    ct: f32,
+    mass_kg: f32,
+    s: &InflowSolution,
+) -> HeaveStability {
+    let (one_plus_nu_eta, d) = heave_factors(sigma_a, ct, s);
+    let dthrust = -density_kg_m3 * disk_area_m2 * tip_speed_m_s * 0.25 * sigma_a * one_plus_nu_eta / d;
+    HeaveStability { one_plus_nu_eta, d, dthrust_dvz_n_per_m_s: dthrust, z_w_per_s: dthrust / mass_kg }
+}
