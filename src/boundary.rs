@@ -48,6 +48,7 @@ fn indicator<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, eta: f32, mu_bar:
 
 /// The unstable interval at one μ̄, and the minimum of the indicator over η.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Crossing {
     /// η where heave becomes unstable going down from [`ETA_TOP`] (= ETA_TOP if already
     /// unstable there); NaN when there is no unstable interval.
@@ -133,6 +134,7 @@ fn bisect<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32, hi: f32
 
 /// The boundary of one unstable region, as a table over μ̄.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct RegionTable {
     /// μ̄ of the last node: where the region closes, or [`MU_BAR_SCAN_MAX`] if it does not.
     pub mu_bar_max: f32,

@@ -18,6 +18,7 @@ impl InflowModel for RingVortexModel {
 
 /// Momentum theory (P1) or the augmented equation (P13) as an [`InflowModel`] (no rings).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct MomentumModel(pub MassFlow);
 
 impl InflowModel for MomentumModel {

@@ -34,10 +34,12 @@
 #![deny(missing_docs)]
 
 pub mod boundary;
+pub mod frames;
 pub mod inflow;
 pub mod johnson2005;
 pub mod limits;
 pub mod momentum;
+pub mod monitor;
 pub mod params;
 pub mod ring_tables;
 pub mod rings;

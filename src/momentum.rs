@@ -36,6 +36,7 @@ pub fn windmill_branch(eta: f32) -> Option<f32> {
 
 /// Which mass-flow equation [`solve`] uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum MassFlow {
     /// (P1): ν · sqrt(μ̄² + (ν + η)²) = 1 (the root reached from the helicopter branch).
     Plain,
@@ -45,6 +46,7 @@ pub enum MassFlow {
 
 /// A momentum-theory root with its derivatives.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct MomentumSolution {
     /// ν = V_i / V_h.
     pub nu: f32,

@@ -8,6 +8,8 @@ pub const MAX_RINGS: usize = 4;
 
 /// The constants of the ring vortex model: the four of the paper and the ring spacing.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RvmConstants {
     /// k_Γ, ring strength factor of (P8): Γ = k_Γ R V_i. Paper: 0.2667 / 2 (P12).
     pub k_gamma: f32,
@@ -47,6 +49,7 @@ impl RvmConstants {
 
 /// Everything that configures the RVM for one rotor.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct RvmConfig {
     /// The model constants.
     pub constants: RvmConstants,
@@ -65,6 +68,7 @@ impl RvmConfig {
 
 /// A parameter named in a [`ParamError`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Field {
     /// [`RvmConstants::k_gamma`].
     KGamma,
@@ -99,6 +103,7 @@ impl Field {
 
 /// Why a configuration was rejected.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum ParamError {
     /// `field` = `value` is outside [`min`, `max`] (or not finite).
     OutOfRange {

@@ -3,6 +3,8 @@
 
 /// A rotor (SI units; angles in radians).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Rotor {
     /// R, rotor radius, m (0.1 ..= 30).
     pub radius_m: f32,
@@ -20,6 +22,7 @@ pub struct Rotor {
 
 /// A rotor field named in a [`RotorError`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum RotorField {
     /// [`Rotor::radius_m`].
     RadiusM,
@@ -51,6 +54,7 @@ impl RotorField {
 
 /// A rejected rotor field: `field` = `value` outside [`min`, `max`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct RotorError {
     /// The field.
     pub field: RotorField,

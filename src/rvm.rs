@@ -31,6 +31,7 @@ const SLOPE_BOUND_FACTOR: f32 = 1.25;
 
 /// An operating point: η = V_z / V_h (climb positive), μ̄ = V_x / V_h, C_T.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct FlightPoint {
     /// η = V_z / V_h, positive in climb.
     pub eta: f32,
@@ -42,6 +43,7 @@ pub struct FlightPoint {
 
 /// Which root of (M3) to return where there are several.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum RootChoice {
     /// The largest root: the branch continuous with hover (stateless use).
     HoverSide,
@@ -52,6 +54,7 @@ pub enum RootChoice {
 
 /// One ring of the solution.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Ring {
     /// In-plane offset of the ring centre, x / R (swept aft).
     pub x: f32,
@@ -63,6 +66,7 @@ pub struct Ring {
 
 /// Work done by the solvers.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Iterations {
     /// Newton steps of the (P13) solver.
     pub momentum: u8,
@@ -74,6 +78,7 @@ pub struct Iterations {
 
 /// The result of one evaluation.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct InflowSolution {
     /// η used (after clamping).
     pub eta: f32,
@@ -154,6 +159,7 @@ struct RingSum {
 
 /// The ring vortex model, configured and validated.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct RingVortexModel {
     config: RvmConfig,
     conv_slope: f32,

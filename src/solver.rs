@@ -4,6 +4,7 @@ use crate::limits::clamp;
 
 /// A root found by [`bracketed_newton`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Root {
     /// The last iterate (inside the bracket).
     pub x: f32,

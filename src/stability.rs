@@ -5,6 +5,7 @@ use crate::rvm::InflowSolution;
 
 /// The heave derivative and its factors at one flight condition.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct HeaveStability {
     /// 1 + ν_η = d(η + ν)/dη: negative means the flow through the disk grows as the descent
     /// gets faster — the source of the instability.

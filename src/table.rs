@@ -14,6 +14,7 @@ use crate::limits::clamp;
 
 /// One uniform piece of an axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Segment {
     /// First node of the piece.
     pub start: f32,
@@ -32,6 +33,7 @@ pub const SEGMENTS: usize = 4;
 
 /// A piecewise-uniform table axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Axis {
     /// The pieces, in increasing order, each starting where the previous ends.
     pub segments: [Segment; SEGMENTS],
@@ -86,6 +88,7 @@ impl Axis {
 
 /// Node data of a table (see the generated file for grids, errors and CRC).
 #[derive(Debug)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct HermiteTable {
     /// First axis (x for k_ring, ρ for the ring field), in rotor radii.
     pub a: Axis,
@@ -114,6 +117,7 @@ pub struct HermiteTable {
 
 /// A table value with its slopes.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Sample {
     /// f(a, b).
     pub value: f32,

@@ -3,7 +3,9 @@
 //! optimisation, the object references `vrs_monitor_panic_path_is_reachable`.
 #![no_std]
 
+use vrs_monitor::boundary::RegionTable;
 use vrs_monitor::momentum::{self, MassFlow};
+use vrs_monitor::monitor::{Inputs, Monitor, MonitorConfig, Outputs, Thrust};
 use vrs_monitor::params::RvmConfig;
 use vrs_monitor::rings::k_ring;
 use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
@@ -43,6 +45,34 @@ pub extern "C" fn vrs_check_momentum(eta: f32, mu_bar: f32, plain: bool) -> f32 
 pub extern "C" fn vrs_check_k_ring(x: f32, z: f32, core: f32) -> f32 {
     let s = k_ring(x, z, core);
     s.value + s.d_a + s.d_b
+}
+
+/// Monitor configuration (boundary search included) and a few updates.
+#[no_mangle]
+pub extern "C" fn vrs_check_monitor(vx: f32, vz: f32, thrust: f32, rho: f32, omega: f32, dt: f32, steps: u32) -> u8 {
+    match Monitor::new(MonitorConfig::DAUPHIN) {
+        Ok(mut m) => {
+            let mut level = 0;
+            let inputs = Inputs { vx_m_s: vx, vz_m_s: vz, thrust: Thrust::Newtons(thrust), density_kg_m3: rho, rotor_speed_rad_s: omega };
+            for _ in 0..steps.min(4) {
+                level = m.update(dt, &inputs).level as u8;
+            }
+            level
+        }
+        Err(_) => 255,
+    }
+}
+
+/// `Monitor::update` alone, on a monitor configured elsewhere.
+#[no_mangle]
+pub fn vrs_check_update(m: &mut Monitor, dt: f32, inputs: &Inputs) -> Outputs {
+    m.update(dt, inputs)
+}
+
+/// The boundary test of a table.
+#[no_mangle]
+pub fn vrs_check_boundary(t: &RegionTable, mu_bar: f32, eta: f32) -> (bool, f32) {
+    (t.contains(mu_bar, eta), t.mu_bar_to_leave(mu_bar, eta))
 }
 
 /// Deliberate faults (feature `demo-faults` only): f64 arithmetic and a bounds-checked index.

@@ -1,0 +1,603 @@
+//! The onboard VRS monitor (MODEL.md §4): configured and validated once, then
+//! [`Monitor::update`] classifies each sample against the N = 2 ("Warning") and N = 3
+//! ("Caution") heave-stability boundaries, with time hysteresis, margins and the intermediate
+//! criteria. `update` never panics, never allocates, and never reports `Clear` for an
+//! unusable input.
+
+use crate::boundary::RegionTable;
+use crate::params::{ParamError, RvmConfig, RvmConstants};
+use crate::rotor::{Rotor, RotorError};
+use crate::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
+use crate::stability::heave_stability;
+use crate::Status;
+
+/// Standard gravity, m/s².
+pub const G: f32 = 9.80665;
+/// Budget of the monitor's state, bytes (issue #3); checked at compile time below.
+pub const STATE_BUDGET_BYTES: usize = 512;
+
+/// Time hysteresis (PX4 land-detector style: a new level must persist before it is shown).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Hysteresis {
+    /// Time a more severe level must persist before it is shown, s (0 ..= 10).
+    pub entry_s: f32,
+    /// Time a less severe level must persist before it is shown, s (0 ..= 30).
+    pub exit_s: f32,
+    /// Time a Caution or Warning is held while inputs are unusable, s (0 ..= 10); then
+    /// `Invalid`. A Clear is never held: an unusable sample shows `Invalid` at once.
+    pub invalid_hold_s: f32,
+}
+
+/// Everything the monitor is configured with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct MonitorConfig {
+    /// The main rotor.
+    pub rotor: Rotor,
+    /// RVM constants ([`RvmConstants::CALIBRATED`] by default).
+    pub constants: RvmConstants,
+    /// Nominal mass, kg (0.1 ..= 1e5): sets the boundary's C_T, and Z_w when only thrust is
+    /// measured.
+    pub nominal_mass_kg: f32,
+    /// Nominal air density, kg/m³ (0.3 ..= 1.5), for the boundary's C_T.
+    pub nominal_density_kg_m3: f32,
+    /// Hysteresis times.
+    pub hysteresis: Hysteresis,
+    /// Time constant of the low-pass filter on dV_z/dt, s (0.05 ..= 10).
+    pub accel_filter_s: f32,
+}
+
+impl MonitorConfig {
+    /// The Dauphin SA 365N (MODEL.md §8) at 3500 kg, sea level, calibrated constants,
+    /// 1 s entry / 2 s exit hysteresis, 1 s invalid hold, 1 s acceleration filter.
+    pub const DAUPHIN: MonitorConfig = MonitorConfig {
+        rotor: Rotor::DAUPHIN,
+        constants: RvmConstants::CALIBRATED,
+        nominal_mass_kg: 3500.0,
+        nominal_density_kg_m3: 1.225,
+        hysteresis: Hysteresis { entry_s: 1.0, exit_s: 2.0, invalid_hold_s: 1.0 },
+        accel_filter_s: 1.0,
+    };
+}
+
+/// Why a configuration was rejected.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum ConfigError {
+    /// A rotor field.
+    Rotor(RotorError),
+    /// A model constant.
+    Model(ParamError),
+    /// A monitor field (`name` = `value` outside [`min`, `max`]).
+    OutOfRange {
+        /// Field name.
+        name: &'static str,
+        /// Value given.
+        value: f32,
+        /// Smallest accepted.
+        min: f32,
+        /// Largest accepted.
+        max: f32,
+    },
+}
+
+impl core::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ConfigError::Rotor(e) => write!(f, "rotor: {e}"),
+            ConfigError::Model(e) => write!(f, "model: {e}"),
+            ConfigError::OutOfRange { name, value, min, max } => {
+                write!(f, "{name} = {value} is outside the accepted range [{min}, {max}]")
+            }
+        }
+    }
+}
+
+fn check(name: &'static str, value: f32, min: f32, max: f32) -> Result<(), ConfigError> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(ConfigError::OutOfRange { name, value, min, max })
+    }
+}
+
+/// Thrust input: measured, or from mass and load factor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Thrust {
+    /// Rotor thrust, N.
+    Newtons(f32),
+    /// Thrust = mass · g · load factor.
+    Weight {
+        /// Mass, kg.
+        mass_kg: f32,
+        /// Load factor n (1 in steady flight).
+        load_factor: f32,
+    },
+}
+
+/// One sample of the monitor's inputs (SI; rotor frame, see [`crate::frames`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Inputs {
+    /// In-plane (edgewise) airspeed of the rotor, m/s (sign irrelevant; |V_x| ≤ 150).
+    pub vx_m_s: f32,
+    /// Axial airspeed along the rotor axis, m/s, positive up (climb); |V_z| ≤ 150.
+    pub vz_m_s: f32,
+    /// Thrust or weight.
+    pub thrust: Thrust,
+    /// Air density, kg/m³ (0.3 ..= 1.5).
+    pub density_kg_m3: f32,
+    /// Rotor speed Ω, rad/s (0.3 ..= 2 × nominal).
+    pub rotor_speed_rad_s: f32,
+}
+
+/// Accepted input ranges.
+pub mod input_range {
+    /// |V_x|, |V_z| at most, m/s.
+    pub const SPEED_MAX_M_S: f32 = 150.0;
+    /// Thrust, N.
+    pub const THRUST_N: (f32, f32) = (1.0e-3, 1.0e7);
+    /// Mass, kg.
+    pub const MASS_KG: (f32, f32) = (0.1, 1.0e5);
+    /// Load factor.
+    pub const LOAD_FACTOR: (f32, f32) = (0.2, 4.0);
+    /// Density, kg/m³.
+    pub const DENSITY_KG_M3: (f32, f32) = (0.3, 1.5);
+    /// Rotor speed as a fraction of nominal.
+    pub const ROTOR_SPEED_FRACTION: (f32, f32) = (0.3, 2.0);
+    /// Time step, s.
+    pub const DT_S: (f32, f32) = (1.0e-6, 10.0);
+}
+
+/// Which inputs were rejected, and why (bit set).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct InputFlags(u16);
+
+impl InputFlags {
+    /// V_x is NaN or infinite.
+    pub const VX_NOT_FINITE: InputFlags = InputFlags(1 << 0);
+    /// |V_x| > 150 m/s.
+    pub const VX_OUT_OF_RANGE: InputFlags = InputFlags(1 << 1);
+    /// V_z is NaN or infinite.
+    pub const VZ_NOT_FINITE: InputFlags = InputFlags(1 << 2);
+    /// |V_z| > 150 m/s.
+    pub const VZ_OUT_OF_RANGE: InputFlags = InputFlags(1 << 3);
+    /// Thrust (or mass, or load factor) is NaN or infinite.
+    pub const THRUST_NOT_FINITE: InputFlags = InputFlags(1 << 4);
+    /// Thrust, mass or load factor outside its range (zero or negative included).
+    pub const THRUST_OUT_OF_RANGE: InputFlags = InputFlags(1 << 5);
+    /// Density is NaN or infinite.
+    pub const DENSITY_NOT_FINITE: InputFlags = InputFlags(1 << 6);
+    /// Density outside 0.3 ..= 1.5 kg/m³ (zero or negative included).
+    pub const DENSITY_OUT_OF_RANGE: InputFlags = InputFlags(1 << 7);
+    /// Rotor speed is NaN or infinite.
+    pub const ROTOR_SPEED_NOT_FINITE: InputFlags = InputFlags(1 << 8);
+    /// Rotor speed outside 0.3 ..= 2 × nominal.
+    pub const ROTOR_SPEED_OUT_OF_RANGE: InputFlags = InputFlags(1 << 9);
+    /// dt is NaN, ≤ 0 or > 10 s: timers did not advance.
+    pub const DT_INVALID: InputFlags = InputFlags(1 << 10);
+    /// η, μ̄ or C_T was outside the model's range and was clamped (the level is still valid).
+    pub const MODEL_INPUT_CLAMPED: InputFlags = InputFlags(1 << 11);
+    /// Inputs are unusable and the last valid level is being held (at most `invalid_hold_s`).
+    pub const HOLDING_LAST_LEVEL: InputFlags = InputFlags(1 << 12);
+
+    /// All flags with their names.
+    pub const NAMED: [(InputFlags, &'static str); 13] = [
+        (InputFlags::VX_NOT_FINITE, "vx_not_finite"),
+        (InputFlags::VX_OUT_OF_RANGE, "vx_out_of_range"),
+        (InputFlags::VZ_NOT_FINITE, "vz_not_finite"),
+        (InputFlags::VZ_OUT_OF_RANGE, "vz_out_of_range"),
+        (InputFlags::THRUST_NOT_FINITE, "thrust_not_finite"),
+        (InputFlags::THRUST_OUT_OF_RANGE, "thrust_out_of_range"),
+        (InputFlags::DENSITY_NOT_FINITE, "density_not_finite"),
+        (InputFlags::DENSITY_OUT_OF_RANGE, "density_out_of_range"),
+        (InputFlags::ROTOR_SPEED_NOT_FINITE, "rotor_speed_not_finite"),
+        (InputFlags::ROTOR_SPEED_OUT_OF_RANGE, "rotor_speed_out_of_range"),
+        (InputFlags::DT_INVALID, "dt_invalid"),
+        (InputFlags::MODEL_INPUT_CLAMPED, "model_input_clamped"),
+        (InputFlags::HOLDING_LAST_LEVEL, "holding_last_level"),
+    ];
+    /// Flags that make a sample unusable.
+    const UNUSABLE: u16 = 0x3FF;
+
+    /// Raw bits.
+    pub const fn bits(self) -> u16 {
+        self.0
+    }
+    /// True when every flag of `other` is set.
+    pub const fn contains(self, other: InputFlags) -> bool {
+        self.0 & other.0 == other.0
+    }
+    /// True when no flag is set.
+    pub const fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+    /// True when a flag that makes the sample unusable is set.
+    pub const fn is_unusable(self) -> bool {
+        self.0 & Self::UNUSABLE != 0
+    }
+    fn set(&mut self, f: InputFlags, cond: bool) {
+        if cond {
+            self.0 |= f.0;
+        }
+    }
+}
+
+/// The alert level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum AlertLevel {
+    /// Outside the N = 3 region: heave stable even with the advance-warning ring count.
+    Clear,
+    /// Inside the N = 3 region (advance warning), outside the N = 2 region.
+    Caution,
+    /// Inside the N = 2 region: heave unstable with the nominal rings (vortex ring state).
+    Warning,
+    /// Inputs unusable (longer than the hold time, or since start): no verdict.
+    Invalid,
+}
+
+impl AlertLevel {
+    fn severity(self) -> u8 {
+        match self {
+            AlertLevel::Clear => 0,
+            AlertLevel::Caution => 1,
+            AlertLevel::Warning => 2,
+            AlertLevel::Invalid => 3,
+        }
+    }
+    /// Lower-case name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            AlertLevel::Clear => "clear",
+            AlertLevel::Caution => "caution",
+            AlertLevel::Warning => "warning",
+            AlertLevel::Invalid => "invalid",
+        }
+    }
+}
+
+/// The inflow and heave criteria for one ring count at the current point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct RingCriteria {
+    /// ν = V_i / V_h (M3).
+    pub nu: f32,
+    /// η + ν, total normalised flow through the disk.
+    pub eta_plus_nu: f32,
+    /// 1 + ν_η = d(η + ν)/dη (negative: unstable).
+    pub one_plus_nu_eta: f32,
+    /// Z_w of (M7), 1/s (positive: unstable).
+    pub z_w_per_s: f32,
+    /// Inside this ring count's boundary table.
+    pub inside: bool,
+    /// Descent-rate increase, at the current V_x, until this region is entered, m/s: 0 inside,
+    /// None where no region exists at this V_x or the rotor is already past it (faster).
+    pub descent_margin_m_s: Option<f32>,
+    /// Forward-speed increase, at the current V_z, that takes the rotor out of this region,
+    /// m/s: 0 when outside.
+    pub forward_speed_to_exit_m_s: f32,
+    /// Model flags of the inflow solution.
+    pub status: Status,
+}
+
+impl RingCriteria {
+    const UNKNOWN: RingCriteria = RingCriteria {
+        nu: f32::NAN,
+        eta_plus_nu: f32::NAN,
+        one_plus_nu_eta: f32::NAN,
+        z_w_per_s: f32::NAN,
+        inside: false,
+        descent_margin_m_s: None,
+        forward_speed_to_exit_m_s: f32::NAN,
+        status: Status::INPUT_NOT_FINITE,
+    };
+}
+
+/// What [`Monitor::update`] returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Outputs {
+    /// The level shown (after hysteresis).
+    pub level: AlertLevel,
+    /// The level of this sample alone (before hysteresis).
+    pub raw_level: AlertLevel,
+    /// η = V_z / V_h (NaN when inputs are unusable).
+    pub eta: f32,
+    /// μ̄ = |V_x| / V_h.
+    pub mu_bar: f32,
+    /// V_h = sqrt(T / (2 ρ A)), m/s.
+    pub v_h_m_s: f32,
+    /// C_T.
+    pub ct: f32,
+    /// Criteria with N = 2 (Warning boundary).
+    pub rings_2: RingCriteria,
+    /// Criteria with N = 3 (Caution boundary).
+    pub rings_3: RingCriteria,
+    /// Filtered dV_z/dt, m/s² (negative: descent rate increasing).
+    pub vz_rate_m_s2: f32,
+    /// Predicted time until Warning at the filtered vertical acceleration, s: 0 inside the
+    /// Warning region, None when not converging on it.
+    pub time_to_warning_s: Option<f32>,
+    /// Rejected inputs and why.
+    pub input_flags: InputFlags,
+}
+
+/// The monitor: configuration, the two boundary tables, and the filter and hysteresis state.
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Monitor {
+    config: MonitorConfig,
+    model_2: RingVortexModel,
+    model_3: RingVortexModel,
+    boundary_2: RegionTable,
+    boundary_3: RegionTable,
+    level: AlertLevel,
+    pending: AlertLevel,
+    pending_s: f32,
+    invalid_s: f32,
+    prev_nu_2: f32,
+    prev_nu_3: f32,
+    prev_vz: f32,
+    vz_rate: f32,
+}
+
+const _: () = assert!(core::mem::size_of::<Monitor>() <= STATE_BUDGET_BYTES, "Monitor exceeds its 512-byte budget");
+
+impl Monitor {
+    /// Validates `config` (each error names the field and its range) and builds the N = 2 and
+    /// N = 3 boundary tables at the nominal C_T (about 10^4 inflow solves; see README for the
+    /// measured cost).
+    pub fn new(config: MonitorConfig) -> Result<Monitor, ConfigError> {
+        config.rotor.validate().map_err(ConfigError::Rotor)?;
+        check("nominal_mass_kg", config.nominal_mass_kg, 0.1, 1.0e5)?;
+        check("nominal_density_kg_m3", config.nominal_density_kg_m3, 0.3, 1.5)?;
+        check("hysteresis.entry_s", config.hysteresis.entry_s, 0.0, 10.0)?;
+        check("hysteresis.exit_s", config.hysteresis.exit_s, 0.0, 30.0)?;
+        check("hysteresis.invalid_hold_s", config.hysteresis.invalid_hold_s, 0.0, 10.0)?;
+        check("accel_filter_s", config.accel_filter_s, 0.05, 10.0)?;
+        let blades = config.rotor.blades;
+        let model = |rings| RingVortexModel::new(RvmConfig { constants: config.constants, rings, blades });
+        let model_2 = model(2).map_err(ConfigError::Model)?;
+        let model_3 = model(3).map_err(ConfigError::Model)?;
+        let r = &config.rotor;
+        let ct = r.thrust_coefficient(config.nominal_mass_kg * G, config.nominal_density_kg_m3, r.rotor_speed_rad_s);
+        check("nominal C_T (from mass, density, rotor)", ct, crate::limits::CT_MIN, crate::limits::CT_MAX)?;
+        let sigma_a = r.solidity * r.lift_slope_per_rad;
+        Ok(Monitor {
+            config,
+            model_2,
+            model_3,
+            boundary_2: RegionTable::compute(&model_2, sigma_a, ct),
+            boundary_3: RegionTable::compute(&model_3, sigma_a, ct),
+            level: AlertLevel::Invalid,
+            pending: AlertLevel::Invalid,
+            pending_s: 0.0,
+            invalid_s: 0.0,
+            prev_nu_2: f32::NAN,
+            prev_nu_3: f32::NAN,
+            prev_vz: f32::NAN,
+            vz_rate: 0.0,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &MonitorConfig {
+        &self.config
+    }
+
+    /// The Warning (N = 2) boundary table.
+    pub fn warning_boundary(&self) -> &RegionTable {
+        &self.boundary_2
+    }
+
+    /// The Caution (N = 3) boundary table.
+    pub fn caution_boundary(&self) -> &RegionTable {
+        &self.boundary_3
+    }
+
+    /// The level currently shown.
+    pub fn level(&self) -> AlertLevel {
+        self.level
+    }
+
+    /// The level of (μ̄, η) by the boundary tables alone: Warning inside N = 2, Caution inside
+    /// N = 3, else Clear.
+    pub fn classify(&self, mu_bar: f32, eta: f32) -> AlertLevel {
+        if self.boundary_2.contains(mu_bar, eta) {
+            AlertLevel::Warning
+        } else if self.boundary_3.contains(mu_bar, eta) {
+            AlertLevel::Caution
+        } else {
+            AlertLevel::Clear
+        }
+    }
+
+    fn check_inputs(&self, dt_s: f32, i: &Inputs) -> (InputFlags, f32) {
+        let mut f = InputFlags::default();
+        let speed = input_range::SPEED_MAX_M_S;
+        f.set(InputFlags::VX_NOT_FINITE, !i.vx_m_s.is_finite());
+        f.set(InputFlags::VX_OUT_OF_RANGE, i.vx_m_s.is_finite() && libm::fabsf(i.vx_m_s) > speed);
+        f.set(InputFlags::VZ_NOT_FINITE, !i.vz_m_s.is_finite());
+        f.set(InputFlags::VZ_OUT_OF_RANGE, i.vz_m_s.is_finite() && libm::fabsf(i.vz_m_s) > speed);
+        let within = |v: f32, (lo, hi): (f32, f32)| v >= lo && v <= hi;
+        let thrust = match i.thrust {
+            Thrust::Newtons(t) => {
+                f.set(InputFlags::THRUST_NOT_FINITE, !t.is_finite());
+                f.set(InputFlags::THRUST_OUT_OF_RANGE, t.is_finite() && !within(t, input_range::THRUST_N));
+                t
+            }
+            Thrust::Weight { mass_kg, load_factor } => {
+                f.set(InputFlags::THRUST_NOT_FINITE, !mass_kg.is_finite() || !load_factor.is_finite());
+                f.set(
+                    InputFlags::THRUST_OUT_OF_RANGE,
+                    (mass_kg.is_finite() && !within(mass_kg, input_range::MASS_KG))
+                        || (load_factor.is_finite() && !within(load_factor, input_range::LOAD_FACTOR)),
+                );
+                mass_kg * G * load_factor
+            }
+        };
+        f.set(InputFlags::DENSITY_NOT_FINITE, !i.density_kg_m3.is_finite());
+        f.set(
+            InputFlags::DENSITY_OUT_OF_RANGE,
+            i.density_kg_m3.is_finite() && !within(i.density_kg_m3, input_range::DENSITY_KG_M3),
+        );
+        let nominal = self.config.rotor.rotor_speed_rad_s;
+        let (lo, hi) = input_range::ROTOR_SPEED_FRACTION;
+        f.set(InputFlags::ROTOR_SPEED_NOT_FINITE, !i.rotor_speed_rad_s.is_finite());
+        f.set(
+            InputFlags::ROTOR_SPEED_OUT_OF_RANGE,
+            i.rotor_speed_rad_s.is_finite() && !within(i.rotor_speed_rad_s, (lo * nominal, hi * nominal)),
+        );
+        f.set(InputFlags::DT_INVALID, !within(dt_s, input_range::DT_S));
+        (f, thrust)
+    }
+
+    /// Processes one sample taken `dt_s` seconds after the previous one. Never panics; an
+    /// unusable sample holds a Caution or Warning for at most `invalid_hold_s`, otherwise
+    /// reports [`AlertLevel::Invalid`] (also the level before the first valid sample): an
+    /// unusable sample never yields `Clear`.
+    pub fn update(&mut self, dt_s: f32, inputs: &Inputs) -> Outputs {
+        let (mut flags, thrust_n) = self.check_inputs(dt_s, inputs);
+        let dt = if flags.contains(InputFlags::DT_INVALID) { 0.0 } else { dt_s };
+        if flags.is_unusable() {
+            return self.unusable(dt, flags);
+        }
+        self.invalid_s = 0.0;
+        let r = &self.config.rotor;
+        let rho = inputs.density_kg_m3;
+        let omega = inputs.rotor_speed_rad_s;
+        let v_h = r.hover_induced_velocity_m_s(thrust_n, rho);
+        let ct = r.thrust_coefficient(thrust_n, rho, omega);
+        let eta = inputs.vz_m_s / v_h;
+        let mu_bar = libm::fabsf(inputs.vx_m_s) / v_h;
+        let mass = match inputs.thrust {
+            Thrust::Weight { mass_kg, .. } => mass_kg,
+            Thrust::Newtons(_) => self.config.nominal_mass_kg,
+        };
+        let point = FlightPoint { eta, mu_bar, ct };
+        let choice = |prev: f32| if prev.is_finite() { RootChoice::Near(prev) } else { RootChoice::HoverSide };
+        let s2 = self.model_2.solve(point, choice(self.prev_nu_2));
+        let s3 = self.model_3.solve(point, choice(self.prev_nu_3));
+        self.prev_nu_2 = s2.nu;
+        self.prev_nu_3 = s3.nu;
+        flags.set(InputFlags::MODEL_INPUT_CLAMPED, s2.status.contains(Status::INPUT_CLAMPED));
+        let (area, tip, sigma_a) = (r.disk_area_m2(), omega * r.radius_m, r.solidity * r.lift_slope_per_rad);
+        let criteria = |s: &InflowSolution, table: &RegionTable| {
+            let h = heave_stability(rho, area, tip, sigma_a, ct, mass, s);
+            let inside = table.contains(s.mu_bar, s.eta);
+            let descent_margin_m_s = match table.interval(s.mu_bar) {
+                Some((entry, exit)) if s.eta > exit => Some(if s.eta >= entry { (s.eta - entry) * v_h } else { 0.0 }),
+                _ => None,
+            };
+            RingCriteria {
+                nu: s.nu,
+                eta_plus_nu: s.eta_plus_nu,
+                one_plus_nu_eta: h.one_plus_nu_eta,
+                z_w_per_s: h.z_w_per_s,
+                inside,
+                descent_margin_m_s,
+                forward_speed_to_exit_m_s: (table.mu_bar_to_leave(s.mu_bar, s.eta) - s.mu_bar) * v_h,
+                status: s.status,
+            }
+        };
+        let rings_2 = criteria(&s2, &self.boundary_2);
+        let rings_3 = criteria(&s3, &self.boundary_3);
+        let raw = if rings_2.inside {
+            AlertLevel::Warning
+        } else if rings_3.inside {
+            AlertLevel::Caution
+        } else {
+            AlertLevel::Clear
+        };
+        self.filter_vz(dt, inputs.vz_m_s);
+        self.apply_hysteresis(raw, dt);
+        let time_to_warning_s = match rings_2.descent_margin_m_s {
+            Some(m) if m <= 0.0 => Some(0.0),
+            Some(m) if self.vz_rate < 0.0 => Some(m / -self.vz_rate),
+            _ => None,
+        };
+        Outputs {
+            level: self.level,
+            raw_level: raw,
+            eta: s2.eta,
+            mu_bar: s2.mu_bar,
+            v_h_m_s: v_h,
+            ct,
+            rings_2,
+            rings_3,
+            vz_rate_m_s2: self.vz_rate,
+            time_to_warning_s,
+            input_flags: flags,
+        }
+    }
+
+    fn filter_vz(&mut self, dt: f32, vz: f32) {
+        if self.prev_vz.is_finite() && dt > 0.0 {
+            let raw = (vz - self.prev_vz) / dt;
+            let a = dt / (self.config.accel_filter_s + dt);
+            self.vz_rate += a * (raw - self.vz_rate);
+        }
+        self.prev_vz = vz;
+    }
+
+    fn apply_hysteresis(&mut self, raw: AlertLevel, dt: f32) {
+        if self.level == AlertLevel::Invalid || raw == self.level {
+            // From Invalid the first verdict is shown at once; a level already shown needs no wait.
+            self.level = raw;
+            self.pending = raw;
+            self.pending_s = 0.0;
+            return;
+        }
+        if raw != self.pending {
+            self.pending = raw;
+            self.pending_s = 0.0;
+        }
+        self.pending_s += dt;
+        let h = &self.config.hysteresis;
+        let wait = if raw.severity() > self.level.severity() { h.entry_s } else { h.exit_s };
+        if self.pending_s >= wait {
+            self.level = raw;
+            self.pending_s = 0.0;
+        }
+    }
+
+    fn unusable(&mut self, dt: f32, mut flags: InputFlags) -> Outputs {
+        self.invalid_s += dt;
+        self.prev_vz = f32::NAN;
+        // Only a Caution or Warning is held (a glitch must not drop a warning); an unusable
+        // sample never shows Clear.
+        let holdable = matches!(self.level, AlertLevel::Caution | AlertLevel::Warning);
+        if holdable && self.invalid_s <= self.config.hysteresis.invalid_hold_s {
+            flags.set(InputFlags::HOLDING_LAST_LEVEL, true);
+        } else {
+            self.level = AlertLevel::Invalid;
+        }
+        self.pending = self.level;
+        self.pending_s = 0.0;
+        Outputs {
+            level: self.level,
+            raw_level: AlertLevel::Invalid,
+            eta: f32::NAN,
+            mu_bar: f32::NAN,
+            v_h_m_s: f32::NAN,
+            ct: f32::NAN,
+            rings_2: RingCriteria::UNKNOWN,
+            rings_3: RingCriteria::UNKNOWN,
+            vz_rate_m_s2: f32::NAN,
+            time_to_warning_s: None,
+            input_flags: flags,
+        }
+    }
+}
