@@ -25,7 +25,11 @@ impl InflowModel for MomentumModel {
     fn solve(&self, point: FlightPoint, _choice: RootChoice) -> InflowSolution {
         // C_T does not enter momentum theory; it is still checked like every input.
         let (_, s_ct) = crate::limits::ct(point.ct);
-        let m = if s_ct.is_unusable() { MomentumSolution::UNUSABLE } else { momentum::solve(self.0, point.eta, point.mu_bar) };
+        let m = if s_ct.is_unusable() {
+            MomentumSolution::UNUSABLE
+        } else {
+            momentum::solve(self.0, point.eta, point.mu_bar)
+        };
         let mut s = InflowSolution::from_momentum(m, point.eta, point.mu_bar);
         if !s.status.is_unusable() {
             s.status |= s_ct;

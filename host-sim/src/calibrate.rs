@@ -179,7 +179,11 @@ impl CostFunction for Problem {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, p: &Vec<f64>) -> Result<f64, Error> {
-        let outside: f64 = p.iter().zip(LOWER.iter().zip(UPPER.iter())).map(|(v, (lo, hi))| (lo - v).max(0.0) + (v - hi).max(0.0)).sum();
+        let outside: f64 = p
+            .iter()
+            .zip(LOWER.iter().zip(UPPER.iter()))
+            .map(|(v, (lo, hi))| (lo - v).max(0.0) + (v - hi).max(0.0))
+            .sum();
         if outside > 0.0 {
             return Ok(10.0 + outside);
         }
@@ -236,7 +240,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     let rotor = presets::rotor("dauphin")?;
     let make = || Problem::new(&points, rotor.clone(), a.boundary_weight);
     let results: Vec<Result<(Vec<f64>, f64), String>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = starts().into_iter().map(|s| scope.spawn(move || fit(make(), &s, a.iterations))).collect();
+        let handles: Vec<_> =
+            starts().into_iter().map(|s| scope.spawn(move || fit(make(), &s, a.iterations))).collect();
         handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("fit panicked".into()))).collect()
     });
     let results: Vec<(Vec<f64>, f64)> = results.into_iter().collect::<Result<_, _>>()?;
@@ -260,7 +265,11 @@ pub fn run(a: &Args) -> Result<(), String> {
         };
         println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
     } else {
-        println!("calibration of the RVM constants (Nelder–Mead, {} starts × {} iterations)", starts().len(), a.iterations);
+        println!(
+            "calibration of the RVM constants (Nelder–Mead, {} starts × {} iterations)",
+            starts().len(),
+            a.iterations
+        );
         for (i, n) in NAMES.iter().enumerate() {
             println!("  {n:15} = {:.5}   (search range [{}, {}])", best[i], LOWER[i], UPPER[i]);
         }

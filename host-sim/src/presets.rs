@@ -61,7 +61,9 @@ struct RotorFile {
 pub fn rotor(spec: &str) -> Result<RotorPreset, String> {
     let p = match spec {
         // MODEL.md §8: 3500 kg, sea level; Ω = 36.65 rad/s (350 rpm) is an assumption.
-        "dauphin" => RotorPreset { name: "dauphin".into(), rotor: Rotor::DAUPHIN, mass_kg: 3500.0, density_kg_m3: 1.225 },
+        "dauphin" => {
+            RotorPreset { name: "dauphin".into(), rotor: Rotor::DAUPHIN, mass_kg: 3500.0, density_kg_m3: 1.225 }
+        }
         // Wind-tunnel model at 1200 rpm; "mass" is the thrust for C_T = 0.004 (a mid-range run).
         "castles-gray" => {
             let r = Rotor::CASTLES_GRAY;
@@ -70,9 +72,12 @@ pub fn rotor(spec: &str) -> Result<RotorPreset, String> {
             RotorPreset { name: "castles-gray".into(), rotor: r, mass_kg: thrust / G, density_kg_m3: 1.225 }
         }
         path => {
-            let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read rotor file {path}: {e} (or use dauphin, castles-gray)"))?;
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read rotor file {path}: {e} (or use dauphin, castles-gray)"))?;
             let f: RotorFile = toml::from_str(&text).map_err(|e| format!("rotor file {path}: {e}"))?;
-            let name = f.name.unwrap_or_else(|| Path::new(path).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default());
+            let name = f.name.unwrap_or_else(|| {
+                Path::new(path).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+            });
             RotorPreset {
                 name,
                 rotor: Rotor {

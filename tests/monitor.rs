@@ -1,0 +1,317 @@
+//! The monitor against its own boundary tables, the firmware contract (never panics, never a
+//! Clear from an unusable input), hysteresis, margins and the rotor-frame helper.
+
+use proptest::prelude::*;
+use std::sync::OnceLock;
+use vrs_monitor::frames::rotor_airspeed;
+use vrs_monitor::monitor::{AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, Thrust, G};
+
+mod report;
+
+/// One configured Dauphin monitor (the boundary search runs once), cloned per test.
+fn dauphin() -> Monitor {
+    static M: OnceLock<Monitor> = OnceLock::new();
+    M.get_or_init(|| Monitor::new(MonitorConfig::DAUPHIN).expect("Dauphin config is valid")).clone()
+}
+
+const MASS: f32 = 3500.0;
+const RHO: f32 = 1.225;
+const OMEGA: f32 = 36.65;
+
+fn v_h() -> f32 {
+    let r = MonitorConfig::DAUPHIN.rotor;
+    r.hover_induced_velocity_m_s(MASS * G, RHO)
+}
+
+fn at(mu_bar: f32, eta: f32) -> Inputs {
+    let vh = v_h();
+    Inputs {
+        vx_m_s: mu_bar * vh,
+        vz_m_s: eta * vh,
+        thrust: Thrust::Weight { mass_kg: MASS, load_factor: 1.0 },
+        density_kg_m3: RHO,
+        rotor_speed_rad_s: OMEGA,
+    }
+}
+
+/// The level of a fresh monitor's first valid sample equals the boundary tables'
+/// classification at every point of a dense (μ̄, η) grid (points within 2e-3 in η of a
+/// boundary are skipped: η is recomputed from V_z / V_h in f32).
+#[test]
+fn level_agrees_with_the_boundary_tables_on_a_dense_grid() {
+    let base = dauphin();
+    let (mut n, mut counts) = (0, [0usize; 3]);
+    for i in 0..=60 {
+        for j in 0..=140 {
+            let (mu, eta) = (0.025 * i as f32, 0.5 - 0.025 * j as f32);
+            let near = [base.warning_boundary(), base.caution_boundary()]
+                .iter()
+                .filter_map(|t| t.interval(mu))
+                .any(|(e, x)| (eta - e).abs() < 2e-3 || (eta - x).abs() < 2e-3);
+            if near {
+                continue;
+            }
+            let mut m = base.clone();
+            let out = m.update(0.1, &at(mu, eta));
+            let want = base.classify(mu, eta);
+            assert_eq!(out.level, want, "mu_bar {mu}, eta {eta}");
+            assert_eq!(out.rings_2.inside, want == AlertLevel::Warning);
+            n += 1;
+            counts[match want {
+                AlertLevel::Clear => 0,
+                AlertLevel::Caution => 1,
+                _ => 2,
+            }] += 1;
+        }
+    }
+    report::report(
+        "monitor",
+        &format!(
+            "level vs boundary table: {n} grid points agree (clear {}, caution {}, warning {})",
+            counts[0], counts[1], counts[2]
+        ),
+    );
+    assert!(counts[1] > 0 && counts[2] > 0);
+}
+
+/// Hover and slow descents (η ≥ −0.15, μ̄ = 0) are Clear; e.g. a Dauphin descending at
+/// 350 ft/min (1.78 m/s, η ≈ −0.15) is not in VRS.
+#[test]
+fn hover_and_slow_descent_are_clear() {
+    for j in 0..=30 {
+        let eta = 0.3 - 0.015 * j as f32;
+        assert_eq!(dauphin().update(0.1, &at(0.0, eta)).level, AlertLevel::Clear, "eta {eta}");
+    }
+    let ft_min = 350.0 * 0.3048 / 60.0;
+    let mut m = dauphin();
+    let mut inputs = at(0.0, 0.0);
+    inputs.vz_m_s = -ft_min;
+    assert_eq!(m.update(0.1, &inputs).level, AlertLevel::Clear);
+}
+
+/// Margins: the descent margin is the distance to the entry times V_h, and adding the
+/// forward-speed margin takes the point out of the region.
+#[test]
+fn margins_are_consistent_with_the_boundary() {
+    let base = dauphin();
+    let vh = v_h();
+    let out = base.clone().update(0.1, &at(0.0, 0.0));
+    let (e3, _) = base.caution_boundary().interval(0.0).unwrap();
+    let (e2, _) = base.warning_boundary().interval(0.0).unwrap();
+    // f32: V_h and η differ from the test's by a few ulps.
+    assert!((out.rings_3.descent_margin_m_s.unwrap() - (0.0 - e3) * vh).abs() < 1e-3);
+    assert!((out.rings_2.descent_margin_m_s.unwrap() - (0.0 - e2) * vh).abs() < 1e-3);
+    assert_eq!(out.rings_3.forward_speed_to_exit_m_s, 0.0);
+    let (mu, eta) = (0.1, -0.9);
+    let out = base.clone().update(0.1, &at(mu, eta));
+    assert_eq!(out.level, AlertLevel::Warning);
+    assert_eq!(out.rings_2.descent_margin_m_s, Some(0.0));
+    let dv = out.rings_2.forward_speed_to_exit_m_s;
+    assert!(dv > 0.0);
+    let mu_out = mu + dv / vh;
+    assert!(!base.warning_boundary().contains(mu_out + 1e-3, eta));
+    assert!(base.warning_boundary().contains(mu_out - 1e-2, eta));
+    // Below the region (faster than its exit) more descent does not enter it.
+    assert_eq!(base.clone().update(0.1, &at(0.0, -2.5)).rings_2.descent_margin_m_s, None);
+}
+
+/// Time to Warning from the filtered vertical acceleration: a steady 0.3 m/s² increase of
+/// the descent rate from hover. After the filter has settled (5 time constants) the
+/// prediction matches the raw Warning onset within 2 % (the filter's residual lag e^−5 ≈ 0.7 %
+/// of the rate, and the 0.05 s sampling).
+#[test]
+fn time_to_warning_predicts_the_onset() {
+    let mut m = dauphin();
+    let vh = v_h();
+    let (dt, a) = (0.05, 0.3);
+    let mut predicted = None;
+    let mut onset = None;
+    for k in 0..2000 {
+        let t = dt * k as f32;
+        let mut inp = at(0.0, 0.0);
+        inp.vz_m_s = -a * t;
+        let out = m.update(dt, &inp);
+        if (t - 5.0).abs() < 1e-4 {
+            predicted = out.time_to_warning_s.map(|p| p + t);
+        }
+        if out.raw_level == AlertLevel::Warning && onset.is_none() {
+            onset = Some(t);
+        }
+        if k > 0 && t < 4.0 {
+            assert!(out.vz_rate_m_s2 < 0.0);
+        }
+    }
+    let (p, o) = (predicted.unwrap(), onset.unwrap());
+    report::report(
+        "monitor",
+        &format!("time to warning at t = 5 s predicts onset at {p:.2} s, raw Warning at {o:.2} s (V_h {vh:.2} m/s)"),
+    );
+    assert!((p - o).abs() <= 0.02 * o, "predicted {p}, onset {o}");
+    // A steady descent (no acceleration) gives no prediction.
+    let mut m = dauphin();
+    let mut out = m.update(dt, &at(0.0, -0.1));
+    for _ in 0..100 {
+        out = m.update(dt, &at(0.0, -0.1));
+    }
+    assert_eq!(out.time_to_warning_s, None);
+}
+
+/// Hysteresis: crossing into Warning and back faster than the entry time shows no change;
+/// a slow crossing switches after the configured time (to one sample).
+#[test]
+fn hysteresis_prevents_chatter_and_switches_after_the_configured_time() {
+    let cfg = MonitorConfig::DAUPHIN;
+    let dt = 0.05;
+    let (clear, warning) = (at(0.0, 0.0), at(0.0, -0.9));
+    let mut m = dauphin();
+    assert_eq!(m.update(dt, &clear).level, AlertLevel::Clear);
+    // Fast chatter: 0.5 s in, 0.5 s out, for 20 s (entry time 1 s).
+    let mut switched = 0;
+    let mut last = AlertLevel::Clear;
+    for k in 0..400 {
+        let inside = (k / 10) % 2 == 0;
+        let out = m.update(dt, if inside { &warning } else { &clear });
+        assert_eq!(out.raw_level, if inside { AlertLevel::Warning } else { AlertLevel::Clear });
+        if out.level != last {
+            switched += 1;
+            last = out.level;
+        }
+    }
+    assert_eq!(switched, 0, "the level chattered");
+    // Slow crossing: stay inside; the level changes after entry_s.
+    let mut t_in = None;
+    let mut t = 0.0;
+    for _ in 0..100 {
+        t += dt;
+        if m.update(dt, &warning).level == AlertLevel::Warning && t_in.is_none() {
+            t_in = Some(t);
+        }
+    }
+    let t_in = t_in.unwrap();
+    assert!((t_in - cfg.hysteresis.entry_s).abs() <= dt + 1e-4, "entered after {t_in} s");
+    // And out again after exit_s.
+    let mut t_out = None;
+    t = 0.0;
+    for _ in 0..200 {
+        t += dt;
+        if m.update(dt, &clear).level == AlertLevel::Clear && t_out.is_none() {
+            t_out = Some(t);
+        }
+    }
+    let t_out = t_out.unwrap();
+    assert!((t_out - cfg.hysteresis.exit_s).abs() <= dt + 1e-4, "left after {t_out} s");
+}
+
+/// Unusable inputs: Invalid before the first valid sample; a Warning is held for
+/// `invalid_hold_s` with the flag, then Invalid; a Clear is never held.
+#[test]
+fn unusable_inputs_hold_a_warning_then_report_invalid() {
+    let mut bad = at(0.0, -0.9);
+    bad.density_kg_m3 = f32::NAN;
+    let mut m = dauphin();
+    let out = m.update(0.1, &bad);
+    assert_eq!(out.level, AlertLevel::Invalid);
+    assert!(out.input_flags.contains(InputFlags::DENSITY_NOT_FINITE));
+    assert_eq!(m.update(0.1, &at(0.0, -0.9)).level, AlertLevel::Warning);
+    let out = m.update(0.5, &bad);
+    assert_eq!(out.level, AlertLevel::Warning);
+    assert!(out.input_flags.contains(InputFlags::HOLDING_LAST_LEVEL));
+    assert_eq!(m.update(0.6, &bad).level, AlertLevel::Invalid);
+    let mut m = dauphin();
+    assert_eq!(m.update(0.1, &at(0.0, 0.0)).level, AlertLevel::Clear);
+    assert_eq!(m.update(0.1, &bad).level, AlertLevel::Invalid);
+}
+
+#[test]
+fn configuration_errors_name_the_field() {
+    let mut c = MonitorConfig::DAUPHIN;
+    c.hysteresis.entry_s = -1.0;
+    assert_eq!(
+        Monitor::new(c).unwrap_err().to_string(),
+        "hysteresis.entry_s = -1 is outside the accepted range [0, 10]"
+    );
+    let mut c = MonitorConfig::DAUPHIN;
+    c.rotor.solidity = 0.9;
+    assert!(matches!(Monitor::new(c), Err(ConfigError::Rotor(_))));
+    assert_eq!(
+        Monitor::new(c).unwrap_err().to_string(),
+        "rotor: solidity = 0.9 is outside the accepted range [0.01, 0.3]"
+    );
+    let mut c = MonitorConfig::DAUPHIN;
+    c.constants.k_gamma = 2.0;
+    assert_eq!(Monitor::new(c).unwrap_err().to_string(), "model: k_gamma = 2 is outside the accepted range [0, 1]");
+}
+
+/// The rotor-frame helper against closed forms: level attitude; 90° yaw; 10° nose-down pitch
+/// in a descent (quaternion of a pitch θ: [cos θ/2, 0, sin θ/2, 0]).
+#[test]
+fn rotor_airspeed_closed_forms() {
+    let level = [1.0, 0.0, 0.0, 0.0];
+    let r = rotor_airspeed([10.0, 0.0, 2.0], [0.0, 0.0, 0.0], level);
+    assert!((r.vx_m_s - 10.0).abs() < 1e-6 && (r.vz_m_s + 2.0).abs() < 1e-6);
+    // Wind from ahead adds airspeed: 5 m/s of wind blowing south (towards −N).
+    let r = rotor_airspeed([10.0, 0.0, 0.0], [-5.0, 0.0, 0.0], level);
+    assert!((r.vx_m_s - 15.0).abs() < 1e-6);
+    let h = std::f32::consts::FRAC_PI_4;
+    let r = rotor_airspeed([0.0, 10.0, -1.0], [0.0; 3], [h.cos(), 0.0, 0.0, h.sin()]);
+    assert!((r.vx_m_s - 10.0).abs() < 1e-5 && (r.vz_m_s - 1.0).abs() < 1e-5);
+    let th = -10f64.to_radians();
+    let (v, w) = (20.0f64, 3.0f64);
+    let q = [(th / 2.0).cos() as f32, 0.0, (th / 2.0).sin() as f32, 0.0];
+    let r = rotor_airspeed([v as f32, 0.0, w as f32], [0.0; 3], q);
+    let u_b = th.cos() * v - th.sin() * w;
+    let w_b = th.sin() * v + th.cos() * w;
+    assert!((f64::from(r.vx_m_s) - u_b.abs()).abs() < 1e-4 && (f64::from(r.vz_m_s) + w_b).abs() < 1e-4);
+}
+
+fn any_f32() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        4 => -60.0f32..60.0,
+        1 => proptest::num::f32::ANY,
+        1 => Just(f32::NAN),
+        1 => Just(f32::INFINITY),
+        1 => Just(f32::NEG_INFINITY),
+        1 => Just(0.0f32),
+        1 => Just(-1.0f32),
+        1 => Just(1e30f32),
+    ]
+}
+
+fn any_inputs() -> impl Strategy<Value = (f32, Inputs)> {
+    (any_f32(), any_f32(), any_f32(), any_f32(), any_f32(), any_f32(), any_f32(), any::<bool>(), 0u8..4).prop_map(
+        |(dt, vx, vz, t, rho, om, n, weight, sane)| {
+            // Mix plausible and arbitrary values so that sequences reach every level.
+            let thrust = if weight {
+                Thrust::Weight { mass_kg: if sane > 0 { MASS } else { t }, load_factor: if sane > 1 { 1.0 } else { n } }
+            } else {
+                Thrust::Newtons(if sane > 0 { MASS * G } else { t })
+            };
+            let inputs = Inputs {
+                vx_m_s: vx,
+                vz_m_s: vz / 4.0,
+                thrust,
+                density_kg_m3: if sane > 0 { RHO } else { rho },
+                rotor_speed_rad_s: if sane > 0 { OMEGA } else { om },
+            };
+            (if sane > 2 { 0.05 } else { dt }, inputs)
+        },
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    /// Any f32 input sequence never panics, and an unusable sample never yields Clear.
+    #[test]
+    fn update_never_panics_and_unusable_is_never_clear(seq in proptest::collection::vec(any_inputs(), 1..40)) {
+        let mut m = dauphin();
+        for (dt, inputs) in seq {
+            let out = m.update(dt, &inputs);
+            if out.input_flags.is_unusable() {
+                prop_assert_ne!(out.level, AlertLevel::Clear);
+                prop_assert_eq!(out.raw_level, AlertLevel::Invalid);
+            } else {
+                prop_assert!(out.eta.is_finite() && out.mu_bar.is_finite() && out.rings_2.nu.is_finite() && out.rings_3.z_w_per_s.is_finite());
+            }
+        }
+    }
+}
