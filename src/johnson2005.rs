@@ -15,7 +15,7 @@ pub const V_XM: f32 = 0.95;
 pub fn zero_damping_points(mu_bar: f32) -> Option<(f32, f32)> {
     let q = mu_bar / V_XM;
     let w = 1.0 - q * q;
-    if !(w > 0.0) {
+    if w.is_nan() || w <= 0.0 {
         return None;
     }
     let (mid, half) = (0.5 * (V_ZN + V_ZX), 0.5 * (V_ZN - V_ZX));

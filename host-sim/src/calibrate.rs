@@ -124,10 +124,10 @@ impl Problem {
 }
 
 /// The boundary-target terms (η units) and whether N = 2 lies inside N = 3 at every sample.
-/// Johnson's interval J = [X', N'] where it exists (μ̄ < 0.95): N = 2 inside J (hinge, weight
-/// 1) and filling it (weight [`FILL_WEIGHT`]); N = 3 around J (hinge). Beyond J: no N = 2
-/// region (its width), and no N = 3 region at μ̄ ≥ 1.2. At μ̄ = 0 the N = 3 entry below
-/// [`HOVER_CLEAR_ETA`].
+/// Johnson's interval J = [X', N'] where it exists (μ̄ < 0.95): N = 2 inside J (a hinge of
+/// weight one) and filling it (weight [`FILL_WEIGHT`]); N = 3 around J (hinge). Beyond J: no
+/// N = 2 region (its width), and no N = 3 region at μ̄ ≥ 1.2. At μ̄ = 0 the N = 3 entry
+/// below [`HOVER_CLEAR_ETA`].
 pub fn boundary_terms(t2: &RegionTable, t3: &RegionTable) -> (Vec<f32>, bool) {
     let mut terms = Vec::new();
     let mut nested = true;

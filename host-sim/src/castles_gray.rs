@@ -59,7 +59,7 @@ pub fn parse(text: &str) -> (Vec<Point>, Vec<BadLine>) {
         let rec = rec.map_err(|e| e.to_string()).and_then(|r| {
             let l2 = match (r.lambda2_descent_over_vh, r.v_over_omega_r) {
                 (Some(l2), _) => l2,
-                (None, Some(v)) if v == 0.0 => 0.0,
+                (None, Some(0.0)) => 0.0,
                 _ => return Err("lambda2_descent_over_vh is empty and V/ΩR is not 0".to_string()),
             };
             Ok((r, l2))

@@ -1,8 +1,8 @@
 //! `host-sim curve`: ν(η) for η ∈ [−3, 1] per ring count, momentum theory (P3/P5 or P1) and
 //! (P13) beside them, as CSV and an SVG plot.
 
-use crate::inflow::rvm_model;
 use crate::plot::{line_plot, palette, Series};
+use crate::presets;
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
 use vrs_monitor::momentum::{self, MassFlow};
@@ -22,6 +22,9 @@ pub struct Args {
     /// Number of blades N_b.
     #[arg(long, default_value_t = 4)]
     pub blades: u8,
+    /// RVM constants: paper, calibrated, or a preset TOML file.
+    #[arg(long, default_value = "calibrated")]
+    pub preset: String,
     /// Output folder (created): curve.csv and curve.svg.
     #[arg(long)]
     pub out: PathBuf,
@@ -31,7 +34,8 @@ pub struct Args {
 pub const ETA_STEPS: usize = 400;
 
 pub fn run(a: &Args) -> Result<(), String> {
-    let models = a.rings.iter().map(|&n| rvm_model(n, a.blades).map(|m| (n, m))).collect::<Result<Vec<_>, _>>()?;
+    let preset = presets::model(&a.preset)?;
+    let models = a.rings.iter().map(|&n| preset.model(n, a.blades).map(|m| (n, m))).collect::<Result<Vec<_>, _>>()?;
     std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let csv_path = a.out.join("curve.csv");
     let mut w = csv::Writer::from_path(&csv_path).map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
@@ -89,7 +93,8 @@ pub fn run(a: &Args) -> Result<(), String> {
         });
     }
     let svg = a.out.join("curve.svg");
-    let title = format!("Induced velocity, μ̄ = {}, C_T = {}, N_b = {} (paper constants)", a.mu_bar, a.ct, a.blades);
+    let title =
+        format!("Induced velocity, μ̄ = {}, C_T = {}, N_b = {} ({} constants)", a.mu_bar, a.ct, a.blades, preset.name);
     line_plot(&svg, &title, "η = V_z / V_h (climb positive)", "ν = V_i / V_h", &plot)?;
     println!("wrote {} and {}", csv_path.display(), svg.display());
     Ok(())

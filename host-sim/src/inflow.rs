@@ -1,11 +1,12 @@
 //! `host-sim inflow`: one evaluation of momentum theory (P1), the augmented equation (P13) or
 //! the ring vortex model (M3), in f32 by the crate and in f64 by the reference.
 
+use crate::presets::{self, ModelPreset};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
 use vrs_monitor::momentum::{self, MassFlow};
-use vrs_monitor::params::RvmConfig;
-use vrs_monitor::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
+use vrs_monitor::params::RvmConstants;
+use vrs_monitor::rvm::{FlightPoint, InflowSolution, RootChoice};
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::{self, ReferenceConfig};
 
@@ -41,6 +42,9 @@ pub struct Args {
     /// Inflow model.
     #[arg(long, value_enum, default_value_t = Model::Rvm)]
     pub model: Model,
+    /// RVM constants: paper, calibrated, or a preset TOML file.
+    #[arg(long, default_value = "calibrated")]
+    pub preset: String,
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
@@ -64,6 +68,7 @@ pub struct IterationsOut {
 #[derive(Serialize)]
 pub struct InflowOut {
     pub model: Model,
+    pub preset: String,
     pub eta: f32,
     pub mu_bar: f32,
     pub ct: f32,
@@ -88,13 +93,29 @@ pub fn status_names(s: Status) -> Vec<&'static str> {
     Status::NAMED.iter().filter(|(f, _)| s.contains(*f)).map(|(_, n)| *n).collect()
 }
 
-/// Builds the validated model, with the configuration error's message on failure.
-pub fn rvm_model(rings: u8, blades: u8) -> Result<RingVortexModel, String> {
-    RingVortexModel::new(RvmConfig::paper(rings, blades)).map_err(|e| format!("invalid configuration: {e}"))
+/// The f64 reference configuration of `constants`.
+pub fn reference_config(c: &RvmConstants, rings: u8, blades: u8) -> ReferenceConfig {
+    ReferenceConfig {
+        k_gamma: f64::from(c.k_gamma),
+        nu_peak: f64::from(c.nu_peak),
+        eta_peak: f64::from(c.eta_peak),
+        core_radius: f64::from(c.core_radius),
+        rings: usize::from(rings),
+        blades: usize::from(blades),
+        spacing_factor: f64::from(c.spacing_factor),
+    }
 }
 
 /// Evaluates `model` at one point in f32 (crate) and f64 (reference).
-pub fn evaluate(model: Model, eta: f32, mu_bar: f32, ct: f32, rings: u8, blades: u8) -> Result<InflowOut, String> {
+pub fn evaluate(
+    model: Model,
+    preset: &ModelPreset,
+    eta: f32,
+    mu_bar: f32,
+    ct: f32,
+    rings: u8,
+    blades: u8,
+) -> Result<InflowOut, String> {
     let (e, m) = (f64::from(eta), f64::from(mu_bar.abs()));
     let (sol, ring_count, roots): (InflowSolution, u8, Vec<f64>) = match model {
         Model::Mt | Model::Augmented => {
@@ -104,14 +125,15 @@ pub fn evaluate(model: Model, eta: f32, mu_bar: f32, ct: f32, rings: u8, blades:
             (sol, 0, reference::momentum_roots(e, m, model == Model::Augmented))
         }
         Model::Rvm => {
-            let rvm = rvm_model(rings, blades)?;
+            let rvm = preset.model(rings, blades)?;
             let s = rvm.solve(FlightPoint { eta, mu_bar, ct }, RootChoice::HoverSide);
-            let r = ReferenceConfig::paper(rings as usize, blades as usize).solve(e, m, f64::from(ct));
+            let r = reference_config(&preset.constants, rings, blades).solve(e, m, f64::from(ct));
             (s, rings, r.roots)
         }
     };
     Ok(InflowOut {
         model,
+        preset: preset.name.clone(),
         eta: sol.eta,
         mu_bar: sol.mu_bar,
         ct,
@@ -141,14 +163,15 @@ pub fn evaluate(model: Model, eta: f32, mu_bar: f32, ct: f32, rings: u8, blades:
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
-    let out = evaluate(a.model, a.eta, a.mu_bar, a.ct, a.rings, a.blades)?;
+    let preset = presets::model(&a.preset)?;
+    let out = evaluate(a.model, &preset, a.eta, a.mu_bar, a.ct, a.rings, a.blades)?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
         return Ok(());
     }
     println!(
-        "model {:?}: eta = {}, mu_bar = {}, C_T = {}, N_b = {}, N = {}",
-        out.model, out.eta, out.mu_bar, out.ct, out.blades, out.ring_count
+        "model {:?} (preset {}): eta = {}, mu_bar = {}, C_T = {}, N_b = {}, N = {}",
+        out.model, out.preset, out.eta, out.mu_bar, out.ct, out.blades, out.ring_count
     );
     println!(
         "  nu          = {:.6}   (f64 reference {:.6}, difference {:.2e})",

@@ -1,6 +1,7 @@
 //! host-sim: the std harness of vrs-monitor. Evaluates the no_std model, compares it with the
 //! f64 reference, and writes curves and plots. `host-sim --help` lists the commands.
 
+mod boundary_cmd;
 mod calibrate;
 mod castles_gray;
 mod curve;
@@ -27,6 +28,8 @@ enum Command {
     Kring(kring::Args),
     /// ν(η) for η ∈ [−3, 1] per ring count, with momentum theory and (P13), as CSV and SVG.
     Curve(curve::Args),
+    /// The VRS (heave-stability) boundary of a rotor per ring count: table, JSON, SVG.
+    Boundary(boundary_cmd::Args),
     /// Fit the RVM constants to the Castles & Gray data and to Johnson's zero-damping region.
     Calibrate(calibrate::Args),
 }
@@ -38,6 +41,7 @@ fn main() -> ExitCode {
         Command::Kring(a) => kring::run(&a),
         Command::Curve(a) => curve::run(&a),
         Command::Calibrate(a) => calibrate::run(&a),
+        Command::Boundary(a) => boundary_cmd::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -87,3 +87,70 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }
+
+/// A closed region outline of a plot.
+pub struct Region {
+    pub label: String,
+    pub outline: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    pub dashed: bool,
+}
+
+/// Writes an SVG of closed region outlines (filled lightly), axes from the data with margins.
+pub fn region_plot(path: &Path, title: &str, x_label: &str, y_label: &str, regions: &[Region]) -> Result<(), String> {
+    let (mut x1, mut y0, mut y1) = (1.2f64, -2.0f64, 0.5f64);
+    for r in regions {
+        for &(x, y) in &r.outline {
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
+    let err = |e: &dyn std::fmt::Display| format!("plotting {}: {e}", path.display());
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..x1 * 1.05, (y0 - 0.1)..(y1 + 0.1))
+        .map_err(|e| err(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(|e| err(&e))?;
+    for r in regions {
+        let color = r.color;
+        let mut closed = r.outline.clone();
+        if let Some(&first) = closed.first() {
+            closed.push(first);
+        }
+        if !r.dashed {
+            chart
+                .draw_series(std::iter::once(Polygon::new(r.outline.clone(), color.mix(0.15))))
+                .map_err(|e| err(&e))?;
+        }
+        let style = ShapeStyle { color: color.to_rgba(), filled: false, stroke_width: 2 };
+        let anno = if r.dashed {
+            chart.draw_series(DashedLineSeries::new(closed, 6, 4, style)).map_err(|e| err(&e))?
+        } else {
+            chart.draw_series(LineSeries::new(closed, style)).map_err(|e| err(&e))?
+        };
+        anno.label(r.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}

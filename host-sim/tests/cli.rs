@@ -86,3 +86,79 @@ fn curve_writes_csv_and_svg() {
     assert!(svg.starts_with("<svg") && svg.contains("ν = V_i / V_h"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `boundary --json` has the documented keys; the calibrated Dauphin regions are nested.
+#[test]
+fn boundary_json() {
+    let v = json(&["boundary", "--json"]);
+    assert_eq!(v["rotor"], "dauphin");
+    assert!((v["ct"].as_f64().unwrap() - 0.00675).abs() < 5e-5, "MODEL.md §8: C_T ≈ 0.0068");
+    let b = v["boundaries"].as_array().unwrap();
+    assert_eq!(b.len(), 2);
+    assert_eq!(b[0]["rings"], 2);
+    assert_eq!(b[1]["rings"], 3);
+    for bi in b {
+        let pts = bi["points"].as_array().unwrap();
+        assert_eq!(pts.len(), 12);
+        for p in pts {
+            assert!(p["mu_bar"].is_number() && p["eta_entry"].is_number() && p["eta_exit"].is_number());
+        }
+        assert!(bi["closes_at_mu_bar"].as_f64().unwrap() < 1.2);
+    }
+    let e2 = b[0]["points"][0]["eta_entry"].as_f64().unwrap();
+    let e3 = b[1]["points"][0]["eta_entry"].as_f64().unwrap();
+    assert!(e3 > e2, "N = 3 entry {e3} must lie nearer hover than N = 2's {e2}");
+}
+
+#[test]
+fn boundary_paper_preset_is_empty_and_writes_svg() {
+    let dir = std::env::temp_dir().join(format!("host-sim-boundary-{}", std::process::id()));
+    let v = json(&["boundary", "--preset", "paper", "--rings", "2", "--json", "--out", dir.to_str().unwrap()]);
+    assert_eq!(v["boundaries"][0]["empty"], true);
+    assert!(v["boundaries"][0]["closes_at_mu_bar"].is_null());
+    let svg = std::fs::read_to_string(dir.join("boundary.svg")).unwrap();
+    assert!(svg.contains("V_x / V_h") && svg.contains("Johnson 2005"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn rotor_and_preset_files_report_field_and_range() {
+    let dir = std::env::temp_dir().join(format!("host-sim-files-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rotor = dir.join("rotor.toml");
+    std::fs::write(
+        &rotor,
+        "radius_m = 5.0\nblades = 4\nsolidity = 0.5\nlift_slope_per_rad = 5.7\ntwist_deg = -8\nrotor_speed_rad_s = 30\nmass_kg = 3000\ndensity_kg_m3 = 1.2\n",
+    )
+    .unwrap();
+    let (ok, _, err) = host_sim(&["boundary", "--rotor", rotor.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(err.contains("solidity = 0.5 is outside the accepted range [0.01, 0.3]"), "{err}");
+    let preset = dir.join("model.toml");
+    std::fs::write(&preset, "k_gamma = 0.2\nnu_peak = 2.5\neta_peak = 1.5\ncore_radius = 0.1\nspacing_factor = 1\n")
+        .unwrap();
+    let (ok, _, err) = host_sim(&["inflow", "--eta", "-1", "--preset", preset.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(err.contains("eta_peak = 1.5 is outside the accepted range [-3, -0.5]"), "{err}");
+    std::fs::write(&preset, "k_gamma = 0.2\nnu_peak = 2.5\n").unwrap();
+    let (ok, _, err) = host_sim(&["inflow", "--eta", "-1", "--preset", preset.to_str().unwrap()]);
+    assert!(!ok && err.contains("missing field"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The shipped calibrated preset and the crate's constant (the monitor's default) agree.
+#[test]
+fn calibrated_preset_matches_the_crate_constant() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/presets/calibrated.toml")).unwrap();
+    let t: toml::Table = text.parse().unwrap();
+    let c = vrs_monitor::params::RvmConstants::CALIBRATED;
+    for (key, v) in [
+        ("k_gamma", c.k_gamma),
+        ("nu_peak", c.nu_peak),
+        ("eta_peak", c.eta_peak),
+        ("core_radius", c.core_radius),
+        ("spacing_factor", c.spacing_factor),
+    ] {
+        assert_eq!(t[key].as_float().unwrap() as f32, v, "{key}");
+    }
+}

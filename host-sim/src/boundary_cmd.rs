@@ -1,0 +1,173 @@
+//! `host-sim boundary`: the heave-stability (VRS) boundary of a rotor for each ring count, as
+//! a table, JSON and an SVG in V_x/V_h – V_z/V_h axes, with Johnson's 2005 zero-damping region.
+
+use crate::plot::{palette, region_plot, Region};
+use crate::presets;
+use clap::Args as ClapArgs;
+use serde::Serialize;
+use std::path::PathBuf;
+use std::time::Instant;
+use vrs_monitor::boundary::{RegionTable, BOUNDARY_NODES};
+use vrs_monitor::johnson2005;
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// Rotor: dauphin, castles-gray, or a rotor TOML file.
+    #[arg(long, default_value = "dauphin")]
+    pub rotor: String,
+    /// Model constants: paper, calibrated, or a preset TOML file.
+    #[arg(long, default_value = "calibrated")]
+    pub preset: String,
+    /// Ring counts, comma-separated (each 0–4).
+    #[arg(long, value_delimiter = ',', default_values_t = [2u8, 3])]
+    pub rings: Vec<u8>,
+    /// Machine-readable output.
+    #[arg(long)]
+    pub json: bool,
+    /// Write boundary.json and boundary.svg into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Serialize, Clone)]
+pub struct PointOut {
+    pub mu_bar: f32,
+    pub eta_entry: f32,
+    pub eta_exit: f32,
+}
+
+#[derive(Serialize, Clone)]
+pub struct BoundaryOut {
+    pub rings: u8,
+    pub points: Vec<PointOut>,
+    /// μ̄ where the region closes; null when empty or still open at μ̄ = 3.
+    pub closes_at_mu_bar: Option<f32>,
+    pub empty: bool,
+    /// Wall time of the boundary search on this machine, ms (host f32 code).
+    pub compute_ms: f64,
+}
+
+#[derive(Serialize)]
+pub struct Out {
+    pub rotor: String,
+    pub preset: String,
+    pub ct: f32,
+    pub v_h_m_s: f32,
+    pub boundaries: Vec<BoundaryOut>,
+    pub johnson_2005: Vec<PointOut>,
+}
+
+/// Computes the boundaries of `rings` for a rotor and model preset.
+pub fn compute(rotor: &str, preset: &str, rings: &[u8]) -> Result<Out, String> {
+    let r = presets::rotor(rotor)?;
+    let p = presets::model(preset)?;
+    let mut boundaries = Vec::new();
+    for &n in rings {
+        let m = p.model(n, r.rotor.blades)?;
+        let t0 = Instant::now();
+        let t = RegionTable::compute(&m, r.sigma_a(), r.ct());
+        let compute_ms = t0.elapsed().as_secs_f64() * 1e3;
+        boundaries.push(table_out(n, &t, compute_ms));
+    }
+    let johnson_2005 = (0..=19)
+        .filter_map(|i| {
+            let mu = 0.05 * i as f32;
+            johnson2005::zero_damping_points(mu).map(|(n, x)| PointOut { mu_bar: mu, eta_entry: n, eta_exit: x })
+        })
+        .chain(std::iter::once(PointOut { mu_bar: johnson2005::V_XM, eta_entry: -0.975, eta_exit: -0.975 }))
+        .collect();
+    Ok(Out {
+        rotor: r.name.clone(),
+        preset: p.name.clone(),
+        ct: r.ct(),
+        v_h_m_s: r.v_h_m_s(),
+        boundaries,
+        johnson_2005,
+    })
+}
+
+fn table_out(rings: u8, t: &RegionTable, compute_ms: f64) -> BoundaryOut {
+    let points = if t.empty {
+        Vec::new()
+    } else {
+        (0..BOUNDARY_NODES)
+            .map(|i| PointOut {
+                mu_bar: t.mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32,
+                eta_entry: t.eta_entry[i],
+                eta_exit: t.eta_exit[i],
+            })
+            .collect()
+    };
+    BoundaryOut {
+        rings,
+        points,
+        closes_at_mu_bar: (!t.empty && t.closes).then_some(t.mu_bar_max),
+        empty: t.empty,
+        compute_ms,
+    }
+}
+
+/// The boundary regions as plot outlines (entry from μ̄ = 0 out, exit back).
+pub fn regions(out: &Out) -> Vec<Region> {
+    let outline = |pts: &[PointOut]| -> Vec<(f64, f64)> {
+        let mut v: Vec<(f64, f64)> = pts.iter().map(|p| (f64::from(p.mu_bar), f64::from(p.eta_entry))).collect();
+        v.extend(pts.iter().rev().map(|p| (f64::from(p.mu_bar), f64::from(p.eta_exit))));
+        v
+    };
+    let mut r: Vec<Region> = out
+        .boundaries
+        .iter()
+        .enumerate()
+        .filter(|(_, b)| !b.empty)
+        .map(|(k, b)| Region {
+            label: format!("RVM, {} rings ({})", b.rings, out.preset),
+            outline: outline(&b.points),
+            color: palette(k + 2),
+            dashed: false,
+        })
+        .collect();
+    r.push(Region {
+        label: "Johnson 2005 zero damping".into(),
+        outline: outline(&out.johnson_2005),
+        color: plotters::style::RGBColor(0, 0, 0),
+        dashed: true,
+    });
+    r
+}
+
+pub fn run(a: &Args) -> Result<(), String> {
+    let out = compute(&a.rotor, &a.preset, &a.rings)?;
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let json = serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?;
+        std::fs::write(dir.join("boundary.json"), json).map_err(|e| e.to_string())?;
+        let title = format!("VRS boundary (Z_w > 0), rotor {}, preset {}, C_T = {:.4}", out.rotor, out.preset, out.ct);
+        region_plot(&dir.join("boundary.svg"), &title, "V_x / V_h", "V_z / V_h (climb positive)", &regions(&out))?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
+        return Ok(());
+    }
+    println!(
+        "VRS boundary: rotor {}, preset {}, C_T = {:.5}, V_h = {:.2} m/s",
+        out.rotor, out.preset, out.ct, out.v_h_m_s
+    );
+    for b in &out.boundaries {
+        if b.empty {
+            println!("  N = {}: no heave instability anywhere (empty boundary)", b.rings);
+            continue;
+        }
+        let closes = b
+            .closes_at_mu_bar
+            .map_or("does not close by mu_bar = 3".to_string(), |m| format!("closes at mu_bar = {m:.3}"));
+        println!("  N = {}: {closes} (search {:.1} ms)", b.rings, b.compute_ms);
+        println!("    {:>8} {:>10} {:>10}", "mu_bar", "eta_entry", "eta_exit");
+        for p in &b.points {
+            println!("    {:>8.3} {:>10.3} {:>10.3}", p.mu_bar, p.eta_entry, p.eta_exit);
+        }
+    }
+    if let Some(dir) = &a.out {
+        println!("wrote {} and {}", dir.join("boundary.json").display(), dir.join("boundary.svg").display());
+    }
+    Ok(())
+}
