@@ -173,3 +173,57 @@ fn derivatives_match_reference_differences() {
     );
     assert!(we.0 <= 5e-3 && wm.0 <= 5e-3);
 }
+
+/// The calibrated constants (the monitor's default: smaller core, larger k_Γ) on the grid
+/// the monitor meets: η ∈ [−4, 2] step 0.1 × μ̄ ∈ [0, 3] step 0.25 × C_T ∈ {0.004, 0.0068}
+/// × N_b ∈ {3, 4}, N = 2 and 3; same 3e-3 budget where the reference root is unique.
+#[test]
+fn calibrated_constants_within_budget() {
+    use vrs_monitor::params::RvmConstants;
+    let c = RvmConstants::CALIBRATED;
+    let mut pts = Vec::new();
+    for rings in [2u8, 3] {
+        for i in 0..=60 {
+            for j in 0..=12 {
+                for &ct in &[0.004, 0.0068] {
+                    for &nb in &[3u8, 4] {
+                        pts.push((rings, -4.0 + 0.1 * i as f64, 0.25 * j as f64, ct, nb));
+                    }
+                }
+            }
+        }
+    }
+    let rows = parallel_map(&pts, |&(rings, eta, mu, ct, nb)| {
+        let m = RingVortexModel::new(RvmConfig { constants: c, rings, blades: nb }).unwrap();
+        let (e32, m32, c32) = (eta as f32, mu as f32, ct as f32);
+        let s = m.solve(FlightPoint { eta: e32, mu_bar: m32, ct: c32 }, RootChoice::HoverSide);
+        let r = ReferenceConfig {
+            k_gamma: c.k_gamma as f64,
+            nu_peak: c.nu_peak as f64,
+            eta_peak: c.eta_peak as f64,
+            core_radius: c.core_radius as f64,
+            rings: rings as usize,
+            blades: nb as usize,
+            spacing_factor: c.spacing_factor as f64,
+        }
+        .solve(e32 as f64, m32 as f64, c32 as f64);
+        ((s.nu as f64 - r.nu).abs(), r.roots.len(), s.status.contains(Status::ROOT_NOT_UNIQUE), s.iterations.rings)
+    });
+    for rings in [2u8, 3] {
+        let sel: Vec<_> = pts.iter().zip(&rows).filter(|(p, _)| p.0 == rings).collect();
+        let unique: Vec<_> = sel.iter().filter(|(_, r)| r.1 == 1).collect();
+        let (wp, wr) = unique.iter().max_by(|a, b| a.1 .0.total_cmp(&b.1 .0)).map(|x| (x.0, x.1)).unwrap();
+        let non_unique = sel.len() - unique.len();
+        let flagged = sel.iter().filter(|(_, r)| r.2).count();
+        let max_iter = sel.iter().map(|(_, r)| r.3).max().unwrap();
+        report::report(
+            "rvm_reference",
+            &format!(
+                "calibrated constants, N = {rings}: {} points; worst |dnu| where unique {:.2e} at eta {:.1}, mu_bar {:.2}, C_T {}, N_b {}; non-unique (reference) {non_unique}, flagged {flagged}; most Newton steps {max_iter}",
+                sel.len(), wr.0, wp.1, wp.2, wp.3, wp.4
+            ),
+        );
+        assert!(wr.0 <= BUDGET, "N = {rings}: {}", wr.0);
+        assert!(max_iter < rvm::MAX_ITERATIONS);
+    }
+}
