@@ -105,6 +105,7 @@ pub fn rotor(spec: &str) -> Result<RotorPreset, String> {
 /// A model-constants file (TOML), as written by `host-sim calibrate`.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+#[allow(dead_code)] // the constants are read through RvmConstants; these fields check the keys
 struct ModelFile {
     name: Option<String>,
     k_gamma: f32,
@@ -132,16 +133,12 @@ impl ModelPreset {
     }
 }
 
-/// Parses a model-constants TOML text.
+/// Parses a model-constants TOML text. The constants deserialise straight into the crate's
+/// `RvmConstants` (its `serde` feature), as firmware tooling would load them; `ModelFile`
+/// adds the strict check for unknown keys and the optional name and provenance.
 pub fn parse_model(name: &str, text: &str) -> Result<ModelPreset, String> {
     let f: ModelFile = toml::from_str(text).map_err(|e| format!("model preset {name}: {e}"))?;
-    let constants = RvmConstants {
-        k_gamma: f.k_gamma,
-        nu_peak: f.nu_peak,
-        eta_peak: f.eta_peak,
-        core_radius: f.core_radius,
-        spacing_factor: f.spacing_factor,
-    };
+    let constants: RvmConstants = toml::from_str(text).map_err(|e| format!("model preset {name}: {e}"))?;
     let p = ModelPreset { name: f.name.unwrap_or_else(|| name.to_string()), constants };
     p.model(2, 4)?; // validates every constant
     Ok(p)
