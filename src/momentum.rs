@@ -113,3 +113,39 @@ pub fn solve(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> MomentumSolution {
     let (nu_eta, nu_mu) = if g_nu > 0.0 { (-g_eta / g_nu, -g_mu / g_nu) } else { (0.0, 0.0) };
     MomentumSolution { nu, nu_eta, nu_mu, iterations, status: status.with_if(Status::NOT_CONVERGED, !converged) }
 }
+
+/// (P1) on the windmill branch: the smallest positive root of h(ν) = ν²((ν + η)² + μ̄²) − 1
+/// (the root reached from fast descent), with its derivatives. Where (P1) has one root it is
+/// that root. h rises from −1 at ν = 0 to its first local maximum at
+/// ν₁ = (−3η − sqrt(η² − 8μ̄²)) / 4 (when η < 0 and η² ≥ 8μ̄²); when h(ν₁) ≥ 0 the windmill
+/// root is bracketed in (0, ν₁], else the only root is the helicopter one.
+pub fn solve_windmill(eta: f32, mu_bar: f32) -> MomentumSolution {
+    let (e, s_eta) = limits::eta(eta);
+    let (mu, s_mu) = limits::mu_bar(mu_bar);
+    if (s_eta | s_mu).is_unusable() {
+        return MomentumSolution::UNUSABLE;
+    }
+    let c = mu * mu;
+    let disc = e * e - 8.0 * c;
+    let h = |nu: f32| {
+        let w = nu + e;
+        (nu * nu * (w * w + c) - 1.0, 2.0 * nu * (w * w + c) + 2.0 * nu * nu * w)
+    };
+    if e < 0.0 && disc >= 0.0 {
+        let nu1 = 0.25 * (-3.0 * e - libm::sqrtf(disc));
+        if nu1 > 0.0 && h(nu1).0 >= 0.0 {
+            let root = bracketed_newton(h, 0.5 * nu1, 0.0, nu1, MAX_ITERATIONS, TOLERANCE);
+            let nu = root.x;
+            let w = nu + e;
+            let g_nu = 2.0 * nu * (c + w * w) + 2.0 * nu * nu * w;
+            let (nu_eta, nu_mu) = if libm::fabsf(g_nu) > 1e-9 {
+                (-(2.0 * nu * nu * w) / g_nu, -(2.0 * nu * nu * mu) / g_nu)
+            } else {
+                (0.0, 0.0)
+            };
+            let status = (s_eta | s_mu).with_if(Status::NOT_CONVERGED, !root.converged);
+            return MomentumSolution { nu, nu_eta, nu_mu, iterations: root.iterations, status };
+        }
+    }
+    solve(MassFlow::Plain, eta, mu_bar)
+}

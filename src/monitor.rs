@@ -5,6 +5,8 @@
 //! unusable input.
 
 use crate::boundary::RegionTable;
+use crate::inflow::InflowModel;
+use crate::models::{AnyModel, ComparisonModel};
 use crate::params::{ParamError, RvmConfig, RvmConstants};
 use crate::rotor::{Rotor, RotorError};
 use crate::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
@@ -30,6 +32,18 @@ pub struct Hysteresis {
     pub invalid_hold_s: f32,
 }
 
+/// The inflow model the monitor uses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum MonitorModel {
+    /// The RVM with these constants: Warning inside the N = 2 region, Caution inside N = 3.
+    Rvm(RvmConstants),
+    /// A comparison model: Warning inside its own heave-unstable region; it has no advance
+    /// warning, so `Caution` never appears.
+    Comparison(ComparisonModel),
+}
+
 /// Everything the monitor is configured with.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -37,8 +51,8 @@ pub struct Hysteresis {
 pub struct MonitorConfig {
     /// The main rotor.
     pub rotor: Rotor,
-    /// RVM constants ([`RvmConstants::CALIBRATED`] by default).
-    pub constants: RvmConstants,
+    /// The inflow model (the RVM with [`RvmConstants::CALIBRATED`] by default).
+    pub model: MonitorModel,
     /// Nominal mass, kg (0.1 ..= 1e5): sets the boundary's C_T, and Z_w when only thrust is
     /// measured.
     pub nominal_mass_kg: f32,
@@ -55,7 +69,7 @@ impl MonitorConfig {
     /// 1 s entry / 2 s exit hysteresis, 1 s invalid hold, 1 s acceleration filter.
     pub const DAUPHIN: MonitorConfig = MonitorConfig {
         rotor: Rotor::DAUPHIN,
-        constants: RvmConstants::CALIBRATED,
+        model: MonitorModel::Rvm(RvmConstants::CALIBRATED),
         nominal_mass_kg: 3500.0,
         nominal_density_kg_m3: 1.225,
         hysteresis: Hysteresis { entry_s: 1.0, exit_s: 2.0, invalid_hold_s: 1.0 },
@@ -323,7 +337,8 @@ pub struct Outputs {
     pub ct: f32,
     /// Criteria with N = 2 (Warning boundary).
     pub rings_2: RingCriteria,
-    /// Criteria with N = 3 (Caution boundary).
+    /// Criteria with N = 3 (Caution boundary); for a comparison model, the same model as
+    /// `rings_2` with an empty region.
     pub rings_3: RingCriteria,
     /// Filtered dV_z/dt, m/s² (negative: descent rate increasing).
     pub vz_rate_m_s2: f32,
@@ -339,8 +354,8 @@ pub struct Outputs {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Monitor {
     config: MonitorConfig,
-    model_2: RingVortexModel,
-    model_3: RingVortexModel,
+    model_2: AnyModel,
+    model_3: AnyModel,
     boundary_2: RegionTable,
     boundary_3: RegionTable,
     level: AlertLevel,
@@ -368,9 +383,13 @@ impl Monitor {
         check("hysteresis.invalid_hold_s", config.hysteresis.invalid_hold_s, 0.0, 10.0)?;
         check("accel_filter_s", config.accel_filter_s, 0.05, 10.0)?;
         let blades = config.rotor.blades;
-        let model = |rings| RingVortexModel::new(RvmConfig { constants: config.constants, rings, blades });
-        let model_2 = model(2).map_err(ConfigError::Model)?;
-        let model_3 = model(3).map_err(ConfigError::Model)?;
+        let (model_2, model_3, two_levels) = match config.model {
+            MonitorModel::Rvm(constants) => {
+                let model = |rings| RingVortexModel::new(RvmConfig { constants, rings, blades }).map(AnyModel::Rvm);
+                (model(2).map_err(ConfigError::Model)?, model(3).map_err(ConfigError::Model)?, true)
+            }
+            MonitorModel::Comparison(m) => (AnyModel::Comparison(m), AnyModel::Comparison(m), false),
+        };
         let r = &config.rotor;
         let ct = r.thrust_coefficient(config.nominal_mass_kg * G, config.nominal_density_kg_m3, r.rotor_speed_rad_s);
         check("nominal C_T (from mass, density, rotor)", ct, crate::limits::CT_MIN, crate::limits::CT_MAX)?;
@@ -380,7 +399,7 @@ impl Monitor {
             model_2,
             model_3,
             boundary_2: RegionTable::compute(&model_2, sigma_a, ct),
-            boundary_3: RegionTable::compute(&model_3, sigma_a, ct),
+            boundary_3: if two_levels { RegionTable::compute(&model_3, sigma_a, ct) } else { RegionTable::EMPTY },
             level: AlertLevel::Invalid,
             pending: AlertLevel::Invalid,
             pending_s: 0.0,

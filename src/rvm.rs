@@ -110,20 +110,38 @@ impl InflowSolution {
         if m.status.is_unusable() {
             return InflowSolution::unusable(0);
         }
-        let eta = limits::eta(eta).0;
+        let mut s = InflowSolution::without_rings(
+            limits::eta(eta).0,
+            limits::mu_bar(mu_bar).0,
+            m.nu,
+            m.nu_eta,
+            m.nu_mu,
+            m.status,
+        );
+        s.iterations.momentum = m.iterations;
+        s
+    }
+
+    /// A solution of a model without rings: η and μ̄ as used, ν and its derivatives, flags.
+    pub fn without_rings(eta: f32, mu_bar: f32, nu: f32, nu_eta: f32, nu_mu: f32, status: Status) -> InflowSolution {
         InflowSolution {
             eta,
-            mu_bar: limits::mu_bar(mu_bar).0,
-            nu: m.nu,
-            nu0: m.nu,
-            eta_plus_nu: eta + m.nu,
-            nu_eta: m.nu_eta,
-            nu_mu: m.nu_mu,
+            mu_bar,
+            nu,
+            nu0: nu,
+            eta_plus_nu: eta + nu,
+            nu_eta,
+            nu_mu,
             rings: [Ring::default(); MAX_RINGS],
             ring_count: 0,
-            iterations: Iterations { momentum: m.iterations, rings: 0, scanned: false },
-            status: m.status,
+            iterations: Iterations::default(),
+            status,
         }
+    }
+
+    /// The result for unusable (non-finite) inputs: NaN values flagged `INPUT_NOT_FINITE`.
+    pub fn unusable_input() -> InflowSolution {
+        InflowSolution::unusable(0)
     }
 
     fn unusable(ring_count: u8) -> InflowSolution {

@@ -4,7 +4,10 @@
 use proptest::prelude::*;
 use std::sync::OnceLock;
 use vrs_monitor::frames::rotor_airspeed;
-use vrs_monitor::monitor::{AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, Thrust, G};
+use vrs_monitor::models::ComparisonModel;
+use vrs_monitor::monitor::{
+    AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, MonitorModel, Thrust, G,
+};
 
 mod report;
 
@@ -238,7 +241,9 @@ fn configuration_errors_name_the_field() {
         "rotor: solidity = 0.9 is outside the accepted range [0.01, 0.3]"
     );
     let mut c = MonitorConfig::DAUPHIN;
-    c.constants.k_gamma = 2.0;
+    let mut k = vrs_monitor::params::RvmConstants::CALIBRATED;
+    k.k_gamma = 2.0;
+    c.model = MonitorModel::Rvm(k);
     assert_eq!(Monitor::new(c).unwrap_err().to_string(), "model: k_gamma = 2 is outside the accepted range [0, 1]");
 }
 
@@ -313,5 +318,26 @@ proptest! {
                 prop_assert!(out.eta.is_finite() && out.mu_bar.is_finite() && out.rings_2.nu.is_finite() && out.rings_3.z_w_per_s.is_finite());
             }
         }
+    }
+}
+
+/// The monitor configured with Johnson's 2005 model: Warning exactly inside his zero-damping
+/// region (μ̄ = 0: −1.5 < η < −0.45), never Caution.
+#[test]
+fn monitor_with_johnson_2005() {
+    let mut c = MonitorConfig::DAUPHIN;
+    c.model = MonitorModel::Comparison(ComparisonModel::Johnson2005 { kappa: 1.0, f: 1.0 });
+    let m = Monitor::new(c).unwrap();
+    assert!(m.caution_boundary().empty);
+    let (e, x) = m.warning_boundary().interval(0.0).unwrap();
+    assert!((e + 0.45).abs() < 2e-3 && (x + 1.5).abs() < 2e-3, "({e}, {x})");
+    for (eta, want) in [
+        (0.0, AlertLevel::Clear),
+        (-0.4, AlertLevel::Clear),
+        (-0.5, AlertLevel::Warning),
+        (-1.4, AlertLevel::Warning),
+        (-1.6, AlertLevel::Clear),
+    ] {
+        assert_eq!(m.clone().update(0.1, &at(0.0, eta)).level, want, "eta {eta}");
     }
 }
