@@ -25,7 +25,7 @@ fn inputs(p: FlightPoint) -> Option<(f32, f32, Status)> {
 /// windmill below. Returns (ν, ν_η, ν_μ).
 fn momentum_outside(eta: f32, mu: f32, lo: f32) -> (f32, f32, f32) {
     let m: MomentumSolution =
-        if eta < lo { momentum::solve_windmill(eta, mu) } else { momentum::solve(MassFlow::Plain, eta, mu) };
+        if eta <= lo { momentum::solve_windmill(eta, mu) } else { momentum::solve(MassFlow::Plain, eta, mu) };
     (m.nu, m.nu_eta, m.nu_mu)
 }
 

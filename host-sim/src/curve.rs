@@ -1,7 +1,7 @@
 //! `host-sim curve`: ν(η) for η ∈ [−3, 1] per ring count, momentum theory (P3/P5 or P1) and
 //! (P13) beside them, as CSV and an SVG plot.
 
-use crate::plot::{line_plot, palette, Series};
+use crate::plot::{line_plot, palette, Series, Style};
 use crate::presets;
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
@@ -68,19 +68,19 @@ pub fn run(a: &Args) -> Result<(), String> {
             label: "momentum theory (P1/P3)".into(),
             points: std::mem::take(&mut series[0]),
             color: RGBColor(0, 0, 0),
-            dashed: true,
+            style: Style::Dashed,
         },
         Series {
             label: "windmill branch (P5)".into(),
             points: std::mem::take(&mut series[1]),
             color: RGBColor(90, 90, 90),
-            dashed: true,
+            style: Style::Dashed,
         },
         Series {
             label: "augmented (P13)".into(),
             points: std::mem::take(&mut series[2]),
             color: RGBColor(120, 120, 120),
-            dashed: false,
+            style: Style::Line,
         },
     ];
     plot.retain(|s| !s.points.is_empty());
@@ -89,7 +89,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             label: format!("RVM, {n} rings"),
             points: std::mem::take(&mut series[3 + k]),
             color: palette(k),
-            dashed: false,
+            style: Style::Line,
         });
     }
     let svg = a.out.join("curve.svg");

@@ -7,8 +7,10 @@ mod castles_gray;
 mod curve;
 mod inflow;
 mod kring;
+mod model_spec;
 mod plot;
 mod presets;
+mod validate;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -28,6 +30,8 @@ enum Command {
     Kring(kring::Args),
     /// ν(η) for η ∈ [−3, 1] per ring count, with momentum theory and (P13), as CSV and SVG.
     Curve(curve::Args),
+    /// Every model against wind-tunnel data (RMS, largest error, peak), table, JSON, SVG.
+    Validate(validate::Args),
     /// The VRS (heave-stability) boundary of a rotor per ring count: table, JSON, SVG.
     Boundary(boundary_cmd::Args),
     /// Fit the RVM constants to the Castles & Gray data and to Johnson's zero-damping region.
@@ -42,6 +46,7 @@ fn main() -> ExitCode {
         Command::Curve(a) => curve::run(&a),
         Command::Calibrate(a) => calibrate::run(&a),
         Command::Boundary(a) => boundary_cmd::run(&a),
+        Command::Validate(a) => validate::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -3,12 +3,21 @@
 use plotters::prelude::*;
 use std::path::Path;
 
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    Line,
+    Dashed,
+    /// Markers only (data).
+    Points,
+}
+
 /// One series of a plot.
 pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
     pub color: RGBColor,
-    pub dashed: bool,
+    pub style: Style,
 }
 
 /// A colour per index, readable on white.
@@ -62,18 +71,28 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
         let color = s.color;
         let style = ShapeStyle { color: color.to_rgba(), filled: false, stroke_width: 2 };
         let data: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
-        if s.dashed {
-            chart
-                .draw_series(DashedLineSeries::new(data, 6, 4, style))
-                .map_err(|e| err(&e))?
-                .label(s.label.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-        } else {
-            chart
-                .draw_series(LineSeries::new(data, style))
-                .map_err(|e| err(&e))?
-                .label(s.label.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        match s.style {
+            Style::Dashed => {
+                chart
+                    .draw_series(DashedLineSeries::new(data, 6, 4, style))
+                    .map_err(|e| err(&e))?
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            }
+            Style::Line => {
+                chart
+                    .draw_series(LineSeries::new(data, style))
+                    .map_err(|e| err(&e))?
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            }
+            Style::Points => {
+                chart
+                    .draw_series(data.into_iter().map(|p| Circle::new(p, 3, style)))
+                    .map_err(|e| err(&e))?
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, color));
+            }
         }
     }
     chart

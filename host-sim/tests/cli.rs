@@ -165,3 +165,41 @@ fn calibrated_preset_matches_the_crate_constant() {
         assert_eq!(t[key].as_float().unwrap() as f32, v, "{key}");
     }
 }
+
+/// `validate castles-gray` over the shipped table: every row read, each model reported.
+#[test]
+fn validate_castles_gray_json() {
+    let v = json(&["validate", "castles-gray", "--json"]);
+    assert_eq!(v["data"]["n_points"], 144);
+    let models = v["models"].as_array().unwrap();
+    assert_eq!(models.len(), 8);
+    for m in models {
+        for key in ["name", "rms", "max_abs", "n_points", "peak_nu", "peak_eta"] {
+            assert!(m.get(key).is_some(), "missing {key}");
+        }
+        assert_eq!(m["n_points"], 142);
+    }
+}
+
+/// The RMS on a 3-point file against a hand computation with Young's closed form
+/// (ν = 1 − η on [−1.5, 0], 7 + 3η below): λ2 = 0, 1.0, 1.75 give ν = 1, 2, 1.75 against
+/// λ1 = 1.1, 1.9, 1.6, errors −0.1, 0.1, 0.15: RMS = sqrt((0.01 + 0.01 + 0.0225)/3) = 0.119024,
+/// largest 0.15.
+#[test]
+fn validate_rms_matches_hand_computation() {
+    let dir = std::env::temp_dir().join(format!("host-sim-val-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("three.csv");
+    std::fs::write(
+        &f,
+        "run,ct,rpm,v_over_omega_r,theta_075_deg,delta_cq,lambda2_descent_over_vh,lambda1_thrust,lambda1_torque\n\
+         1,0.004,1200,0,8.8,0.0003,0,1.10,\n1,0.004,1200,0.045,8.7,0.00025,1.0,1.90,\n1,0.004,1200,0.078,4.1,0.00001,1.75,1.60,\n",
+    )
+    .unwrap();
+    let v = json(&["validate", "castles-gray", "--data", f.to_str().unwrap(), "--models", "young", "--json"]);
+    let m = &v["models"][0];
+    assert_eq!(m["n_points"], 3);
+    assert!((m["rms"].as_f64().unwrap() - 0.119024).abs() < 1e-5, "{}", m["rms"]);
+    assert!((m["max_abs"].as_f64().unwrap() - 0.15).abs() < 1e-5);
+    std::fs::remove_dir_all(&dir).ok();
+}

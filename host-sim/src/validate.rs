@@ -1,0 +1,255 @@
+//! `host-sim validate castles-gray`: every model against the Castles & Gray (1951)
+//! wind-tunnel points: RMS and largest error of ν against λ1 (thrust) over λ2 ∈ [0, 2.4], per
+//! run and overall, the predicted peak against the data's, and a plot.
+//!
+//! Anomalies of the table are handled as SOURCES.md documents them: only λ2 is used as the
+//! descent rate (so Run 34's shifted V/ΩR column and Run 38's V/ΩR do not enter), λ1 values are
+//! used as printed (Run 14 rows 3–4 included), and a hover row printed with dashes keeps
+//! λ2 = 0 but has no λ1 to compare.
+
+use crate::castles_gray::{self, Point};
+use crate::model_spec::ModelSpec;
+use crate::plot::{line_plot, palette, Series, Style};
+use clap::{Args as ClapArgs, ValueEnum};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use vrs_monitor::inflow::InflowModel;
+use vrs_monitor::models::AnyModel;
+use vrs_monitor::rvm::{FlightPoint, RootChoice};
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Dataset {
+    /// NACA TN 2474, Table I (6-ft rotor, 3 blades, untwisted).
+    CastlesGray,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// The data set.
+    #[arg(value_enum)]
+    pub dataset: Dataset,
+    /// A file with the same columns instead of the shipped table.
+    #[arg(long)]
+    pub data: Option<PathBuf>,
+    /// Models, comma-separated, or `all`.
+    #[arg(long, value_delimiter = ',', default_value = "all")]
+    pub models: Vec<String>,
+    /// Machine-readable output.
+    #[arg(long)]
+    pub json: bool,
+    /// Write validation.json and validation.svg into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// Largest λ2 compared (the range of the table's descents).
+pub const LAMBDA2_MAX: f64 = 2.4;
+/// Number of blades of the model rotor.
+pub const BLADES: u8 = 3;
+/// Bin width in λ2 for the data's mean curve (its peak is the data's peak).
+pub const PEAK_BIN: f64 = 0.1;
+
+#[derive(Serialize, Clone)]
+pub struct RunOut {
+    pub run: u32,
+    pub rms: f64,
+    pub max_abs: f64,
+    pub n_points: usize,
+}
+
+#[derive(Serialize, Clone)]
+pub struct ModelOut {
+    pub name: String,
+    pub rms: f64,
+    pub max_abs: f64,
+    pub n_points: usize,
+    /// Peak of the model's ν(η) over η ∈ [−2.4, 0] at the data's mean C_T.
+    pub peak_nu: f64,
+    pub peak_eta: f64,
+    /// Model peak minus data peak (value and location in η).
+    pub peak_nu_error: f64,
+    pub peak_eta_error: f64,
+    pub runs: Vec<RunOut>,
+}
+
+#[derive(Serialize)]
+pub struct DataOut {
+    pub file: String,
+    /// Rows read (every row of the table).
+    pub n_points: usize,
+    /// Rows compared (λ1 present, λ2 ≤ 2.4).
+    pub n_compared: usize,
+    pub rejected: Vec<String>,
+    /// Peak of the data's mean curve (bins of 0.1 in λ2).
+    pub peak_nu: f64,
+    pub peak_eta: f64,
+}
+
+#[derive(Serialize)]
+pub struct Out {
+    pub models: Vec<ModelOut>,
+    pub data: DataOut,
+}
+
+fn rms(errors: &[f64]) -> f64 {
+    (errors.iter().map(|e| e * e).sum::<f64>() / errors.len().max(1) as f64).sqrt()
+}
+
+fn max_abs(errors: &[f64]) -> f64 {
+    errors.iter().fold(0.0, |m, e| m.max(e.abs()))
+}
+
+/// The data's peak: the largest bin mean of λ1 (bins of [`PEAK_BIN`] in λ2), at the bin's
+/// mean λ2 (η = −λ2).
+pub fn data_peak(points: &[&Point]) -> (f64, f64) {
+    let mut bins: BTreeMap<i64, (f64, f64, usize)> = BTreeMap::new();
+    for p in points {
+        let b = bins.entry((p.lambda2 / PEAK_BIN).round() as i64).or_default();
+        b.0 += p.lambda1_thrust.unwrap_or(0.0);
+        b.1 += p.lambda2;
+        b.2 += 1;
+    }
+    bins.values().map(|&(s, l, n)| (s / n as f64, -l / n as f64)).fold((f64::NEG_INFINITY, 0.0), |a, b| {
+        if b.0 > a.0 {
+            b
+        } else {
+            a
+        }
+    })
+}
+
+/// ν of `model` at η = −λ2 for a point's C_T.
+fn model_nu(model: &AnyModel, eta: f64, ct: f64) -> f64 {
+    f64::from(model.solve(FlightPoint { eta: eta as f32, mu_bar: 0.0, ct: ct as f32 }, RootChoice::HoverSide).nu)
+}
+
+/// Compares every model with the points.
+pub fn validate(
+    file: String,
+    all: &[Point],
+    rejected: Vec<String>,
+    models: &[(String, ModelSpec)],
+) -> Result<Out, String> {
+    let compared: Vec<&Point> = all.iter().filter(|p| p.lambda1_thrust.is_some() && p.lambda2 <= LAMBDA2_MAX).collect();
+    if compared.is_empty() {
+        return Err(format!("{file}: no point with lambda1_thrust and lambda2 <= {LAMBDA2_MAX}"));
+    }
+    let (dpeak_nu, dpeak_eta) = data_peak(&compared);
+    let mean_ct = compared.iter().map(|p| p.ct).sum::<f64>() / compared.len() as f64;
+    let mut out = Vec::new();
+    for (name, spec) in models {
+        let m = spec.build(2, BLADES)?;
+        let errs: Vec<(u32, f64)> = compared
+            .iter()
+            .map(|p| (p.run, model_nu(&m, -p.lambda2, p.ct) - p.lambda1_thrust.unwrap_or(0.0)))
+            .collect();
+        let all_e: Vec<f64> = errs.iter().map(|e| e.1).collect();
+        let mut runs: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
+        for (r, e) in &errs {
+            runs.entry(*r).or_default().push(*e);
+        }
+        let (peak_nu, peak_eta) = (0..=240)
+            .map(|i| {
+                let eta = -0.01 * i as f64;
+                (model_nu(&m, eta, mean_ct), eta)
+            })
+            .fold((f64::NEG_INFINITY, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        out.push(ModelOut {
+            name: name.clone(),
+            rms: rms(&all_e),
+            max_abs: max_abs(&all_e),
+            n_points: all_e.len(),
+            peak_nu,
+            peak_eta,
+            peak_nu_error: peak_nu - dpeak_nu,
+            peak_eta_error: peak_eta - dpeak_eta,
+            runs: runs
+                .into_iter()
+                .map(|(run, e)| RunOut { run, rms: rms(&e), max_abs: max_abs(&e), n_points: e.len() })
+                .collect(),
+        });
+    }
+    Ok(Out {
+        models: out,
+        data: DataOut {
+            file,
+            n_points: all.len(),
+            n_compared: compared.len(),
+            rejected,
+            peak_nu: dpeak_nu,
+            peak_eta: dpeak_eta,
+        },
+    })
+}
+
+/// The validation plot: data points over every model's ν(λ2) at the data's mean C_T.
+pub fn plot(path: &std::path::Path, all: &[Point], models: &[(String, ModelSpec)]) -> Result<(), String> {
+    let pts: Vec<&Point> = all.iter().filter(|p| p.lambda1_thrust.is_some()).collect();
+    let mean_ct = pts.iter().map(|p| p.ct).sum::<f64>() / pts.len().max(1) as f64;
+    let mut series = vec![Series {
+        label: "Castles & Gray 1951 (λ1 from thrust)".into(),
+        points: pts.iter().map(|p| (p.lambda2, p.lambda1_thrust.unwrap_or(f64::NAN))).collect(),
+        color: plotters::style::RGBColor(0, 0, 0),
+        style: Style::Points,
+    }];
+    for (k, (name, spec)) in models.iter().enumerate() {
+        let m = spec.build(2, BLADES)?;
+        let curve = (0..=240).map(|i| (0.01 * i as f64, model_nu(&m, -0.01 * i as f64, mean_ct))).collect();
+        series.push(Series { label: name.clone(), points: curve, color: palette(k), style: Style::Line });
+    }
+    line_plot(
+        path,
+        &format!("Castles & Gray: induced velocity in axial descent (models at C_T = {mean_ct:.4}, N_b = 3, N = 2)"),
+        "λ2 = −η = descent rate / V_h",
+        "ν = λ1 = V_i / V_h",
+        &series,
+    )
+}
+
+pub fn run(a: &Args) -> Result<(), String> {
+    let Dataset::CastlesGray = a.dataset;
+    let (file, points, bad) = castles_gray::load(a.data.as_deref())?;
+    let rejected: Vec<String> = bad.iter().map(|b| format!("line {}: {}", b.line, b.reason)).collect();
+    for r in &rejected {
+        eprintln!("{file}: {r}");
+    }
+    let models = ModelSpec::parse_list(&a.models)?;
+    let out = validate(file, &points, rejected, &models)?;
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::write(dir.join("validation.json"), serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?)
+            .map_err(|e| e.to_string())?;
+        plot(&dir.join("validation.svg"), &points, &models)?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
+        return Ok(());
+    }
+    println!(
+        "Castles & Gray: {} rows read, {} compared (λ1 from thrust, λ2 ≤ {LAMBDA2_MAX}); data peak ν = {:.3} at η = {:.2}",
+        out.data.n_points, out.data.n_compared, out.data.peak_nu, out.data.peak_eta
+    );
+    println!("{:<16} {:>7} {:>8} {:>8} {:>9} {:>10}", "model", "RMS", "max|e|", "peak ν", "peak η", "Δpeak ν/η");
+    for m in &out.models {
+        println!(
+            "{:<16} {:>7.3} {:>8.3} {:>8.3} {:>9.2} {:>+5.2}/{:<+5.2}",
+            m.name, m.rms, m.max_abs, m.peak_nu, m.peak_eta, m.peak_nu_error, m.peak_eta_error
+        );
+    }
+    println!("RMS per run:");
+    let runs: Vec<u32> = out.models.first().map(|m| m.runs.iter().map(|r| r.run).collect()).unwrap_or_default();
+    print!("{:<16}", "model \\ run");
+    for r in &runs {
+        print!(" {r:>6}");
+    }
+    println!();
+    for m in &out.models {
+        print!("{:<16}", m.name);
+        for r in &m.runs {
+            print!(" {:>6.3}", r.rms);
+        }
+        println!();
+    }
+    Ok(())
+}
