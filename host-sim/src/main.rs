@@ -10,6 +10,8 @@ mod kring;
 mod model_spec;
 mod plot;
 mod presets;
+mod profile;
+mod replay;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -30,6 +32,10 @@ enum Command {
     Kring(kring::Args),
     /// ν(η) for η ∈ [−3, 1] per ring count, with momentum theory and (P13), as CSV and SVG.
     Curve(curve::Args),
+    /// Write a synthetic descent profile in the replay format.
+    Profile(profile::Args),
+    /// Stream a descent profile (CSV) through the monitor; bad rows are listed, good rows kept.
+    Replay(replay::Args),
     /// Every model against wind-tunnel data (RMS, largest error, peak), table, JSON, SVG.
     Validate(validate::Args),
     /// The VRS (heave-stability) boundary of a rotor per ring count: table, JSON, SVG.
@@ -40,6 +46,15 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Command::Replay(a) = &cli.command {
+        return match replay::run(a) {
+            Ok(code) => ExitCode::from(code),
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     let result = match cli.command {
         Command::Inflow(a) => inflow::run(&a),
         Command::Kring(a) => kring::run(&a),
@@ -47,6 +62,8 @@ fn main() -> ExitCode {
         Command::Calibrate(a) => calibrate::run(&a),
         Command::Boundary(a) => boundary_cmd::run(&a),
         Command::Validate(a) => validate::run(&a),
+        Command::Replay(_) => Ok(()),
+        Command::Profile(a) => profile::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -203,3 +203,65 @@ fn validate_rms_matches_hand_computation() {
     assert!((m["max_abs"].as_f64().unwrap() - 0.15).abs() < 1e-5);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Replay: five kinds of bad rows among good ones — a missing field, a value that is not a
+/// number, time not increasing, an implausible value, a non-finite value. Every good row is in
+/// the output (by its line number), every bad row is reported with its line, and the exit
+/// status is 3.
+#[test]
+fn replay_reports_bad_rows_and_keeps_good_ones() {
+    let dir = std::env::temp_dir().join(format!("host-sim-replay-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("in.csv");
+    let rows = [
+        "time_s,vx_m_s,vz_m_s,mass_kg,density_kg_m3",
+        "0.0,0,0,3500,1.225",    // 2 good
+        "0.1,0,-1,3500,1.225",   // 3 good
+        "0.2,0",                 // 4 missing field
+        "0.3,0,abc,3500,1.225",  // 5 not a number
+        "0.4,0,-2,3500,1.225",   // 6 good
+        "0.35,0,-2,3500,1.225",  // 7 time not increasing
+        "0.5,0,-500,3500,1.225", // 8 implausible (|V_z| > 150 m/s)
+        "0.6,0,inf,3500,1.225",  // 9 not finite
+        "0.7,0,-3,3500,1.225",   // 10 good
+    ];
+    std::fs::write(&input, rows.join("\n") + "\n").unwrap();
+    let output = dir.join("out.csv");
+    let out = Command::new(env!("CARGO_BIN_EXE_host-sim"))
+        .args(["replay", input.to_str().unwrap(), "-o", output.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(3), "exit status says rows were rejected");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    for (line, what) in
+        [(4, "missing"), (5, "not a number"), (7, "does not increase"), (8, "implausible"), (9, "not finite")]
+    {
+        assert!(stderr.contains(&format!(":{line}: rejected:")), "line {line} not reported: {stderr}");
+        let l = stderr.lines().find(|l| l.contains(&format!(":{line}: rejected:"))).unwrap();
+        assert!(l.contains(what), "line {line}: {l}");
+    }
+    let summary: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["rows_read"], 9);
+    assert_eq!(summary["rows_processed"], 4);
+    assert_eq!(summary["rows_rejected"], 5);
+    assert_eq!(summary["bad_rows"].as_array().unwrap().len(), 5);
+    let csv = std::fs::read_to_string(&output).unwrap();
+    let lines: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(lines, ["2", "3", "6", "10"]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A clean synthetic profile replays with exit status 0 and reaches Warning in the ramp.
+#[test]
+fn profile_then_replay() {
+    let dir = std::env::temp_dir().join(format!("host-sim-profile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("p.csv");
+    let (ok, _, err) = host_sim(&["profile", "constant-vx", "--vx-over-vh", "0", "-o", p.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let v = json(&["replay", p.to_str().unwrap(), "--json"]);
+    assert_eq!(v["rows_rejected"], 0);
+    assert!(v["first_warning_s"].as_f64().unwrap() > v["first_caution_s"].as_f64().unwrap());
+    assert!(v["warning_lead_s"].as_f64().unwrap() > 0.0);
+    std::fs::remove_dir_all(&dir).ok();
+}

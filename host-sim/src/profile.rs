@@ -1,0 +1,172 @@
+//! `host-sim profile`: synthetic descent profiles in the replay format (`time_s, vx_m_s,
+//! vz_m_s, mass_kg, density_kg_m3, rotor_rad_s`), optionally with seeded Gaussian noise on
+//! the velocities.
+//!
+//! - `constant-vx`: the Dauphin test technique — constant V_x (given as V_x/V_h), a hover or
+//!   level hold, then a steady ramp of the descent rate.
+//! - `steep-approach`: constant descent rate while decelerating from cruise to hover.
+//! - `segmented-approach` (noise abatement): a steep segment at constant speed, then a shallow
+//!   decelerating segment to hover.
+
+use crate::presets::{self, RotorPreset};
+use clap::{Args as ClapArgs, Subcommand};
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+use std::io::Write;
+use std::path::PathBuf;
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    #[command(subcommand)]
+    pub kind: Kind,
+    /// Output CSV.
+    #[arg(short = 'o', long, global = true)]
+    pub output: Option<PathBuf>,
+    /// Rotor preset (V_h, mass, density, rotor speed).
+    #[arg(long, default_value = "dauphin", global = true)]
+    pub rotor: String,
+    /// Sample rate, Hz.
+    #[arg(long, default_value_t = 20.0, global = true)]
+    pub rate_hz: f64,
+    /// Standard deviation of Gaussian noise added to V_x and V_z, m/s (0: none).
+    #[arg(long, default_value_t = 0.0, global = true)]
+    pub noise_m_s: f64,
+    /// Seed of the noise.
+    #[arg(long, default_value_t = 1, global = true)]
+    pub seed: u64,
+}
+
+#[derive(Subcommand, Debug, Clone)]
+pub enum Kind {
+    /// Constant V_x, then a descent-rate ramp (the Dauphin test technique).
+    ConstantVx {
+        /// V_x / V_h (the Dauphin tests: 0, 0.23, 0.69, 0.92, 1.16, 1.85).
+        #[arg(long)]
+        vx_over_vh: f64,
+        /// Hold before the ramp, s.
+        #[arg(long, default_value_t = 5.0)]
+        hold_s: f64,
+        /// Rate of increase of the descent rate, m/s².
+        #[arg(long, default_value_t = 0.3)]
+        ramp_m_s2: f64,
+        /// Largest descent rate, m/s (then held for 5 s).
+        #[arg(long, default_value_t = 25.0)]
+        max_descent_m_s: f64,
+    },
+    /// Constant descent rate while decelerating to hover.
+    SteepApproach {
+        #[arg(long, default_value_t = 25.0)]
+        start_speed_m_s: f64,
+        #[arg(long, default_value_t = 4.0)]
+        descent_m_s: f64,
+        #[arg(long, default_value_t = 0.5)]
+        decel_m_s2: f64,
+    },
+    /// A steep segment at constant speed, then a shallow decelerating one to hover.
+    SegmentedApproach {
+        #[arg(long, default_value_t = 30.0)]
+        speed_m_s: f64,
+        /// Glide angle of the first segment, degrees.
+        #[arg(long, default_value_t = 9.0)]
+        steep_deg: f64,
+        #[arg(long, default_value_t = 40.0)]
+        steep_s: f64,
+        /// Glide angle of the second segment, degrees.
+        #[arg(long, default_value_t = 4.0)]
+        shallow_deg: f64,
+        #[arg(long, default_value_t = 0.4)]
+        decel_m_s2: f64,
+    },
+}
+
+/// (t, V_x, V_z) samples of a profile, without noise.
+pub fn samples(kind: &Kind, v_h: f64, rate_hz: f64) -> Vec<(f64, f64, f64)> {
+    let dt = 1.0 / rate_hz;
+    let mut out = Vec::new();
+    match *kind {
+        Kind::ConstantVx { vx_over_vh, hold_s, ramp_m_s2, max_descent_m_s } => {
+            let vx = vx_over_vh * v_h;
+            let t_ramp = max_descent_m_s / ramp_m_s2;
+            let total = hold_s + t_ramp + 5.0;
+            let n = (total / dt).round() as usize;
+            for k in 0..=n {
+                let t = k as f64 * dt;
+                let descent = ((t - hold_s).max(0.0) * ramp_m_s2).min(max_descent_m_s);
+                out.push((t, vx, -descent));
+            }
+        }
+        Kind::SteepApproach { start_speed_m_s, descent_m_s, decel_m_s2 } => {
+            let t_end = start_speed_m_s / decel_m_s2;
+            let n = ((t_end + 10.0) / dt).round() as usize;
+            for k in 0..=n {
+                let t = k as f64 * dt;
+                let v = (start_speed_m_s - decel_m_s2 * t).max(0.0);
+                // Level-off over the last 5 s of the deceleration.
+                let vz = -descent_m_s * ((t_end + 5.0 - t) / 5.0).clamp(0.0, 1.0);
+                out.push((t, v, vz));
+            }
+        }
+        Kind::SegmentedApproach { speed_m_s, steep_deg, steep_s, shallow_deg, decel_m_s2 } => {
+            let t2 = speed_m_s / decel_m_s2;
+            let n = ((steep_s + t2 + 10.0) / dt).round() as usize;
+            for k in 0..=n {
+                let t = k as f64 * dt;
+                let (v, gamma) = if t < steep_s {
+                    (speed_m_s, steep_deg)
+                } else {
+                    ((speed_m_s - decel_m_s2 * (t - steep_s)).max(0.0), shallow_deg)
+                };
+                let g = gamma.to_radians();
+                out.push((t, v * g.cos(), -v * g.sin()));
+            }
+        }
+    }
+    out
+}
+
+/// Writes a profile in the replay format.
+pub fn write(
+    w: &mut dyn Write,
+    rows: &[(f64, f64, f64)],
+    rotor: &RotorPreset,
+    noise_m_s: f64,
+    seed: u64,
+) -> Result<(), String> {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let normal = Normal::new(0.0, noise_m_s.max(0.0)).map_err(|e| e.to_string())?;
+    let mut c = csv::Writer::from_writer(w);
+    c.write_record(["time_s", "vx_m_s", "vz_m_s", "mass_kg", "density_kg_m3", "rotor_rad_s"])
+        .map_err(|e| e.to_string())?;
+    for &(t, vx, vz) in rows {
+        let (nx, nz) = if noise_m_s > 0.0 { (normal.sample(&mut rng), normal.sample(&mut rng)) } else { (0.0, 0.0) };
+        c.write_record([
+            format!("{t:.4}"),
+            format!("{:.4}", vx + nx),
+            format!("{:.4}", vz + nz),
+            format!("{}", rotor.mass_kg),
+            format!("{}", rotor.density_kg_m3),
+            format!("{}", rotor.rotor.rotor_speed_rad_s),
+        ])
+        .map_err(|e| e.to_string())?;
+    }
+    c.flush().map_err(|e| e.to_string())
+}
+
+pub fn run(a: &Args) -> Result<(), String> {
+    let rotor = presets::rotor(&a.rotor)?;
+    if !(a.rate_hz > 0.0 && a.rate_hz <= 10_000.0) {
+        return Err(format!("--rate-hz = {} is outside the accepted range (0, 10000]", a.rate_hz));
+    }
+    let rows = samples(&a.kind, f64::from(rotor.v_h_m_s()), a.rate_hz);
+    match &a.output {
+        Some(p) => {
+            let mut f = std::io::BufWriter::new(
+                std::fs::File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()))?,
+            );
+            write(&mut f, &rows, &rotor, a.noise_m_s, a.seed)?;
+            eprintln!("wrote {} rows to {}", rows.len(), p.display());
+        }
+        None => write(&mut std::io::stdout().lock(), &rows, &rotor, a.noise_m_s, a.seed)?,
+    }
+    Ok(())
+}

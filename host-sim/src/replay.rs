@@ -1,0 +1,388 @@
+//! `host-sim replay`: streams a recorded or synthetic descent profile through the monitor,
+//! one output row per good input row, in constant memory. Bad rows are reported with their
+//! line and reason and skipped; every good row is processed.
+//!
+//! Input columns (by header name): `time_s`, `vx_m_s`, `vz_m_s` required; `thrust_n`, or
+//! `mass_kg` with an optional `load_factor`; `density_kg_m3`; `rotor_rad_s` — optional, missing
+//! ones come from the rotor preset. Exit status: 0 all rows good, 3 some rows rejected,
+//! 1 the file could not be read at all.
+
+use crate::model_spec::ModelSpec;
+use crate::presets::{self, RotorPreset};
+use clap::Args as ClapArgs;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use vrs_monitor::monitor::{AlertLevel, InputFlags, Inputs, Monitor, MonitorConfig, Outputs, Thrust};
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// Input CSV.
+    pub file: PathBuf,
+    /// Rotor: dauphin, castles-gray, or a rotor TOML file.
+    #[arg(long, default_value = "dauphin")]
+    pub rotor: String,
+    /// Inflow model (see `validate --help` for the names).
+    #[arg(long, default_value = "rvm-calibrated")]
+    pub model: String,
+    /// Output CSV (one row per good input row).
+    #[arg(short = 'o', long)]
+    pub output: Option<PathBuf>,
+    /// Descent rate whose first exceedance ends the warning lead time, m/s.
+    #[arg(long, default_value_t = 10.0)]
+    pub descent_threshold_m_s: f32,
+    /// Machine-readable summary on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Bad rows kept in the JSON summary (all are printed on stderr).
+pub const BAD_ROWS_KEPT: usize = 10_000;
+
+/// One rejected row.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct BadRow {
+    pub line: u64,
+    pub reason: String,
+}
+
+/// What a replay found.
+#[derive(Serialize, Debug, Default)]
+pub struct Summary {
+    pub file: String,
+    pub rows_read: u64,
+    pub rows_processed: u64,
+    pub rows_rejected: u64,
+    /// Time spent in each level shown, s.
+    pub time_clear_s: f64,
+    pub time_caution_s: f64,
+    pub time_warning_s: f64,
+    pub time_invalid_s: f64,
+    pub first_caution_s: Option<f64>,
+    pub first_warning_s: Option<f64>,
+    /// V_z (m/s) at the first Caution and first Warning.
+    pub first_caution_vz_m_s: Option<f32>,
+    pub first_warning_vz_m_s: Option<f32>,
+    pub descent_threshold_m_s: f32,
+    /// First time the descent rate exceeded the threshold.
+    pub threshold_exceeded_s: Option<f64>,
+    /// threshold_exceeded_s − first_warning_s (positive: the warning came first).
+    pub warning_lead_s: Option<f64>,
+    pub bad_rows: Vec<BadRow>,
+    pub bad_rows_truncated: bool,
+}
+
+/// Column indices of an input file.
+struct Columns {
+    time: usize,
+    vx: usize,
+    vz: usize,
+    thrust: Option<usize>,
+    mass: Option<usize>,
+    load: Option<usize>,
+    density: Option<usize>,
+    rotor: Option<usize>,
+}
+
+impl Columns {
+    fn new(h: &csv::StringRecord) -> Result<Columns, String> {
+        let find = |n: &str| h.iter().position(|c| c.trim() == n);
+        let need = |n: &str| {
+            find(n).ok_or_else(|| {
+                format!("line 1: required column `{n}` missing (header: {})", h.iter().collect::<Vec<_>>().join(","))
+            })
+        };
+        Ok(Columns {
+            time: need("time_s")?,
+            vx: need("vx_m_s")?,
+            vz: need("vz_m_s")?,
+            thrust: find("thrust_n"),
+            mass: find("mass_kg"),
+            load: find("load_factor"),
+            density: find("density_kg_m3"),
+            rotor: find("rotor_rad_s"),
+        })
+    }
+}
+
+fn field(rec: &csv::StringRecord, i: usize, name: &str) -> Result<f32, String> {
+    let s = rec.get(i).ok_or_else(|| format!("field `{name}` missing"))?.trim();
+    if s.is_empty() {
+        return Err(format!("field `{name}` is empty"));
+    }
+    let v: f32 = s.parse().map_err(|_| format!("field `{name}` = `{s}` is not a number"))?;
+    if !v.is_finite() {
+        return Err(format!("field `{name}` = `{s}` is not finite"));
+    }
+    Ok(v)
+}
+
+fn range(name: &str, v: f32, lo: f32, hi: f32, unit: &str) -> Result<f32, String> {
+    if v >= lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v} {unit} is implausible (accepted {lo} ..= {hi} {unit})"))
+    }
+}
+
+/// Parses one row into (time, inputs), with the reason when it is bad.
+fn parse_row(rec: &csv::StringRecord, c: &Columns, rotor: &RotorPreset) -> Result<(f64, Inputs), String> {
+    let time = rec
+        .get(c.time)
+        .ok_or("field `time_s` missing")?
+        .trim()
+        .parse::<f64>()
+        .map_err(|_| format!("field `time_s` = `{}` is not a number", rec.get(c.time).unwrap_or("")))?;
+    if !time.is_finite() {
+        return Err("field `time_s` is not finite".into());
+    }
+    let vx = range("vx_m_s", field(rec, c.vx, "vx_m_s")?, -150.0, 150.0, "m/s")?;
+    let vz = range("vz_m_s", field(rec, c.vz, "vz_m_s")?, -150.0, 150.0, "m/s")?;
+    let thrust = match (c.thrust, c.mass) {
+        (Some(i), _) => Thrust::Newtons(range("thrust_n", field(rec, i, "thrust_n")?, 1e-3, 1e7, "N")?),
+        (None, Some(i)) => Thrust::Weight {
+            mass_kg: range("mass_kg", field(rec, i, "mass_kg")?, 0.1, 1e5, "kg")?,
+            load_factor: match c.load {
+                Some(j) => range("load_factor", field(rec, j, "load_factor")?, 0.2, 4.0, "")?,
+                None => 1.0,
+            },
+        },
+        (None, None) => Thrust::Weight { mass_kg: rotor.mass_kg, load_factor: 1.0 },
+    };
+    let density_kg_m3 = match c.density {
+        Some(i) => range("density_kg_m3", field(rec, i, "density_kg_m3")?, 0.3, 1.5, "kg/m3")?,
+        None => rotor.density_kg_m3,
+    };
+    let nominal = rotor.rotor.rotor_speed_rad_s;
+    let rotor_speed_rad_s = match c.rotor {
+        Some(i) => range("rotor_rad_s", field(rec, i, "rotor_rad_s")?, 0.3 * nominal, 2.0 * nominal, "rad/s")?,
+        None => nominal,
+    };
+    Ok((time, Inputs { vx_m_s: vx, vz_m_s: vz, thrust, density_kg_m3, rotor_speed_rad_s }))
+}
+
+/// The output CSV header.
+pub const OUTPUT_HEADER: [&str; 17] = [
+    "line",
+    "time_s",
+    "level",
+    "raw_level",
+    "eta",
+    "mu_bar",
+    "v_h_m_s",
+    "nu_2",
+    "nu_3",
+    "z_w_2_per_s",
+    "z_w_3_per_s",
+    "eta_plus_nu_2",
+    "descent_margin_caution_m_s",
+    "descent_margin_warning_m_s",
+    "forward_speed_to_clear_m_s",
+    "time_to_warning_s",
+    "flags",
+];
+
+fn flag_names(f: InputFlags) -> String {
+    InputFlags::NAMED.iter().filter(|(x, _)| f.contains(*x)).map(|(_, n)| *n).collect::<Vec<_>>().join("|")
+}
+
+fn opt(v: Option<f32>) -> String {
+    v.map(|x| x.to_string()).unwrap_or_default()
+}
+
+fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 17] {
+    [
+        line.to_string(),
+        time.to_string(),
+        o.level.name().into(),
+        o.raw_level.name().into(),
+        o.eta.to_string(),
+        o.mu_bar.to_string(),
+        o.v_h_m_s.to_string(),
+        o.rings_2.nu.to_string(),
+        o.rings_3.nu.to_string(),
+        o.rings_2.z_w_per_s.to_string(),
+        o.rings_3.z_w_per_s.to_string(),
+        o.rings_2.eta_plus_nu.to_string(),
+        opt(o.rings_3.descent_margin_m_s),
+        opt(o.rings_2.descent_margin_m_s),
+        o.rings_3.forward_speed_to_exit_m_s.to_string(),
+        opt(o.time_to_warning_s),
+        flag_names(o.input_flags),
+    ]
+}
+
+/// Replays `path` through `monitor`, writing rows to `out` (if any). Constant memory: one
+/// record at a time; bad rows beyond [`BAD_ROWS_KEPT`] are counted, not kept.
+pub fn replay(
+    path: &Path,
+    rotor: &RotorPreset,
+    mut monitor: Monitor,
+    out: Option<&mut dyn Write>,
+    threshold: f32,
+    progress: &ProgressBar,
+    mut on_bad: impl FnMut(&BadRow),
+) -> Result<Summary, String> {
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let mut rdr =
+        csv::ReaderBuilder::new().flexible(true).from_reader(std::io::BufReader::with_capacity(1 << 16, file));
+    let header = rdr.headers().map_err(|e| format!("{}: line 1: {e}", path.display()))?.clone();
+    let cols = Columns::new(&header).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut writer = out.map(|w| csv::Writer::from_writer(w));
+    if let Some(w) = writer.as_mut() {
+        w.write_record(OUTPUT_HEADER).map_err(|e| e.to_string())?;
+    }
+    let mut s = Summary { file: path.display().to_string(), descent_threshold_m_s: threshold, ..Summary::default() };
+    let mut prev_time: Option<f64> = None;
+    let mut rec = csv::StringRecord::new();
+    loop {
+        match rdr.read_record(&mut rec) {
+            Ok(false) => break,
+            Ok(true) => {}
+            Err(e) => {
+                let line = e.position().map_or(0, |p| p.line());
+                s.rows_read += 1;
+                reject(&mut s, BadRow { line, reason: e.to_string() }, &mut on_bad);
+                continue;
+            }
+        }
+        s.rows_read += 1;
+        let line = rec.position().map_or(0, |p| p.line());
+        if s.rows_read % 4096 == 0 {
+            progress.set_position(rec.position().map_or(0, |p| p.byte()));
+        }
+        let (time, inputs) = match parse_row(&rec, &cols, rotor) {
+            Ok(v) => v,
+            Err(reason) => {
+                reject(&mut s, BadRow { line, reason }, &mut on_bad);
+                continue;
+            }
+        };
+        if let Some(p) = prev_time {
+            if time <= p {
+                reject(
+                    &mut s,
+                    BadRow { line, reason: format!("time_s = {time} does not increase (previous good row: {p})") },
+                    &mut on_bad,
+                );
+                continue;
+            }
+        }
+        let dt = prev_time.map_or(0.0, |p| time - p);
+        prev_time = Some(time);
+        let o = monitor.update(dt as f32, &inputs);
+        s.rows_processed += 1;
+        match o.level {
+            AlertLevel::Clear => s.time_clear_s += dt,
+            AlertLevel::Caution => s.time_caution_s += dt,
+            AlertLevel::Warning => s.time_warning_s += dt,
+            AlertLevel::Invalid => s.time_invalid_s += dt,
+        }
+        if matches!(o.level, AlertLevel::Caution | AlertLevel::Warning) && s.first_caution_s.is_none() {
+            s.first_caution_s = Some(time);
+            s.first_caution_vz_m_s = Some(inputs.vz_m_s);
+        }
+        if o.level == AlertLevel::Warning && s.first_warning_s.is_none() {
+            s.first_warning_s = Some(time);
+            s.first_warning_vz_m_s = Some(inputs.vz_m_s);
+        }
+        if -inputs.vz_m_s > threshold && s.threshold_exceeded_s.is_none() {
+            s.threshold_exceeded_s = Some(time);
+        }
+        if let Some(w) = writer.as_mut() {
+            w.write_record(output_row(line, time, &o)).map_err(|e| e.to_string())?;
+        }
+    }
+    if let Some(w) = writer.as_mut() {
+        w.flush().map_err(|e| e.to_string())?;
+    }
+    s.warning_lead_s = match (s.first_warning_s, s.threshold_exceeded_s) {
+        (Some(w), Some(t)) => Some(t - w),
+        _ => None,
+    };
+    Ok(s)
+}
+
+fn reject(s: &mut Summary, b: BadRow, on_bad: &mut impl FnMut(&BadRow)) {
+    s.rows_rejected += 1;
+    on_bad(&b);
+    if s.bad_rows.len() < BAD_ROWS_KEPT {
+        s.bad_rows.push(b);
+    } else {
+        s.bad_rows_truncated = true;
+    }
+}
+
+/// A monitor for `rotor` and `model`.
+pub fn monitor_for(rotor: &RotorPreset, model: &str) -> Result<Monitor, String> {
+    let spec = ModelSpec::parse(model)?;
+    let config = MonitorConfig {
+        rotor: rotor.rotor,
+        model: spec.monitor_model(),
+        nominal_mass_kg: rotor.mass_kg,
+        nominal_density_kg_m3: rotor.density_kg_m3,
+        ..MonitorConfig::DAUPHIN
+    };
+    Monitor::new(config).map_err(|e| format!("monitor configuration: {e}"))
+}
+
+/// Runs the command; returns the exit code.
+pub fn run(a: &Args) -> Result<u8, String> {
+    let rotor = presets::rotor(&a.rotor)?;
+    let monitor = monitor_for(&rotor, &a.model)?;
+    let size = std::fs::metadata(&a.file).map(|m| m.len()).unwrap_or(0);
+    let progress = ProgressBar::new(size);
+    progress.set_style(
+        ProgressStyle::with_template("{spinner} replay [{bar:40}] {bytes}/{total_bytes} {bytes_per_sec} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let mut file_out = match &a.output {
+        Some(p) => Some(std::io::BufWriter::with_capacity(
+            1 << 16,
+            std::fs::File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()))?,
+        )),
+        None => None,
+    };
+    let name = a.file.display().to_string();
+    let s = replay(
+        &a.file,
+        &rotor,
+        monitor,
+        file_out.as_mut().map(|w| w as &mut dyn Write),
+        a.descent_threshold_m_s,
+        &progress,
+        |b| {
+            progress.suspend(|| eprintln!("{name}:{}: rejected: {}", b.line, b.reason));
+        },
+    )?;
+    progress.finish_and_clear();
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&s).map_err(|e| e.to_string())?);
+    } else {
+        print_summary(&s);
+    }
+    Ok(if s.rows_rejected > 0 { 3 } else { 0 })
+}
+
+fn t(v: Option<f64>) -> String {
+    v.map_or("never".into(), |x| format!("{x:.2} s"))
+}
+
+pub fn print_summary(s: &Summary) {
+    println!(
+        "replay of {}: {} rows read, {} processed, {} rejected",
+        s.file, s.rows_read, s.rows_processed, s.rows_rejected
+    );
+    println!(
+        "  time in level: clear {:.1} s, caution {:.1} s, warning {:.1} s, invalid {:.1} s",
+        s.time_clear_s, s.time_caution_s, s.time_warning_s, s.time_invalid_s
+    );
+    println!("  first caution: {}, first warning: {}", t(s.first_caution_s), t(s.first_warning_s));
+    println!(
+        "  descent rate first above {} m/s: {}; warning lead time: {}",
+        s.descent_threshold_m_s,
+        t(s.threshold_exceeded_s),
+        t(s.warning_lead_s)
+    );
+}
