@@ -229,7 +229,7 @@ pub fn replay(
         csv::ReaderBuilder::new().flexible(true).from_reader(std::io::BufReader::with_capacity(1 << 16, file));
     let header = rdr.headers().map_err(|e| format!("{}: line 1: {e}", path.display()))?.clone();
     let cols = Columns::new(&header).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut writer = out.map(|w| csv::Writer::from_writer(w));
+    let mut writer = out.map(csv::Writer::from_writer);
     if let Some(w) = writer.as_mut() {
         w.write_record(OUTPUT_HEADER).map_err(|e| e.to_string())?;
     }
@@ -249,7 +249,7 @@ pub fn replay(
         }
         s.rows_read += 1;
         let line = rec.position().map_or(0, |p| p.line());
-        if s.rows_read % 4096 == 0 {
+        if s.rows_read.is_multiple_of(4096) {
             progress.set_position(rec.position().map_or(0, |p| p.byte()));
         }
         let (time, inputs) = match parse_row(&rec, &cols, rotor) {
