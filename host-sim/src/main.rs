@@ -5,6 +5,7 @@ mod boundary_cmd;
 mod calibrate;
 mod castles_gray;
 mod curve;
+mod dauphin;
 mod inflow;
 mod kring;
 mod model_spec;
@@ -32,6 +33,8 @@ enum Command {
     Kring(kring::Args),
     /// ν(η) for η ∈ [−3, 1] per ring count, with momentum theory and (P13), as CSV and SVG.
     Curve(curve::Args),
+    /// The Dauphin study (main job): inflow at the test speeds, boundaries, test descents, scoring.
+    Dauphin(dauphin::Args),
     /// Write a synthetic descent profile in the replay format.
     Profile(profile::Args),
     /// Stream a descent profile (CSV) through the monitor; bad rows are listed, good rows kept.
@@ -64,6 +67,7 @@ fn main() -> ExitCode {
         Command::Validate(a) => validate::run(&a),
         Command::Replay(_) => Ok(()),
         Command::Profile(a) => profile::run(&a),
+        Command::Dauphin(a) => dauphin::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

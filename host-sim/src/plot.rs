@@ -71,27 +71,18 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
         let color = s.color;
         let style = ShapeStyle { color: color.to_rgba(), filled: false, stroke_width: 2 };
         let data: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
-        match s.style {
-            Style::Dashed => {
-                chart
-                    .draw_series(DashedLineSeries::new(data, 6, 4, style))
-                    .map_err(|e| err(&e))?
-                    .label(s.label.clone())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-            }
-            Style::Line => {
-                chart
-                    .draw_series(LineSeries::new(data, style))
-                    .map_err(|e| err(&e))?
-                    .label(s.label.clone())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-            }
+        let anno = match s.style {
+            Style::Dashed => chart.draw_series(DashedLineSeries::new(data, 6, 4, style)).map_err(|e| err(&e))?,
+            Style::Line => chart.draw_series(LineSeries::new(data, style)).map_err(|e| err(&e))?,
             Style::Points => {
-                chart
-                    .draw_series(data.into_iter().map(|p| Circle::new(p, 3, style)))
-                    .map_err(|e| err(&e))?
-                    .label(s.label.clone())
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, color));
+                chart.draw_series(data.into_iter().map(|p| Circle::new(p, 3, style))).map_err(|e| err(&e))?
+            }
+        };
+        if !s.label.is_empty() {
+            if s.style == Style::Points {
+                anno.label(s.label.clone()).legend(move |(x, y)| Circle::new((x + 10, y), 3, color));
+            } else {
+                anno.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
             }
         }
     }
@@ -115,8 +106,27 @@ pub struct Region {
     pub dashed: bool,
 }
 
+/// Marker points drawn over a region plot.
+pub struct Markers {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    pub color: RGBColor,
+}
+
 /// Writes an SVG of closed region outlines (filled lightly), axes from the data with margins.
 pub fn region_plot(path: &Path, title: &str, x_label: &str, y_label: &str, regions: &[Region]) -> Result<(), String> {
+    region_plot_with_markers(path, title, x_label, y_label, regions, &[])
+}
+
+/// [`region_plot`] with marker points on top.
+pub fn region_plot_with_markers(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    regions: &[Region],
+    markers: &[Markers],
+) -> Result<(), String> {
     let (mut x1, mut y0, mut y1) = (1.2f64, -2.0f64, 0.5f64);
     for r in regions {
         for &(x, y) in &r.outline {
@@ -161,6 +171,21 @@ pub fn region_plot(path: &Path, title: &str, x_label: &str, y_label: &str, regio
             chart.draw_series(LineSeries::new(closed, style)).map_err(|e| err(&e))?
         };
         anno.label(r.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+    }
+    for m in markers {
+        let color = m.color;
+        let style = ShapeStyle { color: color.to_rgba(), filled: true, stroke_width: 1 };
+        chart
+            .draw_series(m.points.iter().map(|&p| TriangleMarker::new(p, 6, style)))
+            .map_err(|e| err(&e))?
+            .label(m.label.clone())
+            .legend(move |(x, y)| {
+                TriangleMarker::new(
+                    (x + 10, y),
+                    6,
+                    ShapeStyle { color: color.to_rgba(), filled: true, stroke_width: 1 },
+                )
+            });
     }
     chart
         .configure_series_labels()

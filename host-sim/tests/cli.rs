@@ -265,3 +265,38 @@ fn profile_then_replay() {
     assert!(v["warning_lead_s"].as_f64().unwrap() > 0.0);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `dauphin --points` scores a hand-made file: with the calibrated tables (N = 2: −1.383 …
+/// −0.456 and N = 3: −1.643 … −0.233 at μ̄ = 0; both closed by μ̄ = 0.75):
+/// (0, −0.9) vrs: inside both → hit, hit; (0, −0.3) entry: inside N = 3 only → miss, hit;
+/// (1.5, −1.0) vrs: outside → miss, miss; (0, 0) no_vrs: outside → correct, correct;
+/// (0, −1.0) no_vrs: inside both → false alarm, false alarm; a bad row is rejected by line.
+#[test]
+fn dauphin_scores_points() {
+    let dir = std::env::temp_dir().join(format!("host-sim-dauphin-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("points.csv");
+    std::fs::write(&f, "vx_over_vh,vz_over_vh,observed\n0,-0.9,vrs\n0,-0.3,entry\n1.5,-1.0,vrs\n0,0,no_vrs\n0,-1.0,no_vrs\n0.2,x,vrs\n").unwrap();
+    let v = json(&["dauphin", "--points", f.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap(), "--json"]);
+    let p = &v["points"];
+    assert_eq!(p["n_points"], 5);
+    let w = &p["warning"];
+    assert_eq!(
+        (w["hits"].as_u64(), w["misses"].as_u64(), w["false_alarms"].as_u64(), w["correct_rejections"].as_u64()),
+        (Some(1), Some(2), Some(1), Some(1))
+    );
+    let c = &p["caution"];
+    assert_eq!(
+        (c["hits"].as_u64(), c["misses"].as_u64(), c["false_alarms"].as_u64(), c["correct_rejections"].as_u64()),
+        (Some(2), Some(1), Some(1), Some(1))
+    );
+    let rej = p["rejected"].as_array().unwrap();
+    assert_eq!(rej.len(), 1);
+    assert!(rej[0].as_str().unwrap().starts_with("line 7: vz_over_vh = `x` is not a number"), "{rej:?}");
+    assert_eq!(v["no_vrs_beyond_1_warning"], true);
+    assert_eq!(v["descents"].as_array().unwrap().len(), 6);
+    for name in ["dauphin_inflow.svg", "dauphin_boundary.svg", "dauphin.json"] {
+        assert!(dir.join("out").join(name).exists(), "{name}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
