@@ -310,6 +310,11 @@ fn t(v: Option<f64>, vz: Option<f32>) -> String {
     }
 }
 
+/// The Dauphin figures into `out` without printing (for `report`).
+pub fn run_quiet(out: &Path) -> Result<(), String> {
+    compute(&Args { points: None, preset: "calibrated".into(), out: out.to_path_buf(), json: false }).map(|_| ())
+}
+
 pub fn run(a: &Args) -> Result<(), String> {
     let out = compute(a)?;
     if a.json {

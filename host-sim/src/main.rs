@@ -13,6 +13,7 @@ mod plot;
 mod presets;
 mod profile;
 mod replay;
+mod report;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -35,6 +36,8 @@ enum Command {
     Curve(curve::Args),
     /// The Dauphin study (main job): inflow at the test speeds, boundaries, test descents, scoring.
     Dauphin(dauphin::Args),
+    /// Write every plot and an index.html that shows them together.
+    Report(report::Args),
     /// Write a synthetic descent profile in the replay format.
     Profile(profile::Args),
     /// Stream a descent profile (CSV) through the monitor; bad rows are listed, good rows kept.
@@ -68,6 +71,7 @@ fn main() -> ExitCode {
         Command::Replay(_) => Ok(()),
         Command::Profile(a) => profile::run(&a),
         Command::Dauphin(a) => dauphin::run(&a),
+        Command::Report(a) => report::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -70,8 +70,22 @@ pub struct ModelOut {
     /// Model peak minus data peak (value and location in η).
     pub peak_nu_error: f64,
     pub peak_eta_error: f64,
+    /// RMS over λ2 ranges: [0, 1) (helicopter branch), [1, 1.6) (towards the peak),
+    /// [1.6, 2.4] (turbulent wake / windmill transition).
+    pub rms_by_range: [RangeOut; 3],
     pub runs: Vec<RunOut>,
 }
+
+#[derive(Serialize, Clone)]
+pub struct RangeOut {
+    pub lambda2_from: f64,
+    pub lambda2_to: f64,
+    pub rms: f64,
+    pub n_points: usize,
+}
+
+/// The λ2 ranges of [`ModelOut::rms_by_range`].
+pub const RANGES: [(f64, f64); 3] = [(0.0, 1.0), (1.0, 1.6), (1.6, LAMBDA2_MAX)];
 
 #[derive(Serialize)]
 pub struct DataOut {
@@ -144,6 +158,15 @@ pub fn validate(
             .iter()
             .map(|p| (p.run, model_nu(&m, -p.lambda2, p.ct) - p.lambda1_thrust.unwrap_or(0.0)))
             .collect();
+        let rms_by_range = RANGES.map(|(lo, hi)| {
+            let e: Vec<f64> = compared
+                .iter()
+                .zip(&errs)
+                .filter(|(p, _)| p.lambda2 >= lo && (p.lambda2 < hi || (hi == LAMBDA2_MAX && p.lambda2 <= hi)))
+                .map(|(_, e)| e.1)
+                .collect();
+            RangeOut { lambda2_from: lo, lambda2_to: hi, rms: rms(&e), n_points: e.len() }
+        });
         let all_e: Vec<f64> = errs.iter().map(|e| e.1).collect();
         let mut runs: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
         for (r, e) in &errs {
@@ -164,6 +187,7 @@ pub fn validate(
             peak_eta,
             peak_nu_error: peak_nu - dpeak_nu,
             peak_eta_error: peak_eta - dpeak_eta,
+            rms_by_range,
             runs: runs
                 .into_iter()
                 .map(|(run, e)| RunOut { run, rms: rms(&e), max_abs: max_abs(&e), n_points: e.len() })
@@ -230,11 +254,24 @@ pub fn run(a: &Args) -> Result<(), String> {
         "Castles & Gray: {} rows read, {} compared (λ1 from thrust, λ2 ≤ {LAMBDA2_MAX}); data peak ν = {:.3} at η = {:.2}",
         out.data.n_points, out.data.n_compared, out.data.peak_nu, out.data.peak_eta
     );
-    println!("{:<16} {:>7} {:>8} {:>8} {:>9} {:>10}", "model", "RMS", "max|e|", "peak ν", "peak η", "Δpeak ν/η");
+    println!(
+        "{:<16} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>12}",
+        "model", "RMS", "λ2<1", "1–1.6", "1.6–2.4", "max|e|", "peak ν", "peak η", "Δpeak ν/η"
+    );
     for m in &out.models {
+        let r = &m.rms_by_range;
         println!(
-            "{:<16} {:>7.3} {:>8.3} {:>8.3} {:>9.2} {:>+5.2}/{:<+5.2}",
-            m.name, m.rms, m.max_abs, m.peak_nu, m.peak_eta, m.peak_nu_error, m.peak_eta_error
+            "{:<16} {:>7.3} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>9.2} {:>+6.2}/{:<+5.2}",
+            m.name,
+            m.rms,
+            r[0].rms,
+            r[1].rms,
+            r[2].rms,
+            m.max_abs,
+            m.peak_nu,
+            m.peak_eta,
+            m.peak_nu_error,
+            m.peak_eta_error
         );
     }
     println!("RMS per run:");

@@ -1,0 +1,72 @@
+//! `host-sim report --out DIR`: writes every plot of host-sim and an `index.html` that shows
+//! them together. The page records on load how many of its images rendered
+//! (`data-rendered` / `data-total` on `<body>`), which the headless-browser test reads.
+
+use crate::{boundary_cmd, curve, dauphin, validate};
+use clap::Args as ClapArgs;
+use std::path::PathBuf;
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// Output folder.
+    #[arg(long, default_value = "out/report")]
+    pub out: PathBuf,
+}
+
+/// (file, caption) of every figure, in page order.
+pub const FIGURES: [(&str, &str); 5] = [
+    ("dauphin_boundary.svg", "Dauphin: the N = 2 (Warning) and N = 3 (Caution) heave-stability boundaries of the calibrated RVM, Johnson's 2005 zero-damping region, and where the six synthetic test descents first show Caution and Warning."),
+    ("dauphin_inflow.svg", "Dauphin: mean induced velocity of the calibrated RVM (N = 2) at the six flight-test speeds V_x/V_h, with momentum theory dashed."),
+    ("validation.svg", "Castles & Gray (1951) wind-tunnel points against every model (axial descent, 3 blades)."),
+    ("boundary.svg", "VRS boundary of the paper's constants: empty in the reduced model (see README, Calibration); Johnson's region for reference."),
+    ("curve/curve.svg", "Induced velocity ν(η) for 0–4 rings (calibrated constants), momentum theory and (P13)."),
+];
+
+pub fn run(a: &Args) -> Result<(), String> {
+    let out = &a.out;
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    dauphin::run_quiet(out)?;
+    validate::run(&validate::Args {
+        dataset: validate::Dataset::CastlesGray,
+        data: None,
+        models: vec!["all".into()],
+        json: false,
+        out: Some(out.clone()),
+    })
+    .map(|_| ())?;
+    boundary_cmd::run(&boundary_cmd::Args {
+        rotor: "dauphin".into(),
+        preset: "paper".into(),
+        rings: vec![2, 3],
+        json: false,
+        out: Some(out.clone()),
+    })?;
+    curve::run(&curve::Args {
+        rings: vec![0, 1, 2, 3, 4],
+        mu_bar: 0.0,
+        ct: 0.006,
+        blades: 4,
+        preset: "calibrated".into(),
+        out: out.join("curve"),
+    })?;
+    let mut html = String::from(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vrs-monitor report</title>\n\
+         <style>body{font-family:sans-serif;max-width:960px;margin:2em auto;color:#222}figure{margin:2em 0}\
+         img{width:100%;border:1px solid #ccc}figcaption{font-size:0.95em;color:#444}</style>\n</head>\n<body>\n\
+         <h1>vrs-monitor report</h1>\n<p>Written by <code>host-sim report</code>. Numbers behind each figure: the JSON files beside it.</p>\n",
+    );
+    for (file, caption) in FIGURES {
+        html.push_str(&format!(
+            "<figure>\n<img src=\"{file}\" alt=\"{file}\">\n<figcaption>{caption}</figcaption>\n</figure>\n"
+        ));
+    }
+    html.push_str(
+        "<script>\nwindow.addEventListener('load', function () {\n  var imgs = document.images, ok = 0;\n  \
+         for (var i = 0; i < imgs.length; i++) { if (imgs[i].complete && imgs[i].naturalWidth > 0) ok++; }\n  \
+         document.body.setAttribute('data-rendered', ok);\n  document.body.setAttribute('data-total', imgs.length);\n});\n</script>\n</body>\n</html>\n",
+    );
+    let index = out.join("index.html");
+    std::fs::write(&index, html).map_err(|e| format!("cannot write {}: {e}", index.display()))?;
+    println!("wrote {}", index.display());
+    Ok(())
+}
