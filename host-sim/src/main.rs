@@ -14,6 +14,7 @@ mod presets;
 mod profile;
 mod replay;
 mod report;
+mod target_bench;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -36,6 +37,8 @@ enum Command {
     Curve(curve::Args),
     /// The Dauphin study (main job): inflow at the test speeds, boundaries, test descents, scoring.
     Dauphin(dauphin::Args),
+    /// Build the firmware, run it under QEMU (Cortex-M4F), compare with the host, report counts.
+    TargetBench(target_bench::Args),
     /// Write every plot and an index.html that shows them together.
     Report(report::Args),
     /// Write a synthetic descent profile in the replay format.
@@ -52,8 +55,13 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    if let Command::Replay(a) = &cli.command {
-        return match replay::run(a) {
+    let code = match &cli.command {
+        Command::Replay(a) => Some(replay::run(a)),
+        Command::TargetBench(a) => Some(target_bench::run_cmd(a)),
+        _ => None,
+    };
+    if let Some(code) = code {
+        return match code {
             Ok(code) => ExitCode::from(code),
             Err(e) => {
                 eprintln!("error: {e}");
@@ -68,7 +76,7 @@ fn main() -> ExitCode {
         Command::Calibrate(a) => calibrate::run(&a),
         Command::Boundary(a) => boundary_cmd::run(&a),
         Command::Validate(a) => validate::run(&a),
-        Command::Replay(_) => Ok(()),
+        Command::Replay(_) | Command::TargetBench(_) => Ok(()),
         Command::Profile(a) => profile::run(&a),
         Command::Dauphin(a) => dauphin::run(&a),
         Command::Report(a) => report::run(&a),

@@ -1,0 +1,291 @@
+//! `host-sim target-bench`: builds the firmware image (host-sim/firmware), runs it under QEMU
+//! (mps2-an386, Cortex-M4F, `-icount shift=10`), parses its per-update instruction counts and
+//! outputs, replays the same canned profile on the host and compares them update by update,
+//! and reports instructions per input class, stack, flash and RAM against the budgets.
+
+#[path = "../firmware/src/canned.rs"]
+mod canned;
+
+use clap::Args as ClapArgs;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use vrs_monitor::monitor::{Monitor, MonitorConfig};
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    /// Machine-readable output.
+    #[arg(long)]
+    pub json: bool,
+    /// Exit non-zero when a figure exceeds host-sim/firmware/budgets.toml.
+    #[arg(long)]
+    pub check_budgets: bool,
+}
+
+/// SysTick period (25 MHz core clock) and the virtual time of one instruction under
+/// `-icount shift=10`, ns.
+const TICK_NS: f64 = 40.0;
+const INSN_NS: f64 = 1024.0;
+
+#[derive(Deserialize, Serialize, Clone, Debug)]
+pub struct Budgets {
+    pub insns_max: u64,
+    pub stack_bytes: u64,
+    pub flash_bytes: u64,
+    pub ram_bytes: u64,
+}
+
+#[derive(Serialize, Clone, Debug)]
+pub struct ClassStats {
+    pub min: u64,
+    pub median: u64,
+    pub max: u64,
+    pub updates: usize,
+}
+
+#[derive(Serialize, Debug)]
+pub struct Out {
+    pub insns_max: u64,
+    pub insns_median: u64,
+    pub insns_by_class: BTreeMap<String, ClassStats>,
+    /// Instructions of `Monitor::new` (the boundary search, once at configuration).
+    pub insns_new: u64,
+    pub stack_bytes: u64,
+    pub flash_bytes: u64,
+    pub ram_bytes: u64,
+    pub outputs_match: bool,
+    /// How outputs compare: levels equal, ν and margins bit-identical.
+    pub comparison: String,
+    pub mismatches: Vec<String>,
+    pub budgets: Budgets,
+    pub within_budgets: bool,
+    pub updates: usize,
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn run(cmd: &mut Command, what: &str) -> Result<String, String> {
+    let out = cmd.output().map_err(|e| format!("{what}: cannot start: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{what} failed ({}):\n{}{}",
+            out.status,
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// The QEMU binary: $QEMU, else the cache of .ci/fetch-qemu.sh (fetched on first use).
+fn qemu() -> Result<String, String> {
+    if let Ok(q) = std::env::var("QEMU") {
+        return Ok(q);
+    }
+    let script = repo().join(".ci/fetch-qemu.sh");
+    Ok(run(Command::new("bash").arg(script), "fetching qemu-system-arm")?.trim().to_string())
+}
+
+fn tool(name: &str) -> Result<PathBuf, String> {
+    let sysroot = run(Command::new("rustc").args(["--print", "sysroot"]), "rustc --print sysroot")?;
+    let dir = Path::new(sysroot.trim()).join("lib/rustlib/x86_64-unknown-linux-gnu/bin").join(name);
+    if dir.exists() {
+        Ok(dir)
+    } else {
+        Err(format!("{name} not found (rustup component add llvm-tools)"))
+    }
+}
+
+/// (flash = .text + .rodata + .vector_table, ram = .data + .bss) of an ELF, bytes.
+fn sizes(elf: &Path) -> Result<(u64, u64), String> {
+    let out = run(Command::new(tool("llvm-size")?).arg("-A").arg(elf), "llvm-size")?;
+    let (mut flash, mut ram) = (0, 0);
+    for line in out.lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() < 2 {
+            continue;
+        }
+        let size: u64 = f[1].parse().unwrap_or(0);
+        match f[0] {
+            ".vector_table" | ".text" | ".rodata" => flash += size,
+            ".data" | ".bss" | ".uninit" => ram += size,
+            _ => {}
+        }
+    }
+    Ok((flash, ram))
+}
+
+fn build(firmware: &Path, baseline: bool) -> Result<PathBuf, String> {
+    let mut c = Command::new("cargo");
+    c.current_dir(firmware).args(["build", "--release", "--quiet"]);
+    let sub = if baseline { "baseline" } else { "full" };
+    c.args(["--target-dir", &format!("target/{sub}")]);
+    if baseline {
+        c.args(["--features", "baseline"]);
+    }
+    run(&mut c, &format!("building the firmware ({sub})"))?;
+    Ok(firmware.join(format!("target/{sub}/thumbv7em-none-eabihf/release/vrs-firmware")))
+}
+
+fn median(v: &mut [u64]) -> u64 {
+    v.sort_unstable();
+    v.get(v.len() / 2).copied().unwrap_or(0)
+}
+
+fn to_insns(ticks: u64) -> u64 {
+    (ticks as f64 * TICK_NS / INSN_NS).round() as u64
+}
+
+pub fn bench() -> Result<Out, String> {
+    let firmware = repo().join("host-sim/firmware");
+    let budgets: Budgets = toml::from_str(
+        &std::fs::read_to_string(firmware.join("budgets.toml"))
+            .map_err(|e| format!("cannot read budgets.toml: {e}"))?,
+    )
+    .map_err(|e| format!("budgets.toml: {e}"))?;
+    let elf = build(&firmware, false)?;
+    let base = build(&firmware, true)?;
+    let q = qemu()?;
+    let text = run(
+        Command::new("timeout")
+            .args(["300", &q])
+            .args([
+                "-machine",
+                "mps2-an386",
+                "-cpu",
+                "cortex-m4",
+                "-nographic",
+                "-monitor",
+                "none",
+                "-serial",
+                "none",
+                "-semihosting-config",
+                "enable=on,target=native",
+                "-icount",
+                "shift=10",
+                "-kernel",
+            ])
+            .arg(&elf),
+        "QEMU run of the firmware",
+    )?;
+    // Host replay of the same profile.
+    let mut host = Monitor::new(MonitorConfig::DAUPHIN).map_err(|e| e.to_string())?;
+    let mut by_class: BTreeMap<usize, Vec<u64>> = BTreeMap::new();
+    let mut all = Vec::new();
+    let mut mismatches = Vec::new();
+    let (mut new_ticks, mut stack, mut seen, mut ended) = (0u64, 0u64, 0usize, false);
+    let hex = |v: Option<f32>| v.map_or("none".to_string(), |x| format!("{:08x}", x.to_bits()));
+    for line in text.lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        match f.first().copied() {
+            Some("N") => new_ticks = f.get(1).and_then(|v| v.parse().ok()).unwrap_or(0),
+            Some("S") => stack = f.get(1).and_then(|v| v.parse().ok()).unwrap_or(0),
+            Some("E") => ended = true,
+            Some("U") if f.len() == 9 => {
+                let i: usize = f[1].parse().map_err(|_| format!("bad line `{line}`"))?;
+                let class: usize = f[2].parse().map_err(|_| format!("bad line `{line}`"))?;
+                let insns = to_insns(f[3].parse().map_err(|_| format!("bad line `{line}`"))?);
+                by_class.entry(class).or_default().push(insns);
+                all.push(insns);
+                let (_, dt, inputs) = canned::sample(i);
+                let o = host.update(dt, &inputs);
+                let want = [
+                    (o.level as u8).to_string(),
+                    format!("{:08x}", o.rings_2.nu.to_bits()),
+                    format!("{:08x}", o.rings_3.nu.to_bits()),
+                    hex(o.rings_3.descent_margin_m_s),
+                    hex(o.rings_2.descent_margin_m_s),
+                ];
+                for (k, (got, w)) in f[4..].iter().zip(want.iter()).enumerate() {
+                    if *got != w {
+                        let name = ["level", "nu_2", "nu_3", "margin_caution", "margin_warning"][k];
+                        mismatches
+                            .push(format!("update {i} ({}): {name} target {got}, host {w}", canned::CLASSES[class]));
+                    }
+                }
+                seen += 1;
+            }
+            _ => {}
+        }
+    }
+    if !ended || seen != canned::LEN {
+        return Err(format!("the firmware printed {seen} of {} updates (ended: {ended}):\n{text}", canned::LEN));
+    }
+    let (flash_full, ram_full) = sizes(&elf)?;
+    let (flash_base, ram_base) = sizes(&base)?;
+    let flash_bytes = flash_full.saturating_sub(flash_base);
+    let ram_bytes = ram_full.saturating_sub(ram_base) + std::mem::size_of::<Monitor>() as u64;
+    let insns_max = all.iter().copied().max().unwrap_or(0);
+    let insns_median = median(&mut all.clone());
+    let within_budgets = insns_max <= budgets.insns_max
+        && stack <= budgets.stack_bytes
+        && flash_bytes <= budgets.flash_bytes
+        && ram_bytes <= budgets.ram_bytes;
+    Ok(Out {
+        insns_max,
+        insns_median,
+        insns_by_class: by_class
+            .into_iter()
+            .map(|(c, mut v)| {
+                let n = v.len();
+                let med = median(&mut v);
+                (canned::CLASSES[c].to_string(), ClassStats { min: v[0], median: med, max: v[n - 1], updates: n })
+            })
+            .collect(),
+        insns_new: to_insns(new_ticks),
+        stack_bytes: stack,
+        flash_bytes,
+        ram_bytes,
+        outputs_match: mismatches.is_empty(),
+        comparison: "levels equal; ν and descent margins bit-identical (both sides are IEEE-754 single precision with the same operation order; libm's sqrtf is correctly rounded on both)".into(),
+        mismatches,
+        budgets,
+        within_budgets,
+        updates: seen,
+    })
+}
+
+pub fn run_cmd(a: &Args) -> Result<u8, String> {
+    let out = bench()?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
+    } else {
+        println!(
+            "target-bench: QEMU mps2-an386 (Cortex-M4F), -icount shift=10, {} updates of the canned profile",
+            out.updates
+        );
+        println!("  {:<16} {:>9} {:>9} {:>9}", "class", "min", "median", "max");
+        for (c, s) in &out.insns_by_class {
+            println!("  {:<16} {:>9} {:>9} {:>9}", c, s.min, s.median, s.max);
+        }
+        println!(
+            "  all: median {} / max {} instructions per update (budget {})",
+            out.insns_median, out.insns_max, out.budgets.insns_max
+        );
+        println!("  Monitor::new (boundary search): {} instructions", out.insns_new);
+        println!(
+            "  stack high-water {} B (budget {}), library flash {} B (budget {}), RAM {} B (budget {})",
+            out.stack_bytes,
+            out.budgets.stack_bytes,
+            out.flash_bytes,
+            out.budgets.flash_bytes,
+            out.ram_bytes,
+            out.budgets.ram_bytes
+        );
+        println!("  outputs match the host: {}", out.outputs_match);
+        for m in out.mismatches.iter().take(10) {
+            println!("    {m}");
+        }
+    }
+    let fail = (a.check_budgets && !out.within_budgets) || !out.outputs_match;
+    if fail {
+        eprintln!(
+            "target-bench: {}",
+            if out.outputs_match { "a budget is exceeded" } else { "target and host outputs differ" }
+        );
+    }
+    Ok(if fail { 1 } else { 0 })
+}
