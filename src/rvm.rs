@@ -13,7 +13,7 @@ use crate::limits;
 use crate::momentum::{self, MassFlow, MomentumSolution};
 use crate::params::{ParamError, RvmConfig, MAX_RINGS};
 use crate::ring_tables::K_RING;
-use crate::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
+use crate::rings::{k_ring, k_ring_value, ring_position, ring_spacing, vertical_convection};
 use crate::solver::bracketed_newton;
 use crate::Status;
 
@@ -192,11 +192,13 @@ impl RingVortexModel {
     pub fn new(config: RvmConfig) -> Result<RingVortexModel, ParamError> {
         config.validate()?;
         let core = config.constants.core_radius;
-        // Largest node |∂k/∂ζ| on rows at or below the core (ζ ≥ core − one cell).
+        // Largest node |∂k/∂ζ| over the rows a ring can reach (ζ ≥ core: from the cell that
+        // contains the core upwards); the fallback where a ring leaves the table.
         let nb = K_RING.b.nodes;
         let mut kz_max = 0.0_f32;
         for (k, &bits) in K_RING.fb.iter().enumerate() {
-            if K_RING.b.node(k % nb) + K_RING.b.max_step() >= core {
+            let j = k % nb;
+            if j + 1 >= nb || K_RING.b.node(j + 1) > core {
                 kz_max = kz_max.max(libm::fabsf(f32::from(bits) * K_RING.scale[2]));
             }
         }
@@ -238,6 +240,22 @@ impl RingVortexModel {
         out
     }
 
+    /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 alone (for the uniqueness scan).
+    fn residual_value(&self, nu: f32, nu0: f32, eta: f32, mu: f32, spacing: f32) -> f32 {
+        let n = usize::from(self.config.rings);
+        let core = self.config.constants.core_radius;
+        let nu_ver = vertical_convection(nu, eta, self.conv_slope);
+        let mut sum = 0.0;
+        for m in 1..=MAX_RINGS {
+            if m > n {
+                break;
+            }
+            let (x, z) = ring_position(m, spacing, mu, nu_ver);
+            sum += k_ring_value(x, z, core);
+        }
+        nu * (1.0 - self.config.constants.k_gamma * sum) - nu0
+    }
+
     /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 and F'(ν).
     fn residual(&self, nu: f32, nu0: f32, eta: f32, mu: f32, spacing: f32) -> (f32, f32, RingSum) {
         let kg = self.config.constants.k_gamma;
@@ -269,8 +287,9 @@ impl RingVortexModel {
         // Bracket and uniqueness.
         let mut lo = nu0 / (1.0 - kg * n * self.k_min);
         let mut hi = nu0 / (1.0 - kg * n * self.k_max);
-        let weight = 0.5 * n * (n + 1.0) * spacing; // Σ_m ∂z_m/∂ν
-        let min_slope = 1.0 - kg * n * self.k_max - kg * hi * self.kz_max * weight;
+        // F' = 1 − k_Γ S − k_Γ ν S' bounded from below over the bracket: positive means unique.
+        let (_, s_max, slope) = self.ring_bounds(lo, hi, eta, mu, spacing);
+        let min_slope = 1.0 - kg * s_max.max(0.0) - kg * hi * slope;
         let mut scanned = false;
         if min_slope <= 0.0 {
             scanned = true;
@@ -319,19 +338,52 @@ impl RingVortexModel {
         }
     }
 
+    /// Bounds over ν ∈ [lo, hi] of S = Σ k_ring (min, max) and of Σ |∂k/∂ν| = Σ |∂k/∂z| s m:
+    /// for each ring, the table cells it can visit (x_m is fixed, z_m sweeps
+    /// [(lo + cη) s m, (hi + cη) s m]; |∂k/∂z| ≤ |∂k/∂ζ|), with margins for the interpolant
+    /// between nodes; the whole-table bounds where a ring leaves the table.
+    fn ring_bounds(&self, lo: f32, hi: f32, eta: f32, mu: f32, spacing: f32) -> (f32, f32, f32) {
+        let n = usize::from(self.config.rings);
+        let core = self.config.constants.core_radius;
+        let (mut s_min, mut s_max, mut slope) = (0.0_f32, 0.0_f32, 0.0_f32);
+        for m in 1..=MAX_RINGS {
+            if m > n {
+                break;
+            }
+            let d = spacing * m as f32;
+            let (za, zb) = ((lo + self.conv_slope * eta) * d, (hi + self.conv_slope * eta) * d);
+            let (abs_lo, abs_hi) = if za <= 0.0 && zb >= 0.0 {
+                (0.0, libm::fabsf(za).max(libm::fabsf(zb)))
+            } else {
+                (libm::fabsf(za).min(libm::fabsf(zb)), libm::fabsf(za).max(libm::fabsf(zb)))
+            };
+            let zeta = |z: f32| libm::sqrtf(z * z + core * core);
+            let (k_lo, k_hi, kz) = match K_RING.node_bounds(mu * d, zeta(abs_lo), zeta(abs_hi)) {
+                Some((f0, f1, fb)) => {
+                    (f0 - K_BOUND_MARGIN, f1 + K_BOUND_MARGIN, fb * SLOPE_BOUND_FACTOR + K_BOUND_MARGIN)
+                }
+                None => (self.k_min, self.k_max, self.kz_max),
+            };
+            s_min += k_lo;
+            s_max += k_hi;
+            slope += kz * d;
+        }
+        (s_min, s_max, slope)
+    }
+
     /// Samples F on the bracket; returns the sub-bracket of the chosen root and the number of
     /// sign changes seen.
     #[allow(clippy::too_many_arguments)]
     fn scan(&self, lo: f32, hi: f32, nu0: f32, eta: f32, mu: f32, spacing: f32, choice: RootChoice) -> (f32, f32, u8) {
         let h = (hi - lo) / SCAN_INTERVALS as f32;
         let mut prev_nu = lo;
-        let mut prev_f = self.residual(lo, nu0, eta, mu, spacing).0;
+        let mut prev_f = self.residual_value(lo, nu0, eta, mu, spacing);
         let mut roots = 0u8;
         let mut best = (lo, hi);
         let mut best_dist = f32::INFINITY;
         for i in 1..=SCAN_INTERVALS {
             let nu = if i == SCAN_INTERVALS { hi } else { lo + h * i as f32 };
-            let f = self.residual(nu, nu0, eta, mu, spacing).0;
+            let f = self.residual_value(nu, nu0, eta, mu, spacing);
             if (prev_f <= 0.0) != (f <= 0.0) || (i == SCAN_INTERVALS && roots == 0) {
                 roots = roots.saturating_add(1);
                 let dist = match choice {

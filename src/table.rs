@@ -65,11 +65,6 @@ impl Axis {
         v
     }
 
-    /// Largest cell width.
-    pub fn max_step(&self) -> f32 {
-        self.segments.iter().fold(0.0, |m, s| if s.step > m { s.step } else { m })
-    }
-
     /// Cell of `v`, which the caller has clamped to [min, max]. `SEGMENTS` comparisons.
     fn locate(&self, v: f32) -> Cell {
         let mut seg = self.segments[0];
@@ -147,7 +142,8 @@ fn node(arr: &[i16], k: usize, scale: f32) -> f32 {
 impl HermiteTable {
     /// Interpolated value and slopes at (a, b) with a ≥ 0 inside [a.min, a.max] × [b.min, b.max]
     /// (clamped otherwise).
-    fn interpolate(&self, a: f32, b: f32) -> Sample {
+    /// `SLOPES = false` skips the slope sums (the value alone costs about half).
+    fn interpolate<const SLOPES: bool>(&self, a: f32, b: f32) -> Sample {
         let ca = self.a.locate(clamp(a, self.a.min, self.a.max));
         let cb = self.b.locate(clamp(b, self.b.min, self.b.max));
         let (pa, qa) = basis(ca.t);
@@ -169,29 +165,69 @@ impl HermiteTable {
                 let fb = node(self.fb, k, s2);
                 let fab = node(self.fab, k, s3);
                 v += f * wa * wb + fa * wda * wb + fb * wa * wdb + fab * wda * wdb;
-                // d/dt on axis a, then / h: the slope in physical units.
-                va += f * dwa * wb + fa * dwda * wb + fb * dwa * wdb + fab * dwda * wdb;
-                vb += f * wa * dwb + fa * wda * dwb + fb * wa * dwdb + fab * wda * dwdb;
+                if SLOPES {
+                    // d/dt on axis a, then / h: the slope in physical units.
+                    va += f * dwa * wb + fa * dwda * wb + fb * dwa * wdb + fab * dwda * wdb;
+                    vb += f * wa * dwb + fa * wda * dwb + fb * wa * dwdb + fab * wda * dwdb;
+                }
             }
         }
         Sample { value: v, d_a: va / ha, d_b: vb / hb, outside: false }
+    }
+
+    /// Bounds (min f, max f, max |∂f/∂b|) over the cells that (a, b) can visit for a fixed and
+    /// b ∈ [b_lo, b_hi]: the extreme node values of the a-cell's two columns over the rows of
+    /// those b-cells. None when the range leaves the tabulated domain. (Node extremes; callers
+    /// add a margin for the interpolant's overshoot between nodes.)
+    pub fn node_bounds(&self, a: f32, b_lo: f32, b_hi: f32) -> Option<(f32, f32, f32)> {
+        if !(a >= self.a.min && a <= self.a.max && b_hi <= self.b.max) {
+            return None;
+        }
+        let i = self.a.locate(a).index;
+        let j_lo = self.b.locate(clamp(b_lo, self.b.min, self.b.max)).index;
+        let j_hi = self.b.locate(clamp(b_hi, self.b.min, self.b.max)).index + 1;
+        let nb = self.b.nodes;
+        let (mut f_min, mut f_max, mut fb_max) = (f32::INFINITY, f32::NEG_INFINITY, 0.0_f32);
+        for j in 0..nb {
+            if j < j_lo || j > j_hi {
+                continue;
+            }
+            for k in [i * nb + j, (i + 1) * nb + j] {
+                let f = node(self.f, k, self.scale[0]);
+                let fb = libm::fabsf(node(self.fb, k, self.scale[2]));
+                f_min = if f < f_min { f } else { f_min };
+                f_max = if f > f_max { f } else { f_max };
+                fb_max = if fb > fb_max { fb } else { fb_max };
+            }
+        }
+        Some((f_min, f_max, fb_max))
     }
 
     /// f(a, b) and its slopes for a ≥ 0, b ≥ 0 (finite). Inside the domain: bicubic Hermite.
     /// Beyond a.max or b.max: far-field scaling f = t⁻³ f(a/t, b/t) along the ray from the
     /// origin, continuous with the table at the domain's edge. Below b.min: clamped.
     pub fn lookup(&self, a: f32, b: f32) -> Sample {
+        self.lookup_with::<true>(a, b)
+    }
+
+    /// [`HermiteTable::lookup`] without the slopes (`d_a`, `d_b` are 0): for callers that need
+    /// the value only.
+    pub fn lookup_value(&self, a: f32, b: f32) -> Sample {
+        self.lookup_with::<false>(a, b)
+    }
+
+    fn lookup_with<const SLOPES: bool>(&self, a: f32, b: f32) -> Sample {
         let ta = a / self.a.max;
         let tb = b / self.b.max;
         if ta <= 1.0 && tb <= 1.0 {
-            let mut s = self.interpolate(a, b);
+            let mut s = self.interpolate::<SLOPES>(a, b);
             s.outside = b < self.b.min;
             return s;
         }
         // Face of the domain the ray leaves through; dt/da, dt/db.
         let (t, dt_da, dt_db) = if ta >= tb { (ta, 1.0 / self.a.max, 0.0) } else { (tb, 0.0, 1.0 / self.b.max) };
         let (u, v) = (a / t, b / t);
-        let g = self.interpolate(u, v);
+        let g = self.interpolate::<SLOPES>(u, v);
         let inv_t = 1.0 / t;
         let inv_t3 = inv_t * inv_t * inv_t;
         // u = a/t, v = b/t: du/da = 1/t − a dt/da / t², etc.
