@@ -3,6 +3,10 @@
 
 mod boundary_cmd;
 mod calibrate;
+mod callgrind;
+/// The canned profile the firmware replays (shared source).
+#[path = "../firmware/src/canned.rs"]
+mod canned;
 mod castles_gray;
 mod curve;
 mod dauphin;
@@ -39,6 +43,11 @@ enum Command {
     Dauphin(dauphin::Args),
     /// Build the firmware, run it under QEMU (Cortex-M4F), compare with the host, report counts.
     TargetBench(target_bench::Args),
+    /// Host instructions per update by input class (valgrind callgrind), RVM vs momentum theory.
+    Callgrind(callgrind::Args),
+    /// The callgrind workload (internal).
+    #[command(hide = true)]
+    BenchLoop(callgrind::LoopArgs),
     /// Write every plot and an index.html that shows them together.
     Report(report::Args),
     /// Write a synthetic descent profile in the replay format.
@@ -80,6 +89,8 @@ fn main() -> ExitCode {
         Command::Profile(a) => profile::run(&a),
         Command::Dauphin(a) => dauphin::run(&a),
         Command::Report(a) => report::run(&a),
+        Command::Callgrind(a) => callgrind::run(&a),
+        Command::BenchLoop(a) => callgrind::bench_loop(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -3,9 +3,7 @@
 //! outputs, replays the same canned profile on the host and compares them update by update,
 //! and reports instructions per input class, stack, flash and RAM against the budgets.
 
-#[path = "../firmware/src/canned.rs"]
-mod canned;
-
+use crate::canned;
 use clap::Args as ClapArgs;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
