@@ -38,6 +38,7 @@ pub mod frames;
 pub mod inflow;
 pub mod johnson2005;
 pub mod limits;
+pub mod math;
 pub mod models;
 pub mod momentum;
 pub mod monitor;

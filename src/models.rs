@@ -192,7 +192,7 @@ impl Johnson2005 {
         }
         let q = mu / V_XM;
         let q2 = q * q;
-        let g = libm::sqrtf((1.0 - q2 * q2 * q2).max(0.0));
+        let g = crate::math::sqrt((1.0 - q2 * q2 * q2).max(0.0));
         let amp_n = g * (J05_FLOW_N - (V_ZN + Johnson2005::baseline(V_ZN, 0.0).0));
         let amp_x = g * (J05_FLOW_X - (V_ZX + Johnson2005::baseline(V_ZX, 0.0).0));
         let slope_n = -(1.0 + Johnson2005::baseline(n, mu).1);

@@ -16,7 +16,7 @@ pub const TOLERANCE: f32 = 1.0e-6;
 /// (P3), helicopter branch, all η: ν = (−η + sqrt(η² + 4)) / 2 (written without cancellation
 /// in climb).
 pub fn helicopter_branch(eta: f32) -> f32 {
-    let r = libm::sqrtf(eta * eta + 4.0);
+    let r = crate::math::sqrt(eta * eta + 4.0);
     if eta > 0.0 {
         2.0 / (eta + r)
     } else {
@@ -26,12 +26,12 @@ pub fn helicopter_branch(eta: f32) -> f32 {
 
 /// (P4), the middle (vortex-ring) root for η ≤ −2: ν = (−η + sqrt(η² − 4)) / 2.
 pub fn vortex_ring_branch(eta: f32) -> Option<f32> {
-    (eta <= -2.0).then(|| 0.5 * (libm::sqrtf(eta * eta - 4.0) - eta))
+    (eta <= -2.0).then(|| 0.5 * (crate::math::sqrt(eta * eta - 4.0) - eta))
 }
 
 /// (P5), windmill branch for η ≤ −2: ν = (−η − sqrt(η² − 4)) / 2 = 2 / (−η + sqrt(η² − 4)).
 pub fn windmill_branch(eta: f32) -> Option<f32> {
-    (eta <= -2.0).then(|| 2.0 / (libm::sqrtf(eta * eta - 4.0) - eta))
+    (eta <= -2.0).then(|| 2.0 / (crate::math::sqrt(eta * eta - 4.0) - eta))
 }
 
 /// Which mass-flow equation [`solve`] uses.
@@ -92,7 +92,7 @@ pub fn solve(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> MomentumSolution {
     let c = a * a + mu * mu;
     let mut hi = helicopter_branch(eta);
     if c > 0.0 {
-        let cap = 1.0 / libm::sqrtf(c);
+        let cap = 1.0 / crate::math::sqrt(c);
         if cap < hi {
             hi = cap;
         }
@@ -132,7 +132,7 @@ pub fn solve_windmill(eta: f32, mu_bar: f32) -> MomentumSolution {
         (nu * nu * (w * w + c) - 1.0, 2.0 * nu * (w * w + c) + 2.0 * nu * nu * w)
     };
     if e < 0.0 && disc >= 0.0 {
-        let nu1 = 0.25 * (-3.0 * e - libm::sqrtf(disc));
+        let nu1 = 0.25 * (-3.0 * e - crate::math::sqrt(disc));
         if nu1 > 0.0 && h(nu1).0 >= 0.0 {
             let root = bracketed_newton(h, 0.5 * nu1, 0.0, nu1, MAX_ITERATIONS, TOLERANCE);
             let nu = root.x;

@@ -7,7 +7,7 @@ use crate::table::Sample;
 /// (M1) Axial distance between rings per unit convection speed, in rotor radii:
 /// s = sqrt(C_T / 2) · 2π / N_b, times `spacing_factor` (1 = one ring per blade passage).
 pub fn ring_spacing(ct: f32, blades: u8, spacing_factor: f32) -> f32 {
-    libm::sqrtf(0.5 * ct) * core::f32::consts::TAU / f32::from(blades) * spacing_factor
+    crate::math::sqrt(0.5 * ct) * core::f32::consts::TAU / f32::from(blades) * spacing_factor
 }
 
 /// (P6) Vertical convection speed of the rings / V_h: ν_ver,con = ν − (ν_peak / η_peak) η,
@@ -18,7 +18,7 @@ pub fn vertical_convection(nu: f32, eta: f32, conv_slope: f32) -> f32 {
 
 /// (P7) Convection speed magnitude / V_h: ν_con = sqrt(ν_ver,con² + μ̄²).
 pub fn convection_speed(nu_ver_con: f32, mu_bar: f32) -> f32 {
-    libm::sqrtf(nu_ver_con * nu_ver_con + mu_bar * mu_bar)
+    crate::math::sqrt(nu_ver_con * nu_ver_con + mu_bar * mu_bar)
 }
 
 /// (M1) Position of ring m (1 = youngest) in rotor radii: (x_m, z_m) = (μ̄, ν_ver,con) · s · m,
@@ -31,7 +31,7 @@ pub fn ring_position(m: usize, spacing: f32, mu_bar: f32, nu_ver_con: f32) -> (f
 /// (M2) with core (M5): k_ring(x, z) for core radius δ/R = `core`, and its slopes ∂/∂x, ∂/∂z.
 /// Even in x and z; uses ζ = sqrt(z² + δ²) in table T1, so ∂k/∂z = (∂k/∂ζ) z / ζ.
 pub fn k_ring(x: f32, z: f32, core: f32) -> Sample {
-    let zeta = libm::sqrtf(z * z + core * core);
+    let zeta = crate::math::sqrt(z * z + core * core);
     let s = K_RING.lookup(libm::fabsf(x), zeta);
     let sign_x = if x < 0.0 { -1.0 } else { 1.0 };
     let dz = if zeta > 0.0 { s.d_b * z / zeta } else { 0.0 };
@@ -40,5 +40,5 @@ pub fn k_ring(x: f32, z: f32, core: f32) -> Sample {
 
 /// k_ring(x, z) as [`k_ring`], value only (the slopes are not computed).
 pub fn k_ring_value(x: f32, z: f32, core: f32) -> f32 {
-    K_RING.lookup_value(libm::fabsf(x), libm::sqrtf(z * z + core * core)).value
+    K_RING.lookup_value(libm::fabsf(x), crate::math::sqrt(z * z + core * core)).value
 }

@@ -357,7 +357,7 @@ impl RingVortexModel {
             } else {
                 (libm::fabsf(za).min(libm::fabsf(zb)), libm::fabsf(za).max(libm::fabsf(zb)))
             };
-            let zeta = |z: f32| libm::sqrtf(z * z + core * core);
+            let zeta = |z: f32| crate::math::sqrt(z * z + core * core);
             let (k_lo, k_hi, kz) = match K_RING.node_bounds(mu * d, zeta(abs_lo), zeta(abs_hi)) {
                 Some((f0, f1, fb)) => {
                     (f0 - K_BOUND_MARGIN, f1 + K_BOUND_MARGIN, fb * SLOPE_BOUND_FACTOR + K_BOUND_MARGIN)

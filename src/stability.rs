@@ -28,7 +28,7 @@ impl HeaveStability {
 /// The non-dimensional factors of (M7): (1 + ν_η, D), with σa = solidity × lift slope.
 pub fn heave_factors(sigma_a: f32, ct: f32, s: &InflowSolution) -> (f32, f32) {
     let e = s.nu - s.eta * s.nu_eta - s.mu_bar * s.nu_mu;
-    (1.0 + s.nu_eta, 1.0 + sigma_a * e / (8.0 * libm::sqrtf(2.0 * ct)))
+    (1.0 + s.nu_eta, 1.0 + sigma_a * e / (8.0 * crate::math::sqrt(2.0 * ct)))
 }
 
 /// (M7): ∂T/∂V_z = −ρ A Ω R (σ a / 4) (1 + ν_η) / D and Z_w = (∂T/∂V_z) / m, for density ρ

@@ -26,6 +26,10 @@ fn p13_at_eta_minus_1_5() {
     assert!((p.nu - 2.0).abs() <= 1e-5, "P1 helicopter branch = {}", p.nu);
 }
 
+/// Relative error of the crate's square root: 0 for libm (counted in the ulps below), 2e-6
+/// with the `fast-math` feature (tests/math.rs).
+const SQRT_REL: f64 = if cfg!(feature = "fast-math") { 2e-6 } else { 0.0 };
+
 /// (P3)–(P5) against their f64 closed forms; the three roots satisfy (P2) ν²(ν+η)² = 1.
 #[test]
 fn closed_form_branches() {
@@ -34,13 +38,14 @@ fn closed_form_branches() {
         let hel = (-eta + (eta * eta + 4.0).sqrt()) / 2.0;
         let got = momentum::helicopter_branch(eta as f32) as f64;
         // f32 evaluation: a few ulps of the magnitude.
-        assert!((got - hel).abs() <= 4e-7 * hel.max(1.0), "P3 at {eta}");
+        let r = (eta * eta + 4.0).sqrt();
+        assert!((got - hel).abs() <= 4e-7 * hel.max(1.0) + SQRT_REL * r, "P3 at {eta}");
         if eta <= -2.0 {
             let d = (eta * eta - 4.0).sqrt();
             let vr = momentum::vortex_ring_branch(eta as f32).unwrap() as f64;
             let wm = momentum::windmill_branch(eta as f32).unwrap() as f64;
             // Near η = −2 the square root amplifies the f32 rounding of η: sqrt(4 ε |η|).
-            let tol = 4e-7 * vr.max(1.0) + 2.0 * (f32::EPSILON as f64 * eta.abs()).sqrt();
+            let tol = 4e-7 * vr.max(1.0) + 2.0 * (f32::EPSILON as f64 * eta.abs()).sqrt() + SQRT_REL * d;
             assert!((vr - (-eta + d) / 2.0).abs() <= tol, "P4 at {eta}");
             assert!((wm - (-eta - d) / 2.0).abs() <= tol, "P5 at {eta}");
             // Vieta: the P4 and P5 roots of ν² + ην + 1 = 0 multiply to 1.

@@ -10,6 +10,7 @@ mod canned;
 mod castles_gray;
 mod curve;
 mod dauphin;
+mod grid_dump;
 mod inflow;
 mod kring;
 mod model_spec;
@@ -45,6 +46,8 @@ enum Command {
     TargetBench(target_bench::Args),
     /// Host instructions per update by input class (valgrind callgrind), RVM vs momentum theory.
     Callgrind(callgrind::Args),
+    /// ν, boundaries and margins as JSON, or their largest change against another build's dump.
+    GridDump(grid_dump::Args),
     /// The callgrind workload (internal).
     #[command(hide = true)]
     BenchLoop(callgrind::LoopArgs),
@@ -91,6 +94,7 @@ fn main() -> ExitCode {
         Command::Report(a) => report::run(&a),
         Command::Callgrind(a) => callgrind::run(&a),
         Command::BenchLoop(a) => callgrind::bench_loop(&a),
+        Command::GridDump(a) => grid_dump::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

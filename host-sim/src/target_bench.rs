@@ -119,10 +119,18 @@ fn sizes(elf: &Path) -> Result<(u64, u64), String> {
 fn build(firmware: &Path, baseline: bool) -> Result<PathBuf, String> {
     let mut c = Command::new("cargo");
     c.current_dir(firmware).args(["build", "--release", "--quiet"]);
-    let sub = if baseline { "baseline" } else { "full" };
+    let fast = cfg!(feature = "fast-math");
+    let sub = match (baseline, fast) {
+        (true, false) => "baseline",
+        (true, true) => "baseline-fast-math",
+        (false, false) => "full",
+        (false, true) => "full-fast-math",
+    };
     c.args(["--target-dir", &format!("target/{sub}")]);
-    if baseline {
-        c.args(["--features", "baseline"]);
+    let features: Vec<&str> =
+        [(baseline, "baseline"), (fast, "fast-math")].iter().filter(|f| f.0).map(|f| f.1).collect();
+    if !features.is_empty() {
+        c.args(["--features", &features.join(",")]);
     }
     run(&mut c, &format!("building the firmware ({sub})"))?;
     Ok(firmware.join(format!("target/{sub}/thumbv7em-none-eabihf/release/vrs-firmware")))
