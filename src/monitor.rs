@@ -6,7 +6,8 @@
 
 use crate::boundary::RegionTable;
 use crate::inflow::InflowModel;
-use crate::models::{AnyModel, ComparisonModel};
+use crate::models::ComparisonModel;
+use crate::momentum::{self, MassFlow};
 use crate::params::{ParamError, RvmConfig, RvmConstants};
 use crate::rotor::{Rotor, RotorError};
 use crate::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
@@ -349,13 +350,22 @@ pub struct Outputs {
     pub input_flags: InputFlags,
 }
 
+/// The configured inflow models.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+enum Models {
+    /// The RVM with N = 2 and N = 3 rings.
+    Rvm(RingVortexModel, RingVortexModel),
+    /// One comparison model (Warning only).
+    Comparison(ComparisonModel),
+}
+
 /// The monitor: configuration, the two boundary tables, and the filter and hysteresis state.
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Monitor {
     config: MonitorConfig,
-    model_2: AnyModel,
-    model_3: AnyModel,
+    models: Models,
     boundary_2: RegionTable,
     boundary_3: RegionTable,
     level: AlertLevel,
@@ -383,23 +393,27 @@ impl Monitor {
         check("hysteresis.invalid_hold_s", config.hysteresis.invalid_hold_s, 0.0, 10.0)?;
         check("accel_filter_s", config.accel_filter_s, 0.05, 10.0)?;
         let blades = config.rotor.blades;
-        let (model_2, model_3, two_levels) = match config.model {
+        let models = match config.model {
             MonitorModel::Rvm(constants) => {
-                let model = |rings| RingVortexModel::new(RvmConfig { constants, rings, blades }).map(AnyModel::Rvm);
-                (model(2).map_err(ConfigError::Model)?, model(3).map_err(ConfigError::Model)?, true)
+                let model =
+                    |rings| RingVortexModel::new(RvmConfig { constants, rings, blades }).map_err(ConfigError::Model);
+                Models::Rvm(model(2)?, model(3)?)
             }
-            MonitorModel::Comparison(m) => (AnyModel::Comparison(m), AnyModel::Comparison(m), false),
+            MonitorModel::Comparison(m) => Models::Comparison(m),
         };
         let r = &config.rotor;
         let ct = r.thrust_coefficient(config.nominal_mass_kg * G, config.nominal_density_kg_m3, r.rotor_speed_rad_s);
         check("nominal C_T (from mass, density, rotor)", ct, crate::limits::CT_MIN, crate::limits::CT_MAX)?;
         let sigma_a = r.solidity * r.lift_slope_per_rad;
+        let (boundary_2, boundary_3) = match &models {
+            Models::Rvm(m2, m3) => (RegionTable::compute(m2, sigma_a, ct), RegionTable::compute(m3, sigma_a, ct)),
+            Models::Comparison(m) => (RegionTable::compute(m, sigma_a, ct), RegionTable::EMPTY),
+        };
         Ok(Monitor {
             config,
-            model_2,
-            model_3,
-            boundary_2: RegionTable::compute(&model_2, sigma_a, ct),
-            boundary_3: if two_levels { RegionTable::compute(&model_3, sigma_a, ct) } else { RegionTable::EMPTY },
+            models,
+            boundary_2,
+            boundary_3,
             level: AlertLevel::Invalid,
             pending: AlertLevel::Invalid,
             pending_s: 0.0,
@@ -507,8 +521,20 @@ impl Monitor {
         };
         let point = FlightPoint { eta, mu_bar, ct };
         let choice = |prev: f32| if prev.is_finite() { RootChoice::Near(prev) } else { RootChoice::HoverSide };
-        let s2 = self.model_2.solve(point, choice(self.prev_nu_2));
-        let s3 = self.model_3.solve(point, choice(self.prev_nu_3));
+        let (s2, s3) = match &self.models {
+            Models::Rvm(m2, m3) => {
+                // One (P13) baseline for both ring counts.
+                let base = momentum::solve(MassFlow::Augmented, eta, mu_bar);
+                (
+                    m2.solve_with_baseline(point, choice(self.prev_nu_2), &base),
+                    m3.solve_with_baseline(point, choice(self.prev_nu_3), &base),
+                )
+            }
+            Models::Comparison(m) => {
+                let s = m.solve(point, choice(self.prev_nu_2));
+                (s, s)
+            }
+        };
         self.prev_nu_2 = s2.nu;
         self.prev_nu_3 = s3.nu;
         flags.set(InputFlags::MODEL_INPUT_CLAMPED, s2.status.contains(Status::INPUT_CLAMPED));

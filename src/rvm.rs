@@ -269,7 +269,7 @@ impl RingVortexModel {
         let (eta, s_eta) = limits::eta(point.eta);
         let (mu, s_mu) = limits::mu_bar(point.mu_bar);
         let (ct, s_ct) = limits::ct(point.ct);
-        let mut status = s_eta | s_mu | s_ct;
+        let status = s_eta | s_mu | s_ct;
         let choice = match choice {
             RootChoice::Near(p) if !p.is_finite() => RootChoice::HoverSide,
             c => c,
@@ -277,7 +277,42 @@ impl RingVortexModel {
         if status.is_unusable() {
             return InflowSolution::unusable(self.config.rings);
         }
-        let base = momentum::solve(MassFlow::Augmented, eta, mu);
+        self.solve_checked(eta, mu, ct, status, choice, &momentum::solve(MassFlow::Augmented, eta, mu))
+    }
+
+    /// [`RingVortexModel::solve`] with the (P13) baseline already computed by the caller, who
+    /// solves several ring counts at one point: `base` must be `momentum::solve(
+    /// MassFlow::Augmented, point.eta, point.mu_bar)`.
+    pub fn solve_with_baseline(
+        &self,
+        point: FlightPoint,
+        choice: RootChoice,
+        base: &MomentumSolution,
+    ) -> InflowSolution {
+        let (eta, s_eta) = limits::eta(point.eta);
+        let (mu, s_mu) = limits::mu_bar(point.mu_bar);
+        let (ct, s_ct) = limits::ct(point.ct);
+        let status = s_eta | s_mu | s_ct;
+        let choice = match choice {
+            RootChoice::Near(p) if !p.is_finite() => RootChoice::HoverSide,
+            c => c,
+        };
+        if status.is_unusable() || base.status.is_unusable() {
+            return InflowSolution::unusable(self.config.rings);
+        }
+        self.solve_checked(eta, mu, ct, status, choice, base)
+    }
+
+    /// The solve proper, on checked inputs.
+    fn solve_checked(
+        &self,
+        eta: f32,
+        mu: f32,
+        ct: f32,
+        mut status: Status,
+        choice: RootChoice,
+        base: &MomentumSolution,
+    ) -> InflowSolution {
         status |= base.status;
         let nu0 = base.nu;
         let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
