@@ -19,6 +19,7 @@ mod presets;
 mod profile;
 mod replay;
 mod report;
+mod simulate;
 mod target_bench;
 mod validate;
 
@@ -53,6 +54,8 @@ enum Command {
     BenchLoop(callgrind::LoopArgs),
     /// Write every plot and an index.html that shows them together.
     Report(report::Args),
+    /// Heave simulation of the paper's scenarios (MODEL.md §6), with the monitor riding along.
+    Simulate(simulate::Args),
     /// Write a synthetic descent profile in the replay format.
     Profile(profile::Args),
     /// Stream a descent profile (CSV) through the monitor; bad rows are listed, good rows kept.
@@ -92,6 +95,7 @@ fn main() -> ExitCode {
         Command::Profile(a) => profile::run(&a),
         Command::Dauphin(a) => dauphin::run(&a),
         Command::Report(a) => report::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
         Command::Callgrind(a) => callgrind::run(&a),
         Command::BenchLoop(a) => callgrind::bench_loop(&a),
         Command::GridDump(a) => grid_dump::run(&a),

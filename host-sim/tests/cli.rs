@@ -300,3 +300,31 @@ fn dauphin_scores_points() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Issue #6 (paper Figs. 12, 13): after three −0.15° collective steps momentum theory settles in
+/// a small descent while the calibrated RVM departs into a large one, with the Warning before
+/// η passes −1; an early collective pull arrests the descent and a late one does not.
+#[test]
+fn simulate_reproduces_the_papers_qualitative_results() {
+    let dir = std::env::temp_dir().join(format!("host-sim-sim-{}", std::process::id()));
+    let v = json(&["simulate", "--scenario", "collective-steps", "--out", dir.to_str().unwrap(), "--json"]);
+    assert_eq!(v["scenario"], "collective-steps");
+    let runs = v["runs"].as_array().unwrap();
+    let by = |case: &str| runs.iter().find(|r| r["case"] == case).unwrap_or_else(|| panic!("{case} missing"));
+    for r in runs {
+        for key in ["model", "preset", "final_eta", "t_eta_below_minus_1_s", "warning_lead_s"] {
+            assert!(r.get(key).is_some(), "missing {key}");
+        }
+    }
+    let mt = by("mt")["final_eta"].as_f64().unwrap();
+    assert!(mt > -0.5 && mt < 0.0, "momentum theory settles near a small descent: {mt}");
+    let cal = by("rvm-calibrated");
+    assert!(cal["final_eta"].as_f64().unwrap() < -1.2, "{cal}");
+    assert!(cal["warning_lead_s"].as_f64().unwrap() > 0.0, "{cal}");
+    let v = json(&["simulate", "--scenario", "collective-pull", "--out", dir.to_str().unwrap(), "--json"]);
+    let runs = v["runs"].as_array().unwrap();
+    let by = |case: &str| runs.iter().find(|r| r["case"] == case).unwrap()["final_eta"].as_f64().unwrap();
+    assert!(by("rvm-calibrated-pull-0.2s") > -1.0, "early pull arrests the descent");
+    assert!(by("rvm-calibrated-pull-3.2s") < -1.0, "late pull does not");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -1,0 +1,499 @@
+//! `host-sim simulate`: vertical-axis (heave) simulation of the helicopter (MODEL.md §6):
+//! m dV_z/dt = T − m g with T from (M6) at the current collective, a first-order inflow lag
+//! dV_i/dt = (V_i,ss − V_i)/τ toward the chosen model's steady value (τ = 4R/(3π V_T),
+//! V_T = sqrt(V_x² + (V_z + V_i)²) ≥ 0.05 V_h), constant V_x, fixed-step RK4 (f64 state; the
+//! models are the crate's f32 code), trimmed start. The trajectory also runs through the
+//! monitor, so the plot and the summary show when Caution and Warning first appear.
+
+use crate::model_spec::ModelSpec;
+use crate::plot::{line_plot, palette, Series, Style};
+use crate::presets::{self, RotorPreset, G};
+use clap::{Args as ClapArgs, ValueEnum};
+use serde::Serialize;
+use std::cell::Cell;
+use std::path::PathBuf;
+use vrs_monitor::inflow::InflowModel;
+use vrs_monitor::models::AnyModel;
+use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, MonitorConfig, Thrust};
+use vrs_monitor::rvm::{FlightPoint, RootChoice};
+
+/// Integration step, s. 0.01 s is not converged near the fold of the RVM's inflow curve (the
+/// calibrated runaway settles 1.4e-4 in η away from the 0.005 s and 0.0025 s results, which
+/// agree to 1.2e-7): the inflow equation is stiffer there than its lag time suggests.
+pub const STEP_S: f64 = 0.005;
+/// Monitor and output sample interval, s.
+pub const SAMPLE_S: f64 = 0.05;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Scenario {
+    /// From hover trim, three collective steps of −0.15° at t = 0, 20 and 40 s (paper Fig. 12).
+    CollectiveSteps,
+    /// Trimmed at η = −0.6 with 2 rings, 3 rings from 0.1 s, +0.8° of collective at 0.2 s or at
+    /// 3.2 s (paper Fig. 13).
+    CollectivePull,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    #[arg(long, value_enum)]
+    pub scenario: Scenario,
+    /// Rotor preset (mass, density and rotor speed from it).
+    #[arg(long, default_value = "dauphin")]
+    pub rotor: String,
+    /// Ring count of the RVM runs (collective-pull: the initial count).
+    #[arg(long, default_value_t = 2)]
+    pub rings: u8,
+    /// Output folder for CSV time histories and SVG plots.
+    #[arg(long, default_value = "out/simulate")]
+    pub out: PathBuf,
+    /// Machine-readable summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One classical Runge–Kutta step of `h` for y' = f(t, y), y = (y0, y1).
+pub fn rk4(f: impl Fn(f64, (f64, f64)) -> (f64, f64), t: f64, h: f64, y: (f64, f64)) -> (f64, f64) {
+    let add = |y: (f64, f64), k: (f64, f64), c: f64| (y.0 + c * k.0, y.1 + c * k.1);
+    let k1 = f(t, y);
+    let k2 = f(t + 0.5 * h, add(y, k1, 0.5 * h));
+    let k3 = f(t + 0.5 * h, add(y, k2, 0.5 * h));
+    let k4 = f(t + h, add(y, k3, h));
+    (y.0 + h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0), y.1 + h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1))
+}
+
+/// One simulated trajectory.
+pub struct Trajectory {
+    pub t: Vec<f64>,
+    pub collective_deg: Vec<f64>,
+    pub vz: Vec<f64>,
+    pub vi: Vec<f64>,
+    pub eta: Vec<f64>,
+    pub thrust_n: Vec<f64>,
+    pub level: Vec<AlertLevel>,
+}
+
+/// The heave model of one helicopter flying one inflow model.
+pub struct Heave<'a> {
+    pub rotor: &'a RotorPreset,
+    /// Model(s) by time: the model in use at t is the last one whose start time ≤ t.
+    pub models: Vec<(f64, AnyModel)>,
+    pub vx: f64,
+    prev_nu: Cell<f32>,
+}
+
+impl<'a> Heave<'a> {
+    pub fn new(rotor: &'a RotorPreset, models: Vec<(f64, AnyModel)>, vx: f64) -> Heave<'a> {
+        Heave { rotor, models, vx, prev_nu: Cell::new(f32::NAN) }
+    }
+
+    fn tip(&self) -> f64 {
+        f64::from(self.rotor.rotor.rotor_speed_rad_s) * f64::from(self.rotor.rotor.radius_m)
+    }
+
+    fn area(&self) -> f64 {
+        f64::from(self.rotor.rotor.disk_area_m2())
+    }
+
+    /// (M6) in f64: C_T at root collective θ0 (rad), V_z, V_i.
+    pub fn ct(&self, theta0: f64, vz: f64, vi: f64) -> f64 {
+        let r = &self.rotor.rotor;
+        let (sigma_a, tw) = (f64::from(r.solidity * r.lift_slope_per_rad), f64::from(r.twist_rad));
+        let mu = self.vx / self.tip();
+        let lambda = (vz + vi) / self.tip();
+        0.5 * sigma_a * (theta0 * (1.0 / 3.0 + 0.5 * mu * mu) + tw * (0.25 + 0.25 * mu * mu) - 0.5 * lambda)
+    }
+
+    fn thrust(&self, ct: f64) -> f64 {
+        f64::from(self.rotor.density_kg_m3) * self.area() * self.tip() * self.tip() * ct
+    }
+
+    fn model_at(&self, t: f64) -> &AnyModel {
+        let mut m = &self.models[0].1;
+        for (t0, model) in &self.models {
+            if *t0 <= t {
+                m = model;
+            }
+        }
+        m
+    }
+
+    /// The model's steady V_i at (V_z, C_T), m/s, and V_h.
+    fn steady_vi(&self, t: f64, vz: f64, ct: f64) -> (f64, f64) {
+        let ct = ct.max(1e-5);
+        let vh = self.tip() * (ct / 2.0).sqrt();
+        let prev = self.prev_nu.get();
+        let choice = if prev.is_finite() { RootChoice::Near(prev) } else { RootChoice::HoverSide };
+        let s = self
+            .model_at(t)
+            .solve(FlightPoint { eta: (vz / vh) as f32, mu_bar: (self.vx / vh) as f32, ct: ct as f32 }, choice);
+        (f64::from(s.nu) * vh, vh)
+    }
+
+    /// d(V_z, V_i)/dt.
+    pub fn derivs(&self, t: f64, theta0: f64, vz: f64, vi: f64) -> (f64, f64) {
+        let ct = self.ct(theta0, vz, vi);
+        let m = f64::from(self.rotor.mass_kg);
+        let dvz = self.thrust(ct) / m - f64::from(G);
+        let (vi_ss, vh) = self.steady_vi(t, vz, ct);
+        let vt = (self.vx * self.vx + (vz + vi) * (vz + vi)).sqrt().max(0.05 * vh);
+        let tau = 4.0 * f64::from(self.rotor.rotor.radius_m) / (3.0 * std::f64::consts::PI * vt);
+        (dvz, (vi_ss - vi) / tau)
+    }
+
+    /// Trim at V_z = η_trim · V_h: (θ0, V_z, V_i) with T = m g and V_i = V_i,ss exactly.
+    pub fn trim(&self, eta_trim: f64) -> (f64, f64, f64) {
+        let m = f64::from(self.rotor.mass_kg);
+        let ct = m * f64::from(G) / (f64::from(self.rotor.density_kg_m3) * self.area() * self.tip() * self.tip());
+        let vz = eta_trim * self.tip() * (ct / 2.0).sqrt();
+        let (vi, _) = self.steady_vi(0.0, vz, ct);
+        let r = &self.rotor.rotor;
+        let (sigma_a, tw) = (f64::from(r.solidity * r.lift_slope_per_rad), f64::from(r.twist_rad));
+        let mu = self.vx / self.tip();
+        let lambda = (vz + vi) / self.tip();
+        let theta0 = (2.0 * ct / sigma_a - tw * (0.25 + 0.25 * mu * mu) + 0.5 * lambda) / (1.0 / 3.0 + 0.5 * mu * mu);
+        (theta0, vz, vi)
+    }
+
+    /// One RK4 step of `h` seconds from (V_z, V_i) at collective θ0 (held over the step).
+    pub fn step(&self, t: f64, h: f64, theta0: f64, vz: f64, vi: f64) -> (f64, f64) {
+        let (vz1, vi1) = rk4(|t, (a, b)| self.derivs(t, theta0, a, b), t, h, (vz, vi));
+        // Continue the root from the accepted state.
+        let ct = self.ct(theta0, vz1, vi1).max(1e-5);
+        let vh = self.tip() * (ct / 2.0).sqrt();
+        let prev = self.prev_nu.get();
+        let choice = if prev.is_finite() { RootChoice::Near(prev) } else { RootChoice::HoverSide };
+        let s = self
+            .model_at(t + h)
+            .solve(FlightPoint { eta: (vz1 / vh) as f32, mu_bar: (self.vx / vh) as f32, ct: ct as f32 }, choice);
+        self.prev_nu.set(s.nu);
+        (vz1, vi1)
+    }
+
+    /// Simulates `duration_s` from trim at `eta_trim`, with collective increments (time, Δθ in
+    /// degrees), integration step `h`; the monitor (if any) sees every sample.
+    pub fn run(
+        &self,
+        eta_trim: f64,
+        steps: &[(f64, f64)],
+        duration_s: f64,
+        h: f64,
+        mut monitor: Option<Monitor>,
+    ) -> Trajectory {
+        let (theta_trim, mut vz, mut vi) = self.trim(eta_trim);
+        let mut out = Trajectory {
+            t: vec![],
+            collective_deg: vec![],
+            vz: vec![],
+            vi: vec![],
+            eta: vec![],
+            thrust_n: vec![],
+            level: vec![],
+        };
+        let n = (duration_s / h).round() as usize;
+        let every = (SAMPLE_S / h).round().max(1.0) as usize;
+        for k in 0..=n {
+            let t = k as f64 * h;
+            let theta = theta_trim + steps.iter().filter(|s| s.0 <= t + 1e-9).map(|s| s.1.to_radians()).sum::<f64>();
+            if k % every == 0 {
+                let ct = self.ct(theta, vz, vi);
+                let thrust = self.thrust(ct);
+                let vh = self.tip() * (ct.max(1e-5) / 2.0).sqrt();
+                let level = match monitor.as_mut() {
+                    Some(m) => {
+                        let inputs = Inputs {
+                            vx_m_s: self.vx as f32,
+                            vz_m_s: vz as f32,
+                            thrust: Thrust::Newtons(thrust as f32),
+                            density_kg_m3: self.rotor.density_kg_m3,
+                            rotor_speed_rad_s: self.rotor.rotor.rotor_speed_rad_s,
+                        };
+                        m.update(if k == 0 { 0.0 } else { SAMPLE_S as f32 }, &inputs).level
+                    }
+                    None => AlertLevel::Invalid,
+                };
+                out.t.push(t);
+                out.collective_deg.push(theta.to_degrees());
+                out.vz.push(vz);
+                out.vi.push(vi);
+                out.eta.push(vz / vh);
+                out.thrust_n.push(thrust);
+                out.level.push(level);
+            }
+            if k < n {
+                (vz, vi) = self.step(t, h, theta, vz, vi);
+            }
+        }
+        out
+    }
+}
+
+#[derive(Serialize, Debug)]
+pub struct RunOut {
+    pub model: String,
+    pub preset: Option<String>,
+    pub case: String,
+    pub final_eta: f64,
+    /// First time η < −1.0 (null: never).
+    pub t_eta_below_minus_1_s: Option<f64>,
+    pub first_caution_s: Option<f64>,
+    pub first_warning_s: Option<f64>,
+    /// t_eta_below_minus_1 − first_warning (positive: the warning came first).
+    pub warning_lead_s: Option<f64>,
+    pub csv: String,
+}
+
+#[derive(Serialize, Debug)]
+pub struct Out {
+    pub scenario: Scenario,
+    pub step_s: f64,
+    pub runs: Vec<RunOut>,
+    pub files: Vec<String>,
+}
+
+fn first(tr: &Trajectory, pred: impl Fn(usize) -> bool) -> Option<f64> {
+    (0..tr.t.len()).find(|&i| pred(i)).map(|i| tr.t[i])
+}
+
+fn write_csv(path: &std::path::Path, tr: &Trajectory) -> Result<(), String> {
+    let mut w = csv::Writer::from_path(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    w.write_record(["time_s", "collective_deg", "vz_m_s", "vi_m_s", "eta", "thrust_n", "level"])
+        .map_err(|e| e.to_string())?;
+    for i in 0..tr.t.len() {
+        w.write_record([
+            format!("{:.3}", tr.t[i]),
+            format!("{:.5}", tr.collective_deg[i]),
+            format!("{:.6}", tr.vz[i]),
+            format!("{:.6}", tr.vi[i]),
+            format!("{:.6}", tr.eta[i]),
+            format!("{:.3}", tr.thrust_n[i]),
+            tr.level[i].name().into(),
+        ])
+        .map_err(|e| e.to_string())?;
+    }
+    w.flush().map_err(|e| e.to_string())
+}
+
+/// One simulated case of a scenario.
+struct Case {
+    label: String,
+    model: String,
+    preset: Option<String>,
+    /// Trim at V_z = eta_trim · V_h.
+    eta_trim: f64,
+    /// Collective increments (time s, Δθ deg).
+    steps: Vec<(f64, f64)>,
+    duration_s: f64,
+    /// Model(s) by start time.
+    models: Vec<(f64, AnyModel)>,
+}
+
+pub fn run(a: &Args) -> Result<(), String> {
+    let rotor = presets::rotor(&a.rotor)?;
+    std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+    let blades = rotor.rotor.blades;
+    let monitor = || {
+        Monitor::new(MonitorConfig {
+            rotor: rotor.rotor,
+            nominal_mass_kg: rotor.mass_kg,
+            nominal_density_kg_m3: rotor.density_kg_m3,
+            ..MonitorConfig::DAUPHIN
+        })
+        .map_err(|e| e.to_string())
+    };
+    let mut cases: Vec<Case> = Vec::new();
+    match a.scenario {
+        Scenario::CollectiveSteps => {
+            let steps = vec![(0.0, -0.15), (20.0, -0.15), (40.0, -0.15)];
+            cases.push(Case {
+                label: "mt".into(),
+                model: "mt".into(),
+                preset: None,
+                eta_trim: 0.0,
+                steps: steps.clone(),
+                duration_s: 120.0,
+                models: vec![(0.0, ModelSpec::parse("mt")?.build(0, blades)?)],
+            });
+            for preset in ["paper", "calibrated"] {
+                let m = ModelSpec::parse(&format!("rvm-{preset}"))?.build(a.rings, blades)?;
+                cases.push(Case {
+                    label: format!("rvm-{preset}"),
+                    model: "rvm".into(),
+                    preset: Some(preset.into()),
+                    eta_trim: 0.0,
+                    steps: steps.clone(),
+                    duration_s: 120.0,
+                    models: vec![(0.0, m)],
+                });
+            }
+        }
+        Scenario::CollectivePull => {
+            for preset in ["paper", "calibrated"] {
+                let spec = ModelSpec::parse(&format!("rvm-{preset}"))?;
+                let models = vec![(0.0, spec.build(a.rings, blades)?), (0.1, spec.build(a.rings + 1, blades)?)];
+                for (case, t_pull) in [("pull-0.2s", 0.2), ("pull-3.2s", 3.2)] {
+                    cases.push(Case {
+                        label: format!("rvm-{preset}-{case}"),
+                        model: "rvm".into(),
+                        preset: Some(preset.into()),
+                        eta_trim: -0.6,
+                        steps: vec![(t_pull, 0.8)],
+                        duration_s: 30.0,
+                        models: models.clone(),
+                    });
+                }
+            }
+        }
+    }
+    let mut runs = Vec::new();
+    let mut eta_series = Vec::new();
+    let mut coll_series = Vec::new();
+    let mut files = Vec::new();
+    for (k, Case { label, model, preset, eta_trim, steps, duration_s, models }) in cases.into_iter().enumerate() {
+        let heave = Heave::new(&rotor, models, 0.0);
+        let tr = heave.run(eta_trim, &steps, duration_s, STEP_S, Some(monitor()?));
+        let csv = a.out.join(format!("{label}.csv"));
+        write_csv(&csv, &tr)?;
+        files.push(csv.display().to_string());
+        let t_below = first(&tr, |i| tr.eta[i] < -1.0);
+        let caution = first(&tr, |i| matches!(tr.level[i], AlertLevel::Caution | AlertLevel::Warning));
+        let warning = first(&tr, |i| tr.level[i] == AlertLevel::Warning);
+        runs.push(RunOut {
+            model,
+            preset,
+            case: label.clone(),
+            final_eta: *tr.eta.last().unwrap_or(&f64::NAN),
+            t_eta_below_minus_1_s: t_below,
+            first_caution_s: caution,
+            first_warning_s: warning,
+            warning_lead_s: match (t_below, warning) {
+                (Some(b), Some(w)) => Some(b - w),
+                _ => None,
+            },
+            csv: csv.display().to_string(),
+        });
+        eta_series.push(Series {
+            label: label.clone(),
+            points: tr.t.iter().zip(&tr.eta).map(|(t, e)| (*t, *e)).collect(),
+            color: palette(k),
+            style: Style::Line,
+        });
+        coll_series.push(Series {
+            label,
+            points: tr.t.iter().zip(&tr.collective_deg).map(|(t, c)| (*t, *c)).collect(),
+            color: palette(k),
+            style: Style::Line,
+        });
+    }
+    let name = format!("{:?}", a.scenario).to_lowercase();
+    let eta_svg = a.out.join(format!("{name}_eta.svg"));
+    line_plot(
+        &eta_svg,
+        &format!("Heave response: η against time ({name}, step {STEP_S} s)"),
+        "time (s)",
+        "η = V_z / V_h (climb positive)",
+        &eta_series,
+    )?;
+    let coll_svg = a.out.join(format!("{name}_collective.svg"));
+    line_plot(
+        &coll_svg,
+        &format!("Collective against time ({name})"),
+        "time (s)",
+        "root collective θ0 (deg)",
+        &coll_series,
+    )?;
+    files.push(eta_svg.display().to_string());
+    files.push(coll_svg.display().to_string());
+    let out = Out { scenario: a.scenario, step_s: STEP_S, runs, files };
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
+        return Ok(());
+    }
+    println!("simulate {name}: RK4, step {STEP_S} s, rotor {}", rotor.name);
+    println!(
+        "  {:<28} {:>9} {:>14} {:>14} {:>14} {:>12}",
+        "run", "final η", "η < −1 at", "first Caution", "first Warning", "lead (s)"
+    );
+    let t = |v: Option<f64>| v.map_or("never".to_string(), |x| format!("{x:.2} s"));
+    for r in &out.runs {
+        println!(
+            "  {:<28} {:>9.3} {:>14} {:>14} {:>14} {:>12}",
+            r.case,
+            r.final_eta,
+            t(r.t_eta_below_minus_1_s),
+            t(r.first_caution_s),
+            t(r.first_warning_s),
+            r.warning_lead_s.map_or("—".to_string(), |x| format!("{x:.2}"))
+        );
+    }
+    println!("wrote {}", out.files.join(", "));
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model_spec::ModelSpec;
+
+    fn heave<'a>(rotor: &'a RotorPreset, model: &str, rings: u8) -> Heave<'a> {
+        Heave::new(rotor, vec![(0.0, ModelSpec::parse(model).unwrap().build(rings, rotor.rotor.blades).unwrap())], 0.0)
+    }
+
+    /// Issue #6: hover trim holds to 1e-6 m/s over 60 s with no input (trim is exact by
+    /// construction: T = m g and V_i = V_i,ss at the same f32 model evaluation).
+    #[test]
+    fn hover_trim_holds() {
+        let rotor = presets::rotor("dauphin").unwrap();
+        for model in ["mt", "rvm-calibrated", "rvm-paper"] {
+            let tr = heave(&rotor, model, 2).run(0.0, &[], 60.0, STEP_S, None);
+            let drift = tr.vz.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(drift < 1e-6, "{model}: V_z drift {drift:e} m/s");
+        }
+    }
+
+    /// Issue #6: halving the step changes the final η by less than 1e-4 (the calibrated RVM's
+    /// runaway after the third collective step, the most sensitive case).
+    #[test]
+    fn step_halving_changes_final_eta_little() {
+        let rotor = presets::rotor("dauphin").unwrap();
+        let steps = [(0.0, -0.15), (20.0, -0.15), (40.0, -0.15)];
+        let a = heave(&rotor, "rvm-calibrated", 2).run(0.0, &steps, 120.0, STEP_S, None);
+        let b = heave(&rotor, "rvm-calibrated", 2).run(0.0, &steps, 120.0, STEP_S / 2.0, None);
+        let (ea, eb) = (*a.eta.last().unwrap(), *b.eta.last().unwrap());
+        assert!((ea - eb).abs() < 1e-4, "final eta {ea} vs {eb}");
+        assert!(ea < -1.0, "the calibrated RVM departs into a large descent ({ea})");
+    }
+
+    /// The heave equation against its closed form in a linear case: with V_i frozen, (M6) makes
+    /// the thrust linear in V_z, so dV_z/dt = k (V_z − V_eq) with k = −ρ A ΩR σ a / (4 m), and
+    /// V_z(t) = V_eq + (V_z(0) − V_eq) e^{k t}. RK4 with h = 0.01 s (k ≈ −0.84 /s): the
+    /// amplification factor per step is off by (k h)^5/120 ≈ 3.5e-13, over 2000 steps about 7e-10
+    /// of the 0.72 m/s transient, plus rounding; tolerance 5e-9 m/s.
+    #[test]
+    fn linear_heave_matches_closed_form() {
+        let rotor = presets::rotor("dauphin").unwrap();
+        let h = heave(&rotor, "mt", 0);
+        let (theta0, _, vi) = h.trim(0.0);
+        let theta = theta0 - 0.3f64.to_radians();
+        let m = f64::from(rotor.mass_kg);
+        let r = &rotor.rotor;
+        let tip = f64::from(r.rotor_speed_rad_s) * f64::from(r.radius_m);
+        let k = -f64::from(rotor.density_kg_m3)
+            * f64::from(r.disk_area_m2())
+            * tip
+            * f64::from(r.solidity * r.lift_slope_per_rad)
+            / (4.0 * m);
+        // Equilibrium: thrust = m g.
+        let rho_a_tip2 = f64::from(rotor.density_kg_m3) * f64::from(r.disk_area_m2()) * tip * tip;
+        let f = |vz: f64| rho_a_tip2 * h.ct(theta, vz, vi) / m - f64::from(G);
+        let v_eq = -f(0.0) / k;
+        let (mut vz, mut t) = (0.0, 0.0);
+        for _ in 0..2000 {
+            (vz, _) = rk4(|_, (v, w)| (f(v), 0.0 * w), t, 0.01, (vz, vi));
+            t += 0.01;
+        }
+        let exact = v_eq + (0.0 - v_eq) * (k * t).exp();
+        assert!((vz - exact).abs() < 5e-9, "{vz} vs {exact}");
+        assert!(f(v_eq).abs() < 1e-9, "linear: the equilibrium predicted from the slope is exact");
+    }
+}
