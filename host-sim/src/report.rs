@@ -2,7 +2,7 @@
 //! them together. The page records on load how many of its images rendered
 //! (`data-rendered` / `data-total` on `<body>`), which the headless-browser test reads.
 
-use crate::{boundary_cmd, curve, dauphin, validate};
+use crate::{boundary_cmd, curve, dauphin, simulate, validate};
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
 
@@ -14,7 +14,8 @@ pub struct Args {
 }
 
 /// (file, caption) of every figure, in page order.
-pub const FIGURES: [(&str, &str); 5] = [
+pub const FIGURES: [(&str, &str); 6] = [
+    ("simulate/collectivesteps_eta.svg", "Heave simulation of three −0.15° collective steps from hover (paper Fig. 12): momentum theory settles in a small descent, the calibrated RVM runs away to η ≈ −1.5; the markers show where the monitor first gives Caution and Warning."),
     ("dauphin_boundary.svg", "Dauphin: the N = 2 (Warning) and N = 3 (Caution) heave-stability boundaries of the calibrated RVM, Johnson's 2005 zero-damping region, and where the six synthetic test descents first show Caution and Warning."),
     ("dauphin_inflow.svg", "Dauphin: mean induced velocity of the calibrated RVM (N = 2) at the six flight-test speeds V_x/V_h, with momentum theory dashed."),
     ("validation.svg", "Castles & Gray (1951) wind-tunnel points against every model (axial descent, 3 blades)."),
@@ -48,6 +49,16 @@ pub fn run(a: &Args) -> Result<(), String> {
         blades: 4,
         preset: "calibrated".into(),
         out: out.join("curve"),
+    })?;
+    simulate::run(&simulate::Args {
+        scenario: simulate::Scenario::CollectiveSteps,
+        rotor: "dauphin".into(),
+        rings: 2,
+        models: vec!["mt".into(), "rvm-paper".into(), "rvm-calibrated".into()],
+        input: None,
+        export_profile: None,
+        out: out.join("simulate"),
+        json: false,
     })?;
     let mut html = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vrs-monitor report</title>\n\

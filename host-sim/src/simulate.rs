@@ -32,6 +32,10 @@ pub enum Scenario {
     /// Trimmed at η = −0.6 with 2 rings, 3 rings from 0.1 s, +0.8° of collective at 0.2 s or at
     /// 3.2 s (paper Fig. 13).
     CollectivePull,
+    /// From hover trim at the first V_x, a collective (and optionally V_x) history from
+    /// `--input` (columns `time_s, collective_delta_deg` [, `vx_m_s`]; increments from trim,
+    /// held until the next row).
+    Custom,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -44,6 +48,15 @@ pub struct Args {
     /// Ring count of the RVM runs (collective-pull: the initial count).
     #[arg(long, default_value_t = 2)]
     pub rings: u8,
+    /// Models to run (collective-steps, custom; names as in `validate`).
+    #[arg(long, value_delimiter = ',', default_value = "mt,rvm-paper,rvm-calibrated")]
+    pub models: Vec<String>,
+    /// The custom scenario's input CSV.
+    #[arg(long)]
+    pub input: Option<PathBuf>,
+    /// Also write each run's trajectory in the replay format (FILE-<run>.csv).
+    #[arg(long)]
+    pub export_profile: Option<PathBuf>,
     /// Output folder for CSV time histories and SVG plots.
     #[arg(long, default_value = "out/simulate")]
     pub out: PathBuf,
@@ -65,6 +78,7 @@ pub fn rk4(f: impl Fn(f64, (f64, f64)) -> (f64, f64), t: f64, h: f64, y: (f64, f
 /// One simulated trajectory.
 pub struct Trajectory {
     pub t: Vec<f64>,
+    pub vx: Vec<f64>,
     pub collective_deg: Vec<f64>,
     pub vz: Vec<f64>,
     pub vi: Vec<f64>,
@@ -78,13 +92,27 @@ pub struct Heave<'a> {
     pub rotor: &'a RotorPreset,
     /// Model(s) by time: the model in use at t is the last one whose start time ≤ t.
     pub models: Vec<(f64, AnyModel)>,
-    pub vx: f64,
+    /// V_x history (time, m/s), linear in between, held beyond the ends; one entry: constant.
+    pub vx: Vec<(f64, f64)>,
     prev_nu: Cell<f32>,
 }
 
 impl<'a> Heave<'a> {
-    pub fn new(rotor: &'a RotorPreset, models: Vec<(f64, AnyModel)>, vx: f64) -> Heave<'a> {
+    pub fn new(rotor: &'a RotorPreset, models: Vec<(f64, AnyModel)>, vx: Vec<(f64, f64)>) -> Heave<'a> {
         Heave { rotor, models, vx, prev_nu: Cell::new(f32::NAN) }
+    }
+
+    /// V_x at time t, m/s.
+    pub fn vx_at(&self, t: f64) -> f64 {
+        let v = &self.vx;
+        match v.iter().position(|p| p.0 > t) {
+            None => v.last().map_or(0.0, |p| p.1),
+            Some(0) => v[0].1,
+            Some(i) => {
+                let (a, b) = (v[i - 1], v[i]);
+                a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0)
+            }
+        }
     }
 
     fn tip(&self) -> f64 {
@@ -95,11 +123,11 @@ impl<'a> Heave<'a> {
         f64::from(self.rotor.rotor.disk_area_m2())
     }
 
-    /// (M6) in f64: C_T at root collective θ0 (rad), V_z, V_i.
-    pub fn ct(&self, theta0: f64, vz: f64, vi: f64) -> f64 {
+    /// (M6) in f64: C_T at root collective θ0 (rad), V_x, V_z, V_i.
+    pub fn ct(&self, theta0: f64, vx: f64, vz: f64, vi: f64) -> f64 {
         let r = &self.rotor.rotor;
         let (sigma_a, tw) = (f64::from(r.solidity * r.lift_slope_per_rad), f64::from(r.twist_rad));
-        let mu = self.vx / self.tip();
+        let mu = vx / self.tip();
         let lambda = (vz + vi) / self.tip();
         0.5 * sigma_a * (theta0 * (1.0 / 3.0 + 0.5 * mu * mu) + tw * (0.25 + 0.25 * mu * mu) - 0.5 * lambda)
     }
@@ -118,25 +146,30 @@ impl<'a> Heave<'a> {
         m
     }
 
-    /// The model's steady V_i at (V_z, C_T), m/s, and V_h.
-    fn steady_vi(&self, t: f64, vz: f64, ct: f64) -> (f64, f64) {
+    /// The model's steady ν at (V_x, V_z, C_T), continuing the previous root, and V_h.
+    fn steady_nu(&self, t: f64, vx: f64, vz: f64, ct: f64) -> (f32, f64) {
         let ct = ct.max(1e-5);
         let vh = self.tip() * (ct / 2.0).sqrt();
         let prev = self.prev_nu.get();
         let choice = if prev.is_finite() { RootChoice::Near(prev) } else { RootChoice::HoverSide };
-        let s = self
-            .model_at(t)
-            .solve(FlightPoint { eta: (vz / vh) as f32, mu_bar: (self.vx / vh) as f32, ct: ct as f32 }, choice);
-        (f64::from(s.nu) * vh, vh)
+        let p = FlightPoint { eta: (vz / vh) as f32, mu_bar: (vx / vh) as f32, ct: ct as f32 };
+        (self.model_at(t).solve(p, choice).nu, vh)
+    }
+
+    /// The model's steady V_i at (V_x, V_z, C_T), m/s, and V_h.
+    fn steady_vi(&self, t: f64, vx: f64, vz: f64, ct: f64) -> (f64, f64) {
+        let (nu, vh) = self.steady_nu(t, vx, vz, ct);
+        (f64::from(nu) * vh, vh)
     }
 
     /// d(V_z, V_i)/dt.
     pub fn derivs(&self, t: f64, theta0: f64, vz: f64, vi: f64) -> (f64, f64) {
-        let ct = self.ct(theta0, vz, vi);
+        let vx = self.vx_at(t);
+        let ct = self.ct(theta0, vx, vz, vi);
         let m = f64::from(self.rotor.mass_kg);
         let dvz = self.thrust(ct) / m - f64::from(G);
-        let (vi_ss, vh) = self.steady_vi(t, vz, ct);
-        let vt = (self.vx * self.vx + (vz + vi) * (vz + vi)).sqrt().max(0.05 * vh);
+        let (vi_ss, vh) = self.steady_vi(t, vx, vz, ct);
+        let vt = (vx * vx + (vz + vi) * (vz + vi)).sqrt().max(0.05 * vh);
         let tau = 4.0 * f64::from(self.rotor.rotor.radius_m) / (3.0 * std::f64::consts::PI * vt);
         (dvz, (vi_ss - vi) / tau)
     }
@@ -146,10 +179,11 @@ impl<'a> Heave<'a> {
         let m = f64::from(self.rotor.mass_kg);
         let ct = m * f64::from(G) / (f64::from(self.rotor.density_kg_m3) * self.area() * self.tip() * self.tip());
         let vz = eta_trim * self.tip() * (ct / 2.0).sqrt();
-        let (vi, _) = self.steady_vi(0.0, vz, ct);
+        let vx = self.vx_at(0.0);
+        let (vi, _) = self.steady_vi(0.0, vx, vz, ct);
         let r = &self.rotor.rotor;
         let (sigma_a, tw) = (f64::from(r.solidity * r.lift_slope_per_rad), f64::from(r.twist_rad));
-        let mu = self.vx / self.tip();
+        let mu = vx / self.tip();
         let lambda = (vz + vi) / self.tip();
         let theta0 = (2.0 * ct / sigma_a - tw * (0.25 + 0.25 * mu * mu) + 0.5 * lambda) / (1.0 / 3.0 + 0.5 * mu * mu);
         (theta0, vz, vi)
@@ -159,14 +193,9 @@ impl<'a> Heave<'a> {
     pub fn step(&self, t: f64, h: f64, theta0: f64, vz: f64, vi: f64) -> (f64, f64) {
         let (vz1, vi1) = rk4(|t, (a, b)| self.derivs(t, theta0, a, b), t, h, (vz, vi));
         // Continue the root from the accepted state.
-        let ct = self.ct(theta0, vz1, vi1).max(1e-5);
-        let vh = self.tip() * (ct / 2.0).sqrt();
-        let prev = self.prev_nu.get();
-        let choice = if prev.is_finite() { RootChoice::Near(prev) } else { RootChoice::HoverSide };
-        let s = self
-            .model_at(t + h)
-            .solve(FlightPoint { eta: (vz1 / vh) as f32, mu_bar: (self.vx / vh) as f32, ct: ct as f32 }, choice);
-        self.prev_nu.set(s.nu);
+        let vx = self.vx_at(t + h);
+        let (nu, _) = self.steady_nu(t + h, vx, vz1, self.ct(theta0, vx, vz1, vi1));
+        self.prev_nu.set(nu);
         (vz1, vi1)
     }
 
@@ -183,6 +212,7 @@ impl<'a> Heave<'a> {
         let (theta_trim, mut vz, mut vi) = self.trim(eta_trim);
         let mut out = Trajectory {
             t: vec![],
+            vx: vec![],
             collective_deg: vec![],
             vz: vec![],
             vi: vec![],
@@ -196,13 +226,14 @@ impl<'a> Heave<'a> {
             let t = k as f64 * h;
             let theta = theta_trim + steps.iter().filter(|s| s.0 <= t + 1e-9).map(|s| s.1.to_radians()).sum::<f64>();
             if k % every == 0 {
-                let ct = self.ct(theta, vz, vi);
+                let vx = self.vx_at(t);
+                let ct = self.ct(theta, vx, vz, vi);
                 let thrust = self.thrust(ct);
                 let vh = self.tip() * (ct.max(1e-5) / 2.0).sqrt();
                 let level = match monitor.as_mut() {
                     Some(m) => {
                         let inputs = Inputs {
-                            vx_m_s: self.vx as f32,
+                            vx_m_s: vx as f32,
                             vz_m_s: vz as f32,
                             thrust: Thrust::Newtons(thrust as f32),
                             density_kg_m3: self.rotor.density_kg_m3,
@@ -213,6 +244,7 @@ impl<'a> Heave<'a> {
                     None => AlertLevel::Invalid,
                 };
                 out.t.push(t);
+                out.vx.push(vx);
                 out.collective_deg.push(theta.to_degrees());
                 out.vz.push(vz);
                 out.vi.push(vi);
@@ -286,6 +318,92 @@ struct Case {
     duration_s: f64,
     /// Model(s) by start time.
     models: Vec<(f64, AnyModel)>,
+    /// V_x history.
+    vx: Vec<(f64, f64)>,
+}
+
+/// The custom scenario's input: collective increments and the V_x history, with bad rows
+/// reported by line.
+/// (time, value) pairs.
+type History = Vec<(f64, f64)>;
+
+fn custom_input(path: &std::path::Path) -> Result<(History, History, f64), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let mut rdr = csv::Reader::from_reader(text.as_bytes());
+    let h = rdr.headers().map_err(|e| format!("{}: line 1: {e}", path.display()))?.clone();
+    let col = |n: &str| h.iter().position(|c| c.trim() == n);
+    let (ct, cc, cv) = (col("time_s"), col("collective_delta_deg"), col("vx_m_s"));
+    let (Some(ct), Some(cc)) = (ct, cc) else {
+        return Err(format!("{}: line 1: columns time_s and collective_delta_deg are required", path.display()));
+    };
+    let (mut steps, mut vx, mut prev_delta, mut prev_t) = (Vec::new(), Vec::new(), 0.0, f64::NEG_INFINITY);
+    for rec in rdr.records() {
+        let rec = rec.map_err(|e| format!("{}: {e}", path.display()))?;
+        let line = rec.position().map_or(0, |p| p.line());
+        let num = |i: usize, n: &str| -> Result<f64, String> {
+            let v = rec.get(i).unwrap_or("").trim();
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("{}:{line}: {n} = `{v}` is not a number", path.display()))
+        };
+        let t = num(ct, "time_s")?;
+        if t <= prev_t || t < 0.0 {
+            return Err(format!("{}:{line}: time_s = {t} must increase from 0", path.display()));
+        }
+        let delta = num(cc, "collective_delta_deg")?;
+        if delta.abs() > 10.0 {
+            return Err(format!("{}:{line}: collective_delta_deg = {delta} outside ±10", path.display()));
+        }
+        steps.push((t, delta - prev_delta));
+        prev_delta = delta;
+        prev_t = t;
+        if let Some(i) = cv {
+            let v = num(i, "vx_m_s")?;
+            if !(0.0..=100.0).contains(&v) {
+                return Err(format!("{}:{line}: vx_m_s = {v} outside 0 ..= 100", path.display()));
+            }
+            vx.push((t, v));
+        }
+    }
+    if vx.is_empty() {
+        vx.push((0.0, 0.0));
+    }
+    Ok((steps, vx, prev_t.max(0.0) + 30.0))
+}
+
+fn write_profile(path: &std::path::Path, tr: &Trajectory, rotor: &RotorPreset) -> Result<(), String> {
+    let mut w = csv::Writer::from_path(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    w.write_record(["time_s", "vx_m_s", "vz_m_s", "thrust_n", "density_kg_m3", "rotor_rad_s"])
+        .map_err(|e| e.to_string())?;
+    for i in 0..tr.t.len() {
+        w.write_record([
+            format!("{:.3}", tr.t[i]),
+            format!("{:.5}", tr.vx[i]),
+            format!("{:.5}", tr.vz[i]),
+            format!("{:.2}", tr.thrust_n[i]),
+            rotor.density_kg_m3.to_string(),
+            rotor.rotor.rotor_speed_rad_s.to_string(),
+        ])
+        .map_err(|e| e.to_string())?;
+    }
+    w.flush().map_err(|e| e.to_string())
+}
+
+fn case(
+    label: String,
+    spec: &str,
+    eta_trim: f64,
+    steps: Vec<(f64, f64)>,
+    duration_s: f64,
+    models: Vec<(f64, AnyModel)>,
+    vx: Vec<(f64, f64)>,
+) -> Case {
+    let (model, preset) = match spec.strip_prefix("rvm-") {
+        Some(p) => ("rvm".to_string(), Some(p.to_string())),
+        None => (spec.to_string(), None),
+    };
+    Case { label, model, preset, eta_trim, steps, duration_s, models, vx }
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
@@ -302,69 +420,71 @@ pub fn run(a: &Args) -> Result<(), String> {
         .map_err(|e| e.to_string())
     };
     let mut cases: Vec<Case> = Vec::new();
+    let hover = vec![(0.0, 0.0)];
     match a.scenario {
         Scenario::CollectiveSteps => {
             let steps = vec![(0.0, -0.15), (20.0, -0.15), (40.0, -0.15)];
-            cases.push(Case {
-                label: "mt".into(),
-                model: "mt".into(),
-                preset: None,
-                eta_trim: 0.0,
-                steps: steps.clone(),
-                duration_s: 120.0,
-                models: vec![(0.0, ModelSpec::parse("mt")?.build(0, blades)?)],
-            });
-            for preset in ["paper", "calibrated"] {
-                let m = ModelSpec::parse(&format!("rvm-{preset}"))?.build(a.rings, blades)?;
-                cases.push(Case {
-                    label: format!("rvm-{preset}"),
-                    model: "rvm".into(),
-                    preset: Some(preset.into()),
-                    eta_trim: 0.0,
-                    steps: steps.clone(),
-                    duration_s: 120.0,
-                    models: vec![(0.0, m)],
-                });
+            for name in &a.models {
+                let m = ModelSpec::parse(name)?.build(a.rings, blades)?;
+                cases.push(case(name.clone(), name, 0.0, steps.clone(), 120.0, vec![(0.0, m)], hover.clone()));
             }
         }
         Scenario::CollectivePull => {
             for preset in ["paper", "calibrated"] {
                 let spec = ModelSpec::parse(&format!("rvm-{preset}"))?;
                 let models = vec![(0.0, spec.build(a.rings, blades)?), (0.1, spec.build(a.rings + 1, blades)?)];
-                for (case, t_pull) in [("pull-0.2s", 0.2), ("pull-3.2s", 3.2)] {
-                    cases.push(Case {
-                        label: format!("rvm-{preset}-{case}"),
-                        model: "rvm".into(),
-                        preset: Some(preset.into()),
-                        eta_trim: -0.6,
-                        steps: vec![(t_pull, 0.8)],
-                        duration_s: 30.0,
-                        models: models.clone(),
-                    });
+                for (label, t_pull) in [("pull-0.2s", 0.2), ("pull-3.2s", 3.2)] {
+                    let name = format!("rvm-{preset}");
+                    cases.push(case(
+                        format!("{name}-{label}"),
+                        &name,
+                        -0.6,
+                        vec![(t_pull, 0.8)],
+                        30.0,
+                        models.clone(),
+                        hover.clone(),
+                    ));
                 }
+            }
+        }
+        Scenario::Custom => {
+            let path = a.input.as_ref().ok_or("the custom scenario needs --input FILE.csv")?;
+            let (steps, vx, duration) = custom_input(path)?;
+            for name in &a.models {
+                let m = ModelSpec::parse(name)?.build(a.rings, blades)?;
+                cases.push(case(name.clone(), name, 0.0, steps.clone(), duration, vec![(0.0, m)], vx.clone()));
             }
         }
     }
     let mut runs = Vec::new();
-    let mut eta_series = Vec::new();
-    let mut coll_series = Vec::new();
-    let mut files = Vec::new();
-    for (k, Case { label, model, preset, eta_trim, steps, duration_s, models }) in cases.into_iter().enumerate() {
-        let heave = Heave::new(&rotor, models, 0.0);
-        let tr = heave.run(eta_trim, &steps, duration_s, STEP_S, Some(monitor()?));
-        let csv = a.out.join(format!("{label}.csv"));
+    let (mut eta_series, mut coll_series, mut files) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut cautions, mut warnings) = (Vec::new(), Vec::new());
+    for (k, c) in cases.into_iter().enumerate() {
+        let heave = Heave::new(&rotor, c.models, c.vx);
+        let tr = heave.run(c.eta_trim, &c.steps, c.duration_s, STEP_S, Some(monitor()?));
+        let csv = a.out.join(format!("{}.csv", c.label));
         write_csv(&csv, &tr)?;
         files.push(csv.display().to_string());
+        if let Some(p) = &a.export_profile {
+            let stem = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "profile".into());
+            let path = p.with_file_name(format!("{stem}-{}.csv", c.label));
+            write_profile(&path, &tr, &rotor)?;
+            files.push(path.display().to_string());
+        }
+        let at = |i: Option<usize>| i.map(|i| (tr.t[i], tr.eta[i]));
+        let caution_i = (0..tr.t.len()).find(|&i| matches!(tr.level[i], AlertLevel::Caution | AlertLevel::Warning));
+        let warning_i = (0..tr.t.len()).find(|&i| tr.level[i] == AlertLevel::Warning);
+        cautions.extend(at(caution_i));
+        warnings.extend(at(warning_i));
         let t_below = first(&tr, |i| tr.eta[i] < -1.0);
-        let caution = first(&tr, |i| matches!(tr.level[i], AlertLevel::Caution | AlertLevel::Warning));
-        let warning = first(&tr, |i| tr.level[i] == AlertLevel::Warning);
+        let warning = warning_i.map(|i| tr.t[i]);
         runs.push(RunOut {
-            model,
-            preset,
-            case: label.clone(),
+            model: c.model,
+            preset: c.preset,
+            case: c.label.clone(),
             final_eta: *tr.eta.last().unwrap_or(&f64::NAN),
             t_eta_below_minus_1_s: t_below,
-            first_caution_s: caution,
+            first_caution_s: caution_i.map(|i| tr.t[i]),
             first_warning_s: warning,
             warning_lead_s: match (t_below, warning) {
                 (Some(b), Some(w)) => Some(b - w),
@@ -373,23 +493,35 @@ pub fn run(a: &Args) -> Result<(), String> {
             csv: csv.display().to_string(),
         });
         eta_series.push(Series {
-            label: label.clone(),
+            label: c.label.clone(),
             points: tr.t.iter().zip(&tr.eta).map(|(t, e)| (*t, *e)).collect(),
             color: palette(k),
             style: Style::Line,
         });
         coll_series.push(Series {
-            label,
+            label: c.label,
             points: tr.t.iter().zip(&tr.collective_deg).map(|(t, c)| (*t, *c)).collect(),
             color: palette(k),
             style: Style::Line,
         });
     }
     let name = format!("{:?}", a.scenario).to_lowercase();
+    eta_series.push(Series {
+        label: "first Caution (monitor)".into(),
+        points: cautions,
+        color: plotters::style::RGBColor(230, 150, 0),
+        style: Style::Points,
+    });
+    eta_series.push(Series {
+        label: "first Warning (monitor)".into(),
+        points: warnings,
+        color: plotters::style::RGBColor(200, 0, 0),
+        style: Style::Points,
+    });
     let eta_svg = a.out.join(format!("{name}_eta.svg"));
     line_plot(
         &eta_svg,
-        &format!("Heave response: η against time ({name}, step {STEP_S} s)"),
+        &format!("Heave response: η against time ({name}, RK4 step {STEP_S} s)"),
         "time (s)",
         "η = V_z / V_h (climb positive)",
         &eta_series,
@@ -436,7 +568,11 @@ mod tests {
     use crate::model_spec::ModelSpec;
 
     fn heave<'a>(rotor: &'a RotorPreset, model: &str, rings: u8) -> Heave<'a> {
-        Heave::new(rotor, vec![(0.0, ModelSpec::parse(model).unwrap().build(rings, rotor.rotor.blades).unwrap())], 0.0)
+        Heave::new(
+            rotor,
+            vec![(0.0, ModelSpec::parse(model).unwrap().build(rings, rotor.rotor.blades).unwrap())],
+            vec![(0.0, 0.0)],
+        )
     }
 
     /// Issue #6: hover trim holds to 1e-6 m/s over 60 s with no input (trim is exact by
@@ -485,7 +621,7 @@ mod tests {
             / (4.0 * m);
         // Equilibrium: thrust = m g.
         let rho_a_tip2 = f64::from(rotor.density_kg_m3) * f64::from(r.disk_area_m2()) * tip * tip;
-        let f = |vz: f64| rho_a_tip2 * h.ct(theta, vz, vi) / m - f64::from(G);
+        let f = |vz: f64| rho_a_tip2 * h.ct(theta, 0.0, vz, vi) / m - f64::from(G);
         let v_eq = -f(0.0) / k;
         let (mut vz, mut t) = (0.0, 0.0);
         for _ in 0..2000 {
