@@ -15,6 +15,7 @@ mod inflow;
 mod kring;
 mod model_spec;
 mod plot;
+mod power;
 mod presets;
 mod profile;
 mod replay;
@@ -56,6 +57,8 @@ enum Command {
     Report(report::Args),
     /// Heave simulation of the paper's scenarios (MODEL.md §6), with the monitor riding along.
     Simulate(simulate::Args),
+    /// Torque coefficient (M8) against η per model; over the Castles & Gray torque trend.
+    Power(power::Args),
     /// Write a synthetic descent profile in the replay format.
     Profile(profile::Args),
     /// Stream a descent profile (CSV) through the monitor; bad rows are listed, good rows kept.
@@ -96,6 +99,7 @@ fn main() -> ExitCode {
         Command::Dauphin(a) => dauphin::run(&a),
         Command::Report(a) => report::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Power(a) => power::run(&a),
         Command::Callgrind(a) => callgrind::run(&a),
         Command::BenchLoop(a) => callgrind::bench_loop(&a),
         Command::GridDump(a) => grid_dump::run(&a),

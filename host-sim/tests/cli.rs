@@ -328,3 +328,18 @@ fn simulate_reproduces_the_papers_qualitative_results() {
     assert!(by("rvm-calibrated-pull-3.2s") < -1.0, "late pull does not");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `power`: (M8) at hover for momentum theory is the closed form κ C_T sqrt(C_T/2) + σ C_d0/8
+/// (ν = 1) = 1.15·0.004·sqrt(0.002) + 0.05·0.01/8 = 2.68223e-4; the Castles & Gray torque points
+/// are compared by trend.
+#[test]
+fn power_matches_closed_form_at_hover() {
+    let dir = std::env::temp_dir().join(format!("host-sim-power-{}", std::process::id()));
+    let v = json(&["power", "--models", "mt,rvm-calibrated", "--out", dir.to_str().unwrap(), "--json"]);
+    let want = 1.15 * 0.004 * 0.002f64.sqrt() + 0.05 * 0.01 / 8.0;
+    let mt = v["models"][0]["cq_hover"].as_f64().unwrap();
+    assert!((mt - want).abs() < 1e-9, "{mt} vs {want}");
+    assert!(v["data_points"].as_u64().unwrap() > 40);
+    assert!(dir.join("power_trend.svg").exists() && dir.join("power.csv").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
