@@ -20,6 +20,7 @@ mod presets;
 mod profile;
 mod replay;
 mod report;
+mod scatter;
 mod simulate;
 mod target_bench;
 mod validate;
@@ -59,6 +60,8 @@ enum Command {
     Simulate(simulate::Args),
     /// Torque coefficient (M8) against η per model; over the Castles & Gray torque trend.
     Power(power::Args),
+    /// Ring-count scatter (N drawn from 0..4) against the Castles & Gray spread; thrust fluctuation.
+    Scatter(scatter::Args),
     /// Write a synthetic descent profile in the replay format.
     Profile(profile::Args),
     /// Stream a descent profile (CSV) through the monitor; bad rows are listed, good rows kept.
@@ -100,6 +103,7 @@ fn main() -> ExitCode {
         Command::Report(a) => report::run(&a),
         Command::Simulate(a) => simulate::run(&a),
         Command::Power(a) => power::run(&a),
+        Command::Scatter(a) => scatter::run(&a),
         Command::Callgrind(a) => callgrind::run(&a),
         Command::BenchLoop(a) => callgrind::bench_loop(&a),
         Command::GridDump(a) => grid_dump::run(&a),

@@ -343,3 +343,24 @@ fn power_matches_closed_form_at_hover() {
     assert!(dir.join("power_trend.svg").exists() && dir.join("power.csv").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `scatter`: the same seed gives the same result; bins add up to the points; with one sample
+/// per point the band has zero width, so (λ1 printed to two decimals) no point lies inside it,
+/// while 20 samples cover most of the pre-transition data.
+#[test]
+fn scatter_is_reproducible_and_its_band_behaves() {
+    let dir = std::env::temp_dir().join(format!("host-sim-scatter-{}", std::process::id()));
+    let out = dir.to_str().unwrap();
+    let a = json(&["scatter", "--seed", "7", "--out", out, "--json"]);
+    let b = json(&["scatter", "--seed", "7", "--out", out, "--json"]);
+    assert_eq!(a, b);
+    let n: u64 = a["bins"].as_array().unwrap().iter().map(|b| b["n_points"].as_u64().unwrap()).sum();
+    assert_eq!(n, a["n_points"].as_u64().unwrap());
+    assert!(a["fraction_inside"].as_f64().unwrap() > 0.5);
+    let one = json(&["scatter", "--seed", "7", "--n", "1", "--out", out, "--json"]);
+    assert_eq!(one["fraction_inside"].as_f64().unwrap(), 0.0);
+    let fl = a["thrust_fluctuation"].as_array().unwrap();
+    assert_eq!(fl.len(), 25);
+    assert!(fl.iter().all(|f| f["dt_over_t"].as_f64().unwrap() >= 0.0));
+    std::fs::remove_dir_all(&dir).ok();
+}
