@@ -9,6 +9,7 @@ use crate::inflow::{InflowModel, MomentumModel};
 use crate::johnson2005::{zero_damping_points, V_XM, V_ZN, V_ZX};
 use crate::limits;
 use crate::momentum::{self, MassFlow, MomentumSolution};
+use crate::params::{check, range, Field, ParamError};
 use crate::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
 use crate::Status;
 
@@ -252,6 +253,18 @@ pub enum ComparisonModel {
 }
 
 impl ComparisonModel {
+    /// Checks the model's parameters (κ in [`range::KAPPA`], f in [`range::INCREMENT_SCALE`]).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        match *self {
+            ComparisonModel::Johnson2005 { kappa, f } => {
+                check(Field::Kappa, kappa, range::KAPPA)?;
+                check(Field::IncrementScale, f, range::INCREMENT_SCALE).map(|_| ())
+            }
+            ComparisonModel::Leishman { kappa } => check(Field::Kappa, kappa, range::KAPPA).map(|_| ()),
+            _ => Ok(()),
+        }
+    }
+
     /// Lower-case name as used on host-sim's command line.
     pub const fn name(&self) -> &'static str {
         match self {

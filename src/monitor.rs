@@ -399,7 +399,10 @@ impl Monitor {
                     |rings| RingVortexModel::new(RvmConfig { constants, rings, blades }).map_err(ConfigError::Model);
                 Models::Rvm(model(2)?, model(3)?)
             }
-            MonitorModel::Comparison(m) => Models::Comparison(m),
+            MonitorModel::Comparison(m) => {
+                m.validate().map_err(ConfigError::Model)?;
+                Models::Comparison(m)
+            }
         };
         let r = &config.rotor;
         let ct = r.thrust_coefficient(config.nominal_mass_kg * G, config.nominal_density_kg_m3, r.rotor_speed_rad_s);

@@ -84,6 +84,10 @@ pub enum Field {
     Blades,
     /// [`RvmConstants::spacing_factor`].
     SpacingFactor,
+    /// κ of a comparison model (Johnson 2005, Leishman).
+    Kappa,
+    /// f, the VRS-increment scale of Johnson 2005.
+    IncrementScale,
 }
 
 impl Field {
@@ -97,6 +101,8 @@ impl Field {
             Field::Rings => "rings",
             Field::Blades => "blades",
             Field::SpacingFactor => "spacing_factor",
+            Field::Kappa => "kappa",
+            Field::IncrementScale => "f",
         }
     }
 }
@@ -154,6 +160,10 @@ pub mod range {
     pub const BLADES: (u8, u8) = (2, 12);
     /// Spacing factor.
     pub const SPACING_FACTOR: (f32, f32) = (0.25, 16.0);
+    /// κ of the comparison models (induced-power factor).
+    pub const KAPPA: (f32, f32) = (0.5, 2.0);
+    /// f of Johnson 2005 (0 disables the VRS increment).
+    pub const INCREMENT_SCALE: (f32, f32) = (0.0, 2.0);
     /// Largest ring loop gain N · k_Γ · k_ring(0, 0).
     pub const MAX_LOOP_GAIN: f32 = 0.9;
 }

@@ -83,6 +83,7 @@ proptest! {
                     Field::KGamma => k_gamma, Field::NuPeak => nu_peak, Field::EtaPeak => eta_peak,
                     Field::CoreRadius => core, Field::SpacingFactor => spacing,
                     Field::Rings => f32::from(rings), Field::Blades => f32::from(blades),
+                    Field::Kappa | Field::IncrementScale => return Err(TestCaseError::fail("not an RVM field")),
                 };
                 prop_assert!(v.to_bits() == value.to_bits());
                 prop_assert!(!(v >= min && v <= max), "{} = {} reported out of [{}, {}]", field.name(), v, min, max);
@@ -90,6 +91,44 @@ proptest! {
             Err(ParamError::LoopGainTooLarge { gain, max }) => prop_assert!(gain >= max),
         }
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
+
+    /// Every comparison model over arbitrary f32 inputs: no panic; NaN only with the flag.
+    #[test]
+    fn comparison_models_never_panic(eta in any_f32(), mu in any_f32(), ct in any_f32(), which in 0u8..6, k in 0.5f32..2.0) {
+        use vrs_monitor::inflow::InflowModel;
+        use vrs_monitor::models::ComparisonModel;
+        let m = match which {
+            0 => ComparisonModel::MomentumTheory,
+            1 => ComparisonModel::Augmented,
+            2 => ComparisonModel::Johnson2005 { kappa: k, f: k - 0.5 },
+            3 => ComparisonModel::Leishman { kappa: k },
+            4 => ComparisonModel::Young,
+            _ => ComparisonModel::Johnson1980,
+        };
+        prop_assert!(m.validate().is_ok());
+        let s = m.solve(FlightPoint { eta, mu_bar: mu, ct }, RootChoice::HoverSide);
+        let finite = eta.is_finite() && mu.is_finite() && ct.is_finite();
+        prop_assert_eq!(s.status.is_unusable(), !finite);
+        if finite {
+            prop_assert!(s.nu.is_finite() && s.nu_eta.is_finite() && s.nu_mu.is_finite(), "{:?}: {:?}", m, s);
+        } else {
+            prop_assert!(s.nu.is_nan());
+        }
+    }
+}
+
+/// Comparison-model parameters are validated with the field named.
+#[test]
+fn comparison_model_parameters_are_checked() {
+    use vrs_monitor::models::ComparisonModel;
+    let e = ComparisonModel::Johnson2005 { kappa: 1.0, f: f32::NAN }.validate().unwrap_err();
+    assert_eq!(e.to_string(), "f = NaN is outside the accepted range [0, 2]");
+    let e = ComparisonModel::Leishman { kappa: 9.0 }.validate().unwrap_err();
+    assert_eq!(e.to_string(), "kappa = 9 is outside the accepted range [0.5, 2]");
 }
 
 /// Errors name the field and its range in their message.

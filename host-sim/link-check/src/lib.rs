@@ -5,7 +5,9 @@
 
 use vrs_monitor::boundary::RegionTable;
 use vrs_monitor::momentum::{self, MassFlow};
-use vrs_monitor::monitor::{Inputs, Monitor, MonitorConfig, Outputs, Thrust};
+use vrs_monitor::inflow::InflowModel;
+use vrs_monitor::models::ComparisonModel;
+use vrs_monitor::monitor::{Inputs, Monitor, MonitorConfig, MonitorModel, Outputs, Thrust};
 use vrs_monitor::params::RvmConfig;
 use vrs_monitor::rings::k_ring;
 use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
@@ -61,6 +63,41 @@ pub extern "C" fn vrs_check_monitor(vx: f32, vz: f32, thrust: f32, rho: f32, ome
         }
         Err(_) => 255,
     }
+}
+
+/// A monitor on a comparison model chosen at run time (so every model's code is reachable).
+#[no_mangle]
+pub extern "C" fn vrs_check_monitor_comparison(which: u8, vx: f32, vz: f32, thrust: f32, rho: f32, omega: f32, dt: f32) -> u8 {
+    let model = match which % 6 {
+        0 => ComparisonModel::MomentumTheory,
+        1 => ComparisonModel::Augmented,
+        2 => ComparisonModel::Johnson2005 { kappa: vx, f: vz },
+        3 => ComparisonModel::Leishman { kappa: vx },
+        4 => ComparisonModel::Young,
+        _ => ComparisonModel::Johnson1980,
+    };
+    match Monitor::new(MonitorConfig { model: MonitorModel::Comparison(model), ..MonitorConfig::DAUPHIN }) {
+        Ok(mut m) => {
+            let inputs = Inputs { vx_m_s: vx, vz_m_s: vz, thrust: Thrust::Newtons(thrust), density_kg_m3: rho, rotor_speed_rad_s: omega };
+            m.update(dt, &inputs).level as u8
+        }
+        Err(_) => 255,
+    }
+}
+
+/// Every comparison model's solve, chosen at run time.
+#[no_mangle]
+pub extern "C" fn vrs_check_comparison(which: u8, eta: f32, mu_bar: f32, ct: f32, k: f32) -> f32 {
+    let model = match which % 6 {
+        0 => ComparisonModel::MomentumTheory,
+        1 => ComparisonModel::Augmented,
+        2 => ComparisonModel::Johnson2005 { kappa: k, f: k },
+        3 => ComparisonModel::Leishman { kappa: k },
+        4 => ComparisonModel::Young,
+        _ => ComparisonModel::Johnson1980,
+    };
+    let s = model.solve(FlightPoint { eta, mu_bar, ct }, RootChoice::HoverSide);
+    s.nu + s.nu_eta + s.nu_mu
 }
 
 /// `Monitor::update` alone, on a monitor configured elsewhere.
