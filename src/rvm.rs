@@ -216,7 +216,9 @@ impl RingVortexModel {
         &self.config
     }
 
-    fn ring_sum(&self, nu: f32, eta: f32, mu: f32, spacing: f32) -> RingSum {
+    /// S and ∂S/∂ν; with `FULL` also ∂S/∂η, ∂S/∂μ̄, the domain flag and the rings (the Newton
+    /// iterations need only the first two).
+    fn ring_sum<const FULL: bool>(&self, nu: f32, eta: f32, mu: f32, spacing: f32) -> RingSum {
         let n = usize::from(self.config.rings);
         let core = self.config.constants.core_radius;
         let mut out = RingSum::default();
@@ -230,11 +232,13 @@ impl RingVortexModel {
             let dz = spacing * m as f32; // ∂z_m/∂ν; ∂z_m/∂η = conv_slope · dz; ∂x_m/∂μ̄ = dz
             out.sum += k.value;
             out.d_nu += k.d_b * dz;
-            out.d_eta += k.d_b * dz * self.conv_slope;
-            out.d_mu += k.d_a * dz;
-            out.outside |= k.outside;
-            if let Some(r) = out.rings.get_mut(m - 1) {
-                *r = Ring { x, z, k_ring: k.value };
+            if FULL {
+                out.d_eta += k.d_b * dz * self.conv_slope;
+                out.d_mu += k.d_a * dz;
+                out.outside |= k.outside;
+                if let Some(r) = out.rings.get_mut(m - 1) {
+                    *r = Ring { x, z, k_ring: k.value };
+                }
             }
         }
         out
@@ -256,10 +260,10 @@ impl RingVortexModel {
         nu * (1.0 - self.config.constants.k_gamma * sum) - nu0
     }
 
-    /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 and F'(ν).
-    fn residual(&self, nu: f32, nu0: f32, eta: f32, mu: f32, spacing: f32) -> (f32, f32, RingSum) {
+    /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 and F'(ν) (with `FULL`, the whole ring sum too).
+    fn residual<const FULL: bool>(&self, nu: f32, nu0: f32, eta: f32, mu: f32, spacing: f32) -> (f32, f32, RingSum) {
         let kg = self.config.constants.k_gamma;
-        let s = self.ring_sum(nu, eta, mu, spacing);
+        let s = self.ring_sum::<FULL>(nu, eta, mu, spacing);
         (nu * (1.0 - kg * s.sum) - nu0, 1.0 - kg * s.sum - kg * nu * s.d_nu, s)
     }
 
@@ -341,7 +345,7 @@ impl RingVortexModel {
         };
         let root = bracketed_newton(
             |nu| {
-                let (f, df, _) = self.residual(nu, nu0, eta, mu, spacing);
+                let (f, df, _) = self.residual::<false>(nu, nu0, eta, mu, spacing);
                 (f, df)
             },
             start,
@@ -354,7 +358,7 @@ impl RingVortexModel {
         status = status.with_if(Status::NOT_CONVERGED, !converged);
 
         // Implicit derivatives of F(ν, η, μ̄) = ν (1 − k_Γ S) − ν0(η, μ̄) = 0 at the root.
-        let (_, f_nu, s) = self.residual(nu, nu0, eta, mu, spacing);
+        let (_, f_nu, s) = self.residual::<true>(nu, nu0, eta, mu, spacing);
         let f_nu = if libm::fabsf(f_nu) < 1e-6 { 1e-6 } else { f_nu };
         let f_eta = -kg * nu * s.d_eta - base.nu_eta;
         let f_mu = -kg * nu * s.d_mu - base.nu_mu;
