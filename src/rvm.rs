@@ -270,18 +270,7 @@ impl RingVortexModel {
     /// Solves (M3) at `point`. Never panics; non-finite inputs give NaN outputs flagged
     /// [`Status::INPUT_NOT_FINITE`], out-of-range inputs are clamped and flagged.
     pub fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution {
-        let (eta, s_eta) = limits::eta(point.eta);
-        let (mu, s_mu) = limits::mu_bar(point.mu_bar);
-        let (ct, s_ct) = limits::ct(point.ct);
-        let status = s_eta | s_mu | s_ct;
-        let choice = match choice {
-            RootChoice::Near(p) if !p.is_finite() => RootChoice::HoverSide,
-            c => c,
-        };
-        if status.is_unusable() {
-            return InflowSolution::unusable(self.config.rings);
-        }
-        self.solve_checked(eta, mu, ct, status, choice, &momentum::solve(MassFlow::Augmented, eta, mu))
+        self.solve_with_baseline(point, choice, &momentum::solve(MassFlow::Augmented, point.eta, point.mu_bar))
     }
 
     /// [`RingVortexModel::solve`] with the (P13) baseline already computed by the caller, who
