@@ -33,6 +33,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod bemt;
 pub mod boundary;
 pub mod frames;
 pub mod inflow;

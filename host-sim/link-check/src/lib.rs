@@ -100,6 +100,26 @@ pub extern "C" fn vrs_check_comparison(which: u8, eta: f32, mu_bar: f32, ct: f32
     s.nu + s.nu_eta + s.nu_mu
 }
 
+/// The blade-element rotor's trim with rings (table T2).
+#[no_mangle]
+pub extern "C" fn vrs_check_bemt(ct: f32, mu_z: f32, taper: f32) -> f32 {
+    use vrs_monitor::bemt::{Airfoil, Blade};
+    let blade = Blade {
+        rotor: vrs_monitor::rotor::Rotor::CASTLES_GRAY,
+        taper_ratio: taper,
+        root_cutout: 0.15,
+        tip_loss: 0.97,
+        airfoil: Airfoil::NACA0015,
+    };
+    match RingVortexModel::new(RvmConfig::paper(2, 3)) {
+        Ok(m) => {
+            let s = blade.trim(Some(&m), ct, mu_z);
+            s.theta_0 + s.cq + s.nu_radial[0]
+        }
+        Err(_) => -1.0,
+    }
+}
+
 /// `Monitor::update` alone, on a monitor configured elsewhere.
 #[no_mangle]
 pub fn vrs_check_update(m: &mut Monitor, dt: f32, inputs: &Inputs) -> Outputs {

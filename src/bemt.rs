@@ -1,0 +1,230 @@
+//! Blade-element rotor with the rings' field at every element (issue #7, first part; axial
+//! flight). The inflow at radius r is the (P13) baseline plus the rings' induced velocity there,
+//! from table T2 (MODEL.md §3.1): ν(r) = ν0 + k_Γ ν Σ_m w(r, ζ_m)·R/Γ, whose disk mean is the
+//! uniform model's k_ring sum, with ν the uniform model's (M3) root. Blade elements at
+//! [`STATIONS`] stations (midpoints of equal annuli between the root cut-out and the tip),
+//! linear twist and taper, a 2-D airfoil with a stall limit and a drag polar, Prandtl-style tip
+//! loss (no lift outboard of B·R), small inflow angles. Coning is not modelled: in axial flight
+//! it tilts the element forces by cos β0 ≈ 1 (β0 ≲ 0.1 rad). Not yet: the augmented 3-state
+//! inflow (A1–A8) for the radial distribution, inclined flight.
+
+use crate::limits;
+use crate::params::MAX_RINGS;
+use crate::ring_tables::RING_FIELD;
+use crate::rings::{ring_spacing, vertical_convection};
+use crate::rotor::Rotor;
+use crate::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use crate::Status;
+
+/// Radial stations of the blade.
+pub const STATIONS: usize = 20;
+/// Bisection steps on C_T at one collective ((0.05 − 1e-4)/2^40 ≈ 5e-14).
+pub const INFLOW_ITERATIONS: usize = 40;
+/// Bisection steps of the trim on θ0 (range 0.8 rad: 0.8 / 2^30 ≈ 7e-10 rad).
+pub const TRIM_STEPS: usize = 30;
+
+/// A 2-D airfoil: c_l = a α up to ±α_stall (then held), c_d = c_d0 + c_d1 |α| + c_d2 α².
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Airfoil {
+    /// Lift slope a, 1/rad.
+    pub lift_slope_per_rad: f32,
+    /// Stall angle, rad.
+    pub stall_rad: f32,
+    /// Drag polar coefficients.
+    pub cd: [f32; 3],
+}
+
+impl Airfoil {
+    /// NACA 0012 (Prouty's polar c_d = 0.0087 − 0.0216 |α| + 0.400 α², stall at 15°).
+    pub const NACA0012: Airfoil = Airfoil { lift_slope_per_rad: 5.73, stall_rad: 0.2618, cd: [0.0087, -0.0216, 0.400] };
+    /// NACA 0015 (same slope and polar shape, slightly thicker: c_d0 0.0095, stall at 16°; an
+    /// approximation).
+    pub const NACA0015: Airfoil = Airfoil { lift_slope_per_rad: 5.73, stall_rad: 0.2793, cd: [0.0095, -0.0216, 0.400] };
+    /// A linear airfoil (no stall, constant c_d0): the assumptions of (M6).
+    pub const fn linear(lift_slope_per_rad: f32, cd0: f32) -> Airfoil {
+        Airfoil { lift_slope_per_rad, stall_rad: 10.0, cd: [cd0, 0.0, 0.0] }
+    }
+
+    /// (c_l, c_d) at angle of attack α (rad).
+    pub fn coefficients(&self, alpha: f32) -> (f32, f32) {
+        let a = limits::clamp(alpha, -self.stall_rad, self.stall_rad);
+        let abs = libm::fabsf(alpha);
+        (self.lift_slope_per_rad * a, self.cd[0] + self.cd[1] * abs + self.cd[2] * alpha * alpha)
+    }
+}
+
+/// The blade: the rotor's radius, blades, thrust-weighted solidity σ = 3∫σ(r) r² dr and twist,
+/// plus taper, root cut-out, tip loss and the airfoil.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Blade {
+    /// Radius, blades, thrust-weighted solidity, twist (root to tip), rotor speed.
+    pub rotor: Rotor,
+    /// Root chord / tip chord (1: constant chord; 3: the 3:1 taper of Castles & Gray).
+    pub taper_ratio: f32,
+    /// Root cut-out, r / R.
+    pub root_cutout: f32,
+    /// Tip-loss factor B: no lift outboard of B·R (1: none).
+    pub tip_loss: f32,
+    /// Section.
+    pub airfoil: Airfoil,
+}
+
+/// A blade-element solution at one collective and descent rate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct BemtSolution {
+    /// C_T.
+    pub ct: f32,
+    /// C_Q (= C_P).
+    pub cq: f32,
+    /// Root collective θ0 and θ_0.75 = θ0 + 0.75 θ_tw, rad.
+    pub theta_0: f32,
+    /// See [`BemtSolution::theta_0`].
+    pub theta_075: f32,
+    /// Mean ν = V_i / V_h (the uniform model's root).
+    pub nu: f32,
+    /// ν(r) at the stations.
+    pub nu_radial: [f32; STATIONS],
+    /// Station radii r / R.
+    pub r: [f32; STATIONS],
+    /// Bisection steps used on C_T.
+    pub iterations: u8,
+    /// Flags of the inflow model.
+    pub status: Status,
+}
+
+impl Blade {
+    /// Station radii and widths.
+    fn station(&self, j: usize) -> (f32, f32) {
+        let r0 = self.root_cutout;
+        let dr = (1.0 - r0) / STATIONS as f32;
+        (r0 + (j as f32 + 0.5) * dr, dr)
+    }
+
+    /// Chord shape c(r)/c_tip = taper − (taper − 1) r.
+    fn chord_shape(&self, r: f32) -> f32 {
+        self.taper_ratio - (self.taper_ratio - 1.0) * r
+    }
+
+    /// The factor σ(r) = factor · chord_shape(r) that makes 3∫σ(r) r² dr over the stations = σ.
+    fn solidity_factor(&self) -> f32 {
+        let mut weight = 0.0;
+        for j in 0..STATIONS {
+            let (x, dr) = self.station(j);
+            weight += 3.0 * self.chord_shape(x) * x * x * dr;
+        }
+        self.rotor.solidity / weight
+    }
+
+    /// C_T and C_Q from the elements at root collective θ0, climb ratio μ_z = V_z/(ΩR) and
+    /// induced inflow λ_i(r) at the stations.
+    fn elements(&self, theta0: f32, mu_z: f32, lambda_i: &[f32; STATIONS]) -> (f32, f32) {
+        let (mut ct, mut cq) = (0.0, 0.0);
+        let factor = self.solidity_factor();
+        for (j, li) in lambda_i.iter().enumerate() {
+            let (r, dr) = self.station(j);
+            let phi = (mu_z + li) / r;
+            let (cl, cd) = self.airfoil.coefficients(theta0 + self.rotor.twist_rad * r - phi);
+            let cl = if r > self.tip_loss { 0.0 } else { cl };
+            let s = factor * self.chord_shape(r);
+            ct += 0.5 * s * cl * r * r * dr;
+            cq += 0.5 * s * (cl * phi + cd) * r * r * r * dr;
+        }
+        (ct, cq)
+    }
+
+    /// The element thrust and torque at collective θ0 (rad) and V_z/(ΩR) = μ_z, with the inflow
+    /// of `model` (its rings at every station; `None`: uniform (P13) baseline only). The inflow
+    /// depends on C_T only, so C_T solves g(C_T) = C_T − C_T,elements(C_T) = 0: bisection on
+    /// [C_T,min, C_T,max] in [`INFLOW_ITERATIONS`] steps (where the inflow model has two
+    /// branches g can have several roots; the one bisection reaches is returned).
+    pub fn solve(&self, model: Option<&RingVortexModel>, theta0: f32, mu_z: f32) -> BemtSolution {
+        let mut r = [0.0; STATIONS];
+        for (j, x) in r.iter_mut().enumerate() {
+            *x = self.station(j).0;
+        }
+        let eval = |ct: f32| {
+            let lh = crate::math::sqrt(0.5 * ct);
+            let (nu, nu_radial, status) = self.inflow(model, mu_z / lh, ct);
+            let lambda_i = nu_radial.map(|v| v * lh);
+            let (ct_el, cq) = self.elements(theta0, mu_z, &lambda_i);
+            (ct - ct_el, cq, nu, nu_radial, status)
+        };
+        let (mut lo, mut hi) = (limits::CT_MIN, limits::CT_MAX);
+        let g_lo_negative = eval(lo).0 < 0.0;
+        let mut iterations = 0;
+        for _ in 0..INFLOW_ITERATIONS {
+            iterations += 1;
+            let mid = 0.5 * (lo + hi);
+            if (eval(mid).0 < 0.0) == g_lo_negative {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo < 1e-9 {
+                break;
+            }
+        }
+        let ct = 0.5 * (lo + hi);
+        let (g, cq, nu, nu_radial, status) = eval(ct);
+        BemtSolution {
+            ct: ct - g,
+            cq,
+            theta_0: theta0,
+            theta_075: theta0 + 0.75 * self.rotor.twist_rad,
+            nu,
+            nu_radial,
+            r,
+            iterations,
+            status: status.with_if(Status::NOT_CONVERGED, libm::fabsf(g) > 1e-6),
+        }
+    }
+
+    /// ν (mean) and ν(r) at the stations for (η, C_T).
+    fn inflow(&self, model: Option<&RingVortexModel>, eta: f32, ct: f32) -> (f32, [f32; STATIONS], Status) {
+        let mut radial = [0.0; STATIONS];
+        let Some(m) = model else {
+            let s = crate::momentum::solve(crate::momentum::MassFlow::Augmented, eta, 0.0);
+            return (s.nu, [s.nu; STATIONS], s.status);
+        };
+        let s = m.solve(FlightPoint { eta, mu_bar: 0.0, ct }, RootChoice::HoverSide);
+        let c = m.config().constants;
+        let spacing = ring_spacing(ct, m.config().blades, c.spacing_factor);
+        let nu_ver = vertical_convection(s.nu, s.eta, c.conv_slope());
+        for (j, out) in radial.iter_mut().enumerate() {
+            let r = self.station(j).0;
+            let mut sum = 0.0;
+            for k in 1..=MAX_RINGS {
+                if k > usize::from(m.config().rings) {
+                    break;
+                }
+                let z = nu_ver * spacing * k as f32;
+                sum += RING_FIELD.lookup_value(r, crate::math::sqrt(z * z + c.core_radius * c.core_radius)).value;
+            }
+            *out = s.nu0 + c.k_gamma * s.nu * sum;
+        }
+        (s.nu, radial, s.status)
+    }
+
+    /// Trim: the root collective θ0 that gives `ct_target` at μ_z (bisection on θ0 ∈ [−0.2, 0.6]
+    /// rad, [`TRIM_STEPS`] steps; C_T rises with θ0 below stall). Where C_T(θ0) jumps across the
+    /// target (two inflow branches) the result is flagged [`Status::ROOT_NOT_UNIQUE`].
+    pub fn trim(&self, model: Option<&RingVortexModel>, ct_target: f32, mu_z: f32) -> BemtSolution {
+        let (mut lo, mut hi) = (-0.2_f32, 0.6_f32);
+        let mut best = self.solve(model, 0.5 * (lo + hi), mu_z);
+        for _ in 0..TRIM_STEPS {
+            let mid = 0.5 * (lo + hi);
+            best = self.solve(model, mid, mu_z);
+            if best.ct > ct_target {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let jump = libm::fabsf(best.ct - ct_target) > 1e-3 * ct_target;
+        best.status = best.status.with_if(Status::ROOT_NOT_UNIQUE, jump);
+        best
+    }
+}
