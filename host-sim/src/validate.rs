@@ -103,7 +103,70 @@ pub struct DataOut {
 #[derive(Serialize)]
 pub struct Out {
     pub models: Vec<ModelOut>,
+    /// Blade-element models (`bemt-rvm`, `bemt-rvm-paper`): predicted collective against the
+    /// measured θ_0.75.
+    pub collective: Vec<CollectiveOut>,
     pub data: DataOut,
+}
+
+/// The collective predicted by a blade-element model at each point's C_T and descent rate.
+#[derive(Serialize, Clone)]
+pub struct CollectiveOut {
+    pub name: String,
+    /// RMS and largest |θ_0.75,model − θ_0.75,measured|, degrees.
+    pub rms_deg: f64,
+    pub max_abs_deg: f64,
+    /// Mean signed error, degrees.
+    pub bias_deg: f64,
+    pub n_points: usize,
+    /// RMS per λ2 range (as `rms_by_range`), degrees.
+    pub rms_by_range_deg: [f64; 3],
+}
+
+/// The Castles & Gray blade (NACA TN 2474: 3 blades, σ 0.05, constant chord, untwisted, NACA
+/// 0015); the root cut-out 0.15 R and tip loss 0.97 are assumptions.
+pub fn castles_gray_blade() -> vrs_monitor::bemt::Blade {
+    let mut rotor = vrs_monitor::rotor::Rotor::CASTLES_GRAY;
+    rotor.twist_rad = 0.0;
+    vrs_monitor::bemt::Blade {
+        rotor,
+        taper_ratio: 1.0,
+        root_cutout: 0.15,
+        tip_loss: 0.97,
+        airfoil: vrs_monitor::bemt::Airfoil::NACA0015,
+    }
+}
+
+/// Trims the blade-element rotor at every point with θ_0.75 and compares the collective.
+pub fn collective(all: &[Point], name: &str, preset: &str) -> Result<CollectiveOut, String> {
+    let blade = castles_gray_blade();
+    let model = crate::presets::model(preset)?.model(2, BLADES)?;
+    let pts: Vec<&Point> = all.iter().filter(|p| p.theta_075_deg.is_some() && p.lambda2 <= LAMBDA2_MAX).collect();
+    let errs: Vec<(f64, f64)> = pts
+        .iter()
+        .map(|p| {
+            let mu_z = (-p.lambda2 * (p.ct / 2.0).sqrt()) as f32;
+            let s = blade.trim(Some(&model), p.ct as f32, mu_z);
+            (p.lambda2, f64::from(s.theta_075).to_degrees() - p.theta_075_deg.unwrap_or(f64::NAN))
+        })
+        .collect();
+    let e: Vec<f64> = errs.iter().map(|e| e.1).collect();
+    let by = RANGES.map(|(lo, hi)| {
+        let v: Vec<f64> = errs
+            .iter()
+            .filter(|(l, _)| *l >= lo && (*l < hi || (hi == LAMBDA2_MAX && *l <= hi)))
+            .map(|x| x.1)
+            .collect();
+        rms(&v)
+    });
+    Ok(CollectiveOut {
+        name: name.to_string(),
+        rms_deg: rms(&e),
+        max_abs_deg: max_abs(&e),
+        bias_deg: e.iter().sum::<f64>() / e.len().max(1) as f64,
+        n_points: e.len(),
+        rms_by_range_deg: by,
+    })
 }
 
 fn rms(errors: &[f64]) -> f64 {
@@ -196,6 +259,7 @@ pub fn validate(
     }
     Ok(Out {
         models: out,
+        collective: Vec::new(),
         data: DataOut {
             file,
             n_points: all.len(),
@@ -238,8 +302,19 @@ pub fn run(a: &Args) -> Result<(), String> {
     for r in &rejected {
         eprintln!("{file}: {r}");
     }
-    let models = ModelSpec::parse_list(&a.models)?;
-    let out = validate(file, &points, rejected, &models)?;
+    let bemt: Vec<(String, &str)> = a
+        .models
+        .iter()
+        .filter_map(|n| match n.as_str() {
+            "bemt-rvm" | "bemt-rvm-calibrated" => Some((n.clone(), "calibrated")),
+            "bemt-rvm-paper" => Some((n.clone(), "paper")),
+            _ => None,
+        })
+        .collect();
+    let names: Vec<String> = a.models.iter().filter(|n| !n.starts_with("bemt")).cloned().collect();
+    let models = ModelSpec::parse_list(&names)?;
+    let mut out = validate(file, &points, rejected, &models)?;
+    out.collective = bemt.iter().map(|(n, p)| collective(&points, n, p)).collect::<Result<_, _>>()?;
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         std::fs::write(dir.join("validation.json"), serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?)
@@ -272,6 +347,12 @@ pub fn run(a: &Args) -> Result<(), String> {
             m.peak_eta,
             m.peak_nu_error,
             m.peak_eta_error
+        );
+    }
+    for c in &out.collective {
+        println!(
+            "{}: collective θ_0.75 vs measured over {} points: RMS {:.2}°, largest {:.2}°, bias {:+.2}° (by λ2 range: {:.2}° / {:.2}° / {:.2}°)",
+            c.name, c.n_points, c.rms_deg, c.max_abs_deg, c.bias_deg, c.rms_by_range_deg[0], c.rms_by_range_deg[1], c.rms_by_range_deg[2]
         );
     }
     println!("RMS per run:");

@@ -364,3 +364,16 @@ fn scatter_is_reproducible_and_its_band_behaves() {
     assert!(fl.iter().all(|f| f["dt_over_t"].as_f64().unwrap() >= 0.0));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `validate castles-gray --models bemt-rvm-paper`: the blade-element RVM's collective against
+/// the measured θ_0.75 at all 143 points with θ_0.75 and λ2 ≤ 2.4. The issue asks for the error
+/// to be reported; this bounds regressions: RMS ≤ 1.5° (measured 1.22°) and |bias| ≤ 0.5°
+/// (measured +0.04°).
+#[test]
+fn bemt_collective_against_castles_gray() {
+    let v = json(&["validate", "castles-gray", "--models", "bemt-rvm-paper", "--json"]);
+    let c = &v["collective"][0];
+    assert_eq!(c["n_points"], 143);
+    assert!(c["rms_deg"].as_f64().unwrap() <= 1.5, "{c}");
+    assert!(c["bias_deg"].as_f64().unwrap().abs() <= 0.5, "{c}");
+}
