@@ -544,8 +544,10 @@ impl Monitor {
         let (area, tip, sigma_a) = (r.disk_area_m2(), omega * r.radius_m, r.solidity * r.lift_slope_per_rad);
         let criteria = |s: &InflowSolution, table: &RegionTable| {
             let h = heave_stability(rho, area, tip, sigma_a, ct, mass, s);
-            let inside = table.contains(s.mu_bar, s.eta);
-            let descent_margin_m_s = match table.interval(s.mu_bar) {
+            // One interval lookup gives both the verdict and the descent margin.
+            let interval = table.interval(s.mu_bar);
+            let inside = matches!(interval, Some((entry, exit)) if s.eta < entry && s.eta > exit);
+            let descent_margin_m_s = match interval {
                 Some((entry, exit)) if s.eta > exit => Some(if s.eta >= entry { (s.eta - entry) * v_h } else { 0.0 }),
                 _ => None,
             };
@@ -556,7 +558,11 @@ impl Monitor {
                 z_w_per_s: h.z_w_per_s,
                 inside,
                 descent_margin_m_s,
-                forward_speed_to_exit_m_s: (table.mu_bar_to_leave(s.mu_bar, s.eta) - s.mu_bar) * v_h,
+                forward_speed_to_exit_m_s: if inside {
+                    (table.mu_bar_to_leave(s.mu_bar, s.eta) - s.mu_bar) * v_h
+                } else {
+                    0.0
+                },
                 status: s.status,
             }
         };

@@ -16,13 +16,9 @@ pub fn vertical_convection(nu: f32, eta: f32, conv_slope: f32) -> f32 {
     nu + conv_slope * eta
 }
 
-/// (P7) Convection speed magnitude / V_h: ν_con = sqrt(ν_ver,con² + μ̄²).
-pub fn convection_speed(nu_ver_con: f32, mu_bar: f32) -> f32 {
-    crate::math::sqrt(nu_ver_con * nu_ver_con + mu_bar * mu_bar)
-}
-
 /// (M1) Position of ring m (1 = youngest) in rotor radii: (x_m, z_m) = (μ̄, ν_ver,con) · s · m,
-/// x swept aft in the disk plane, z positive below the disk.
+/// x swept aft in the disk plane, z positive below the disk — the components of the (P7)
+/// convection ν_con = sqrt(ν_ver,con² + μ̄²), whose magnitude is not needed itself.
 pub fn ring_position(m: usize, spacing: f32, mu_bar: f32, nu_ver_con: f32) -> (f32, f32) {
     let d = spacing * m as f32;
     (mu_bar * d, nu_ver_con * d)

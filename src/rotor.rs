@@ -126,21 +126,4 @@ impl Rotor {
         let tip = rotor_speed_rad_s * self.radius_m;
         thrust_n / (density_kg_m3 * self.disk_area_m2() * tip * tip)
     }
-
-    /// (M6) Blade-element thrust with uniform inflow: C_T = (σ a / 2)·[θ_0 (1/3 + μ²/2) +
-    /// θ_tw (1/4 + μ²/4) − λ/2], for root collective θ_0 (rad), advance ratio μ = V_x/(ΩR)
-    /// and total inflow ratio λ = (V_z + V_i)/(ΩR).
-    pub fn thrust_coefficient_m6(&self, theta_0_rad: f32, mu: f32, lambda: f32) -> f32 {
-        let m2 = mu * mu;
-        0.5 * self.solidity
-            * self.lift_slope_per_rad
-            * (theta_0_rad * (1.0 / 3.0 + 0.5 * m2) + self.twist_rad * (0.25 + 0.25 * m2) - 0.5 * lambda)
-    }
-
-    /// (M6) solved for θ_0 (rad): the root collective that gives `ct` at (μ, λ).
-    pub fn collective_for_m6(&self, ct: f32, mu: f32, lambda: f32) -> f32 {
-        let m2 = mu * mu;
-        (2.0 * ct / (self.solidity * self.lift_slope_per_rad) - self.twist_rad * (0.25 + 0.25 * m2) + 0.5 * lambda)
-            / (1.0 / 3.0 + 0.5 * m2)
-    }
 }

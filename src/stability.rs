@@ -18,13 +18,6 @@ pub struct HeaveStability {
     pub z_w_per_s: f32,
 }
 
-impl HeaveStability {
-    /// Heave is unstable (Z_w > 0).
-    pub fn is_unstable(&self) -> bool {
-        self.z_w_per_s > 0.0
-    }
-}
-
 /// The non-dimensional factors of (M7): (1 + ν_η, D), with σa = solidity × lift slope.
 pub fn heave_factors(sigma_a: f32, ct: f32, s: &InflowSolution) -> (f32, f32) {
     let e = s.nu - s.eta * s.nu_eta - s.mu_bar * s.nu_mu;
