@@ -205,10 +205,9 @@ impl RegionTable {
         t
     }
 
-    /// (η_entry, η_exit) at μ̄ by linear interpolation, or None where there is no region.
-    /// Fixed cost: the interpolation runs whatever μ̄ is, then the result is selected.
-    pub fn interval(&self, mu_bar: f32) -> Option<(f32, f32)> {
-        let mu = libm::fabsf(mu_bar);
+    /// The node values interpolated linearly at |μ̄| (clamped to the last node; NaN → node 0).
+    /// Fixed cost.
+    fn lerp(&self, mu: f32) -> (f32, f32) {
         let last = (BOUNDARY_NODES - 1) as f32;
         let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max * last } else { 0.0 };
         let u = if u > last { last } else { u };
@@ -220,7 +219,50 @@ impl RegionTable {
             let (p, q) = (a.get(i).copied().unwrap_or(0.0), a.get(i + 1).copied().unwrap_or(0.0));
             p + (q - p) * f
         };
-        let (entry, exit) = (lerp(&self.eta_entry), lerp(&self.eta_exit));
+        (lerp(&self.eta_entry), lerp(&self.eta_exit))
+    }
+
+    /// The node values at μ̄ (degenerate, entry = exit, at a closing point), or None past the
+    /// last node of a closing table or in an empty one; an open table's last interval goes on
+    /// beyond its end.
+    fn span(&self, mu_bar: f32) -> Option<(f32, f32)> {
+        (!self.empty && !(self.closes && mu_bar > self.mu_bar_max)).then(|| self.lerp(mu_bar))
+    }
+
+    /// Widens this table so that it contains `inner`'s region at each of its nodes: the μ̄
+    /// range becomes the larger of the two (an open table stays open), and each node's
+    /// interval the hull of both. The monitor's Caution table encloses its Warning table this
+    /// way (Warning ⊆ Caution by construction; between nodes the monitor unites the two).
+    pub fn enclose(&mut self, inner: &RegionTable) {
+        if inner.empty {
+            return;
+        }
+        let old = *self;
+        let closes = old.closes && inner.closes;
+        let mu_bar_max = if closes { old.mu_bar_max.max(inner.mu_bar_max) } else { MU_BAR_SCAN_MAX };
+        *self = RegionTable { mu_bar_max, closes, empty: false, ..RegionTable::EMPTY };
+        for i in 0..BOUNDARY_NODES {
+            let mu = mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
+            let (e, x) = match (old.span(mu), inner.span(mu)) {
+                (Some((e1, x1)), Some((e2, x2))) => (e1.max(e2), x1.min(x2)),
+                (Some(a), None) | (None, Some(a)) => a,
+                // Past both closures (rounding at the last node): the last closing point.
+                (None, None) => {
+                    let t = if inner.mu_bar_max >= old.mu_bar_max { inner } else { &old };
+                    t.lerp(t.mu_bar_max)
+                }
+            };
+            if let (Some(pe), Some(px)) = (self.eta_entry.get_mut(i), self.eta_exit.get_mut(i)) {
+                (*pe, *px) = (e, x);
+            }
+        }
+    }
+
+    /// (η_entry, η_exit) at μ̄ by linear interpolation, or None where there is no region.
+    /// Fixed cost: the interpolation runs whatever μ̄ is, then the result is selected.
+    pub fn interval(&self, mu_bar: f32) -> Option<(f32, f32)> {
+        let mu = libm::fabsf(mu_bar);
+        let (entry, exit) = self.lerp(mu);
         let exists = !self.empty && mu.is_finite() && !(self.closes && mu >= self.mu_bar_max);
         (exists && entry > exit).then_some((entry, exit))
     }
@@ -231,8 +273,9 @@ impl RegionTable {
     }
 
     /// Smallest μ̄ ≥ `mu_bar` at which η is outside the region (the forward speed that takes
-    /// the rotor out at constant η); `mu_bar` itself when outside. See [`RegionTable::position`].
-    pub fn mu_bar_to_leave(&self, mu_bar: f32, eta: f32) -> f32 {
+    /// the rotor out at constant η); `mu_bar` itself when outside; None inside a region still
+    /// open at the table's end. See [`RegionTable::position`].
+    pub fn mu_bar_to_leave(&self, mu_bar: f32, eta: f32) -> Option<f32> {
         self.position(mu_bar, eta).mu_bar_to_leave
     }
 
@@ -240,7 +283,9 @@ impl RegionTable {
     /// whether the point is inside, and the μ̄ at which it leaves at constant η. The last is
     /// exact for the piecewise-linear table: the first node past μ̄ where a margin
     /// η_entry − η or η − η_exit is ≤ 0 ends the segment the rotor leaves in, and the zero of
-    /// that margin's linear interpolant in it is the answer. Fixed cost: every node is
+    /// that margin's linear interpolant in it is the answer. Inside a region that does not close
+    /// within the table and is not left before its end there is no answer (None). Fixed cost:
+    /// every node is
     /// visited and the tail runs whether or not the point is inside.
     pub fn position(&self, mu_bar: f32, eta: f32) -> RegionPosition {
         let mu = libm::fabsf(mu_bar);
@@ -269,13 +314,14 @@ impl RegionTable {
         let zero = |ga: f32, gb: f32| if gb <= 0.0 && ga > gb { m0 + (m1 - m0) * ga / (ga - gb) } else { m1 };
         let z = zero(g1a, g1b).min(zero(g2a, g2b));
         let leave = if !found {
-            self.mu_bar_max
+            // Left at the last node if the region closes there; never if it is open.
+            self.closes.then_some(self.mu_bar_max)
         } else if z < m0 {
-            m0
+            Some(m0)
         } else {
-            z
+            Some(z)
         };
-        RegionPosition { interval, inside, mu_bar_to_leave: if inside { leave } else { mu } }
+        RegionPosition { interval, inside, mu_bar_to_leave: if inside { leave } else { Some(mu) } }
     }
 }
 
@@ -287,6 +333,7 @@ pub struct RegionPosition {
     pub interval: Option<(f32, f32)>,
     /// η_exit < η < η_entry.
     pub inside: bool,
-    /// Smallest μ̄ ≥ the point's at which η is outside (the point's μ̄ when outside).
-    pub mu_bar_to_leave: f32,
+    /// Smallest μ̄ ≥ the point's at which η is outside (the point's μ̄ when outside); None
+    /// inside a region that is still open at the table's end.
+    pub mu_bar_to_leave: Option<f32>,
 }

@@ -6,6 +6,8 @@
 //! sample by a fixed number of Newton steps ([`RvmInflows`]), and the verdict comes from the
 //! boundary tables alone.
 
+use crate::alert::AlertLogic;
+pub use crate::alert::{AlertLevel, Hysteresis};
 use crate::boundary::RegionTable;
 use crate::inflow::InflowModel;
 use crate::models::ComparisonModel;
@@ -18,22 +20,12 @@ use crate::Status;
 
 /// Standard gravity, m/s².
 pub const G: f32 = 9.80665;
+/// Highest region entry accepted, V_z / V_h: a model whose heave-unstable region reaches above
+/// it (a descent slower than 0.1 V_h, 1.2 m/s on the Dauphin, where no VRS has been observed;
+/// Johnson's 2005 entry is −0.45) is refused ([`ConfigError::UnstableNearHover`]).
+pub const HOVER_CLEARANCE_ETA: f32 = -0.1;
 /// Budget of the monitor's state, bytes (issue #3); checked at compile time below.
 pub const STATE_BUDGET_BYTES: usize = 512;
-
-/// Time hysteresis (PX4 land-detector style: a new level must persist before it is shown).
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Hysteresis {
-    /// Time a more severe level must persist before it is shown, s (0 ..= 10).
-    pub entry_s: f32,
-    /// Time a less severe level must persist before it is shown, s (0 ..= 30).
-    pub exit_s: f32,
-    /// Time a Caution or Warning is held while inputs are unusable, s (0 ..= 10); then
-    /// `Invalid`. A Clear is never held: an unusable sample shows `Invalid` at once.
-    pub invalid_hold_s: f32,
-}
 
 /// The inflow model the monitor uses.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,6 +82,16 @@ pub enum ConfigError {
     Model(ParamError),
     /// The monitor type does not take this model ([`RvmInflows`] takes the RVM only).
     ModelNotSupported,
+    /// The model's heave-unstable region reaches up to η = `eta_entry` > [`HOVER_CLEARANCE_ETA`]
+    /// (at μ̄ = `mu_bar`): a model that calls hover or a near-hover descent unstable gives no
+    /// usable boundary (Leishman's polynomial: its slope at η = 0 is −1.125, so 1 + ν_η < 0
+    /// for −0.05 < η < 0 at every μ̄).
+    UnstableNearHover {
+        /// Entry of the region, V_z / V_h.
+        eta_entry: f32,
+        /// Where, V_x / V_h.
+        mu_bar: f32,
+    },
     /// A monitor field (`name` = `value` outside [`min`, `max`]).
     OutOfRange {
         /// Field name.
@@ -109,6 +111,11 @@ impl core::fmt::Display for ConfigError {
             ConfigError::Rotor(e) => write!(f, "rotor: {e}"),
             ConfigError::Model(e) => write!(f, "model: {e}"),
             ConfigError::ModelNotSupported => f.write_str("model: this monitor type takes the RVM only"),
+            ConfigError::UnstableNearHover { eta_entry, mu_bar } => write!(
+                f,
+                "model: heave unstable near hover (region entry at V_z/V_h = {eta_entry} at V_x/V_h = {mu_bar}, \
+                 above {HOVER_CLEARANCE_ETA}): no usable VRS boundary"
+            ),
             ConfigError::OutOfRange { name, value, min, max } => {
                 write!(f, "{name} = {value} is outside the accepted range [{min}, {max}]")
             }
@@ -251,41 +258,6 @@ impl InputFlags {
     }
 }
 
-/// The alert level.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum AlertLevel {
-    /// Outside the N = 3 region: heave stable even with the advance-warning ring count.
-    Clear,
-    /// Inside the N = 3 region (advance warning), outside the N = 2 region.
-    Caution,
-    /// Inside the N = 2 region: heave unstable with the nominal rings (vortex ring state).
-    Warning,
-    /// Inputs unusable (longer than the hold time, or since start): no verdict.
-    Invalid,
-}
-
-impl AlertLevel {
-    fn severity(self) -> u8 {
-        match self {
-            AlertLevel::Clear => 0,
-            AlertLevel::Caution => 1,
-            AlertLevel::Warning => 2,
-            AlertLevel::Invalid => 3,
-        }
-    }
-    /// Lower-case name.
-    pub const fn name(self) -> &'static str {
-        match self {
-            AlertLevel::Clear => "clear",
-            AlertLevel::Caution => "caution",
-            AlertLevel::Warning => "warning",
-            AlertLevel::Invalid => "invalid",
-        }
-    }
-}
-
 /// The inflow and heave criteria for one ring count at the current point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -305,9 +277,10 @@ pub struct RingCriteria {
     /// None where no region exists at this V_x or the rotor is already past it (faster).
     pub descent_margin_m_s: Option<f32>,
     /// Forward-speed increase, at the current V_z, that takes the rotor out of this region,
-    /// m/s: 0 when outside.
-    pub forward_speed_to_exit_m_s: f32,
-    /// Model flags of the inflow solution.
+    /// m/s: 0 when outside; None inside a region still open at the table's end (flagged
+    /// [`Status::REGION_OPEN`]).
+    pub forward_speed_to_exit_m_s: Option<f32>,
+    /// Model flags of the inflow solution, and [`Status::REGION_OPEN`].
     pub status: Status,
 }
 
@@ -319,9 +292,29 @@ impl RingCriteria {
         z_w_per_s: f32::NAN,
         inside: false,
         descent_margin_m_s: None,
-        forward_speed_to_exit_m_s: f32::NAN,
+        forward_speed_to_exit_m_s: None,
         status: Status::INPUT_NOT_FINITE,
     };
+
+    /// The Caution criteria made to contain the Warning region `inner` (README "Alert rules":
+    /// Warning ⊆ Caution by construction). The tables already nest at the Caution table's
+    /// nodes ([`RegionTable::enclose`]); between them a point inside `inner` counts as inside
+    /// here too; the descent margin is the smaller of the two, the exit speed the larger.
+    fn enclosing(mut self, inner: &RingCriteria) -> RingCriteria {
+        self.descent_margin_m_s = match (self.descent_margin_m_s, inner.descent_margin_m_s) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        if inner.inside {
+            self.inside = true;
+            self.forward_speed_to_exit_m_s = match (self.forward_speed_to_exit_m_s, inner.forward_speed_to_exit_m_s) {
+                (Some(a), Some(b)) => Some(a.max(b)),
+                _ => None,
+            };
+            self.status = self.status.with_if(Status::REGION_OPEN, inner.status.contains(Status::REGION_OPEN));
+        }
+        self
+    }
 }
 
 /// What [`Monitor::update`] returns.
@@ -398,8 +391,10 @@ impl Inflows for RvmInflows {
         };
         let model = |rings| RingVortexModel::new(RvmConfig { constants, rings, blades }).map_err(ConfigError::Model);
         let (rings_2, rings_3) = (model(2)?, model(3)?);
-        let tables = (RegionTable::compute(&rings_2, sigma_a, ct), RegionTable::compute(&rings_3, sigma_a, ct));
-        Ok((RvmInflows { rings_2, rings_3, nu0: f32::NAN, nu_2: f32::NAN, nu_3: f32::NAN }, tables.0, tables.1))
+        let warning = RegionTable::compute(&rings_2, sigma_a, ct);
+        let mut caution = RegionTable::compute(&rings_3, sigma_a, ct);
+        caution.enclose(&warning);
+        Ok((RvmInflows { rings_2, rings_3, nu0: f32::NAN, nu_2: f32::NAN, nu_3: f32::NAN }, warning, caution))
     }
 
     fn evaluate(&mut self, point: FlightPoint) -> (InflowSolution, InflowSolution) {
@@ -463,10 +458,7 @@ pub struct Monitor<I: Inflows = AnyInflows> {
     inflows: I,
     boundary_2: RegionTable,
     boundary_3: RegionTable,
-    level: AlertLevel,
-    pending: AlertLevel,
-    pending_s: f32,
-    invalid_s: f32,
+    alert: AlertLogic,
     prev_vz: f32,
     vz_rate: f32,
 }
@@ -509,15 +501,20 @@ impl<I: Inflows> Monitor<I> {
         check("nominal C_T (from mass, density, rotor)", ct, crate::limits::CT_MIN, crate::limits::CT_MAX)?;
         let sigma_a = r.solidity * r.lift_slope_per_rad;
         let (inflows, boundary_2, boundary_3) = I::build(&config.model, r.blades, sigma_a, ct)?;
+        for t in [&boundary_2, &boundary_3] {
+            for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
+                if !t.empty && eta_entry > HOVER_CLEARANCE_ETA {
+                    let mu_bar = t.mu_bar_max * i as f32 / (crate::boundary::BOUNDARY_NODES - 1) as f32;
+                    return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar });
+                }
+            }
+        }
         Ok(Self {
             config,
             inflows,
             boundary_2,
             boundary_3,
-            level: AlertLevel::Invalid,
-            pending: AlertLevel::Invalid,
-            pending_s: 0.0,
-            invalid_s: 0.0,
+            alert: AlertLogic::new(&config.hysteresis),
             prev_vz: f32::NAN,
             vz_rate: 0.0,
         })
@@ -540,7 +537,7 @@ impl<I: Inflows> Monitor<I> {
 
     /// The level currently shown.
     pub fn level(&self) -> AlertLevel {
-        self.level
+        self.alert.level()
     }
 
     /// The level of (μ̄, η) by the boundary tables alone: Warning inside N = 2, Caution inside
@@ -595,17 +592,16 @@ impl<I: Inflows> Monitor<I> {
         (f, thrust)
     }
 
-    /// Processes one sample taken `dt_s` seconds after the previous one. Never panics; an
-    /// unusable sample holds a Caution or Warning for at most `invalid_hold_s`, otherwise
-    /// reports [`AlertLevel::Invalid`] (also the level before the first valid sample): an
-    /// unusable sample never yields `Clear`.
+    /// Processes one sample taken `dt_s` seconds after the previous one. Never panics. The
+    /// level shown follows the alert rules of [`crate::alert`] (per-threshold hysteresis;
+    /// an unusable sample holds a Caution or Warning for at most `invalid_hold_s` and never
+    /// yields `Clear`; `Invalid` before the first usable sample).
     pub fn update(&mut self, dt_s: f32, inputs: &Inputs) -> Outputs {
         let (mut flags, thrust_n) = self.check_inputs(dt_s, inputs);
-        let dt = if flags.contains(InputFlags::DT_INVALID) { 0.0 } else { dt_s };
+        let dt = (!flags.contains(InputFlags::DT_INVALID)).then_some(dt_s);
         if flags.is_unusable() {
             return self.unusable(dt, flags);
         }
-        self.invalid_s = 0.0;
         let r = &self.config.rotor;
         let rho = inputs.density_kg_m3;
         let omega = inputs.rotor_speed_rad_s;
@@ -636,12 +632,12 @@ impl<I: Inflows> Monitor<I> {
                 z_w_per_s: h.z_w_per_s,
                 inside: p.inside,
                 descent_margin_m_s,
-                forward_speed_to_exit_m_s: (p.mu_bar_to_leave - s.mu_bar) * v_h,
-                status: s.status,
+                forward_speed_to_exit_m_s: p.mu_bar_to_leave.map(|m| (m - s.mu_bar) * v_h),
+                status: s.status.with_if(Status::REGION_OPEN, p.inside && p.mu_bar_to_leave.is_none()),
             }
         };
         let rings_2 = criteria(&s2, &self.boundary_2);
-        let rings_3 = criteria(&s3, &self.boundary_3);
+        let rings_3 = criteria(&s3, &self.boundary_3).enclosing(&rings_2);
         let raw = if rings_2.inside {
             AlertLevel::Warning
         } else if rings_3.inside {
@@ -649,15 +645,16 @@ impl<I: Inflows> Monitor<I> {
         } else {
             AlertLevel::Clear
         };
-        self.filter_vz(dt, inputs.vz_m_s);
-        self.apply_hysteresis(raw, dt);
+        self.filter_vz(dt.unwrap_or(0.0), inputs.vz_m_s);
+        let shown = self.alert.step(dt, Some(raw));
         let time_to_warning_s = match rings_2.descent_margin_m_s {
             Some(m) if m <= 0.0 => Some(0.0),
-            Some(m) if self.vz_rate < 0.0 => Some(m / -self.vz_rate),
+            // A subnormal rate can make the quotient infinite: no prediction then.
+            Some(m) if self.vz_rate < 0.0 => Some(m / -self.vz_rate).filter(|t| t.is_finite()),
             _ => None,
         };
         Outputs {
-            level: self.level,
+            level: shown.level,
             raw_level: raw,
             eta: s2.eta,
             mu_bar: s2.mu_bar,
@@ -680,42 +677,12 @@ impl<I: Inflows> Monitor<I> {
         self.prev_vz = vz;
     }
 
-    fn apply_hysteresis(&mut self, raw: AlertLevel, dt: f32) {
-        if self.level == AlertLevel::Invalid || raw == self.level {
-            // From Invalid the first verdict is shown at once; a level already shown needs no wait.
-            self.level = raw;
-            self.pending = raw;
-            self.pending_s = 0.0;
-            return;
-        }
-        if raw != self.pending {
-            self.pending = raw;
-            self.pending_s = 0.0;
-        }
-        self.pending_s += dt;
-        let h = &self.config.hysteresis;
-        let wait = if raw.severity() > self.level.severity() { h.entry_s } else { h.exit_s };
-        if self.pending_s >= wait {
-            self.level = raw;
-            self.pending_s = 0.0;
-        }
-    }
-
-    fn unusable(&mut self, dt: f32, mut flags: InputFlags) -> Outputs {
-        self.invalid_s += dt;
+    fn unusable(&mut self, dt: Option<f32>, mut flags: InputFlags) -> Outputs {
         self.prev_vz = f32::NAN;
-        // Only a Caution or Warning is held (a glitch must not drop a warning); an unusable
-        // sample never shows Clear.
-        let holdable = matches!(self.level, AlertLevel::Caution | AlertLevel::Warning);
-        if holdable && self.invalid_s <= self.config.hysteresis.invalid_hold_s {
-            flags.set(InputFlags::HOLDING_LAST_LEVEL, true);
-        } else {
-            self.level = AlertLevel::Invalid;
-        }
-        self.pending = self.level;
-        self.pending_s = 0.0;
+        let shown = self.alert.step(dt, None);
+        flags.set(InputFlags::HOLDING_LAST_LEVEL, shown.holding);
         Outputs {
-            level: self.level,
+            level: shown.level,
             raw_level: AlertLevel::Invalid,
             eta: f32::NAN,
             mu_bar: f32::NAN,

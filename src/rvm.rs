@@ -25,6 +25,11 @@ pub const TOLERANCE: f32 = 1.0e-6;
 /// [`momentum::track`]) counts as settled: half the worst interpolation error of table T1
 /// (2.1e-4), so a settled tracked ν is as good as the table allows.
 pub const TRACK_TOLERANCE: f32 = 1.0e-4;
+/// Largest residual |F(ν)| / ν0 of (M3) accepted from the full solver: a returned ν with a
+/// larger one is flagged [`Status::NOT_CONVERGED`]. A converged Newton step leaves
+/// |F| ≤ F' · 1e-6 ν; f32 rounding in F = ν (1 − k_Γ S) − ν0 adds a few 1e-7 ν; 1e-5 leaves a
+/// factor of ten above both.
+pub const RESIDUAL_TOLERANCE: f32 = 1.0e-5;
 /// Sub-intervals of the uniqueness scan.
 pub const SCAN_INTERVALS: usize = 16;
 /// Margin added to the table's bounds on k_ring when bracketing (covers interpolation
@@ -343,11 +348,15 @@ impl RingVortexModel {
         let (_, s_max, slope) = self.ring_bounds(lo, hi, eta, mu, spacing);
         let min_slope = 1.0 - kg * s_max.max(0.0) - kg * hi * slope;
         let mut scanned = false;
+        // F rises through the root on the proven-unique bracket; a root the scan picks may be
+        // a falling crossing (the middle one of three), solved as the root of −F.
+        let mut sign = 1.0_f32;
         if min_slope <= 0.0 {
             scanned = true;
-            let (a, b, roots) = self.scan(lo, hi, nu0, eta, mu, spacing, choice);
+            let (a, b, roots, rising) = self.scan(lo, hi, nu0, eta, mu, spacing, choice);
             lo = a;
             hi = b;
+            sign = if rising { 1.0 } else { -1.0 };
             status = status.with_if(Status::ROOT_NOT_UNIQUE, roots > 1);
         }
 
@@ -359,7 +368,7 @@ impl RingVortexModel {
         let root = bracketed_newton(
             |nu| {
                 let (f, df, _) = self.residual::<false>(nu, nu0, eta, mu, spacing);
-                (f, df)
+                (sign * f, sign * df)
             },
             start,
             lo,
@@ -367,10 +376,12 @@ impl RingVortexModel {
             MAX_ITERATIONS,
             TOLERANCE,
         );
-        let (nu, iterations, converged) = (root.x, root.iterations, root.converged);
+        let (nu, iterations) = (root.x, root.iterations);
+        let (f, f_nu, s) = self.residual::<true>(nu, nu0, eta, mu, spacing);
+        // Whatever the iteration did, a value that does not solve (M3) is flagged.
+        let converged = root.converged && libm::fabsf(f) <= RESIDUAL_TOLERANCE * nu0;
         status = status.with_if(Status::NOT_CONVERGED, !converged);
 
-        let (_, f_nu, s) = self.residual::<true>(nu, nu0, eta, mu, spacing);
         let iterations = Iterations { momentum: base.iterations, rings: iterations, scanned };
         self.with_slopes(nu, nu, f_nu, &s, base, iterations, status)
     }
@@ -441,15 +452,25 @@ impl RingVortexModel {
         (s_min, s_max, slope)
     }
 
-    /// Samples F on the bracket; returns the sub-bracket of the chosen root and the number of
-    /// sign changes seen.
+    /// Samples F on the bracket; returns the sub-bracket of the chosen root, the number of
+    /// sign changes seen, and whether F rises through the chosen one.
     #[allow(clippy::too_many_arguments)]
-    fn scan(&self, lo: f32, hi: f32, nu0: f32, eta: f32, mu: f32, spacing: f32, choice: RootChoice) -> (f32, f32, u8) {
+    fn scan(
+        &self,
+        lo: f32,
+        hi: f32,
+        nu0: f32,
+        eta: f32,
+        mu: f32,
+        spacing: f32,
+        choice: RootChoice,
+    ) -> (f32, f32, u8, bool) {
         let h = (hi - lo) / SCAN_INTERVALS as f32;
         let mut prev_nu = lo;
         let mut prev_f = self.residual::<false>(lo, nu0, eta, mu, spacing).0;
         let mut roots = 0u8;
         let mut best = (lo, hi);
+        let mut rising = true;
         let mut best_dist = f32::INFINITY;
         for i in 1..=SCAN_INTERVALS {
             let nu = if i == SCAN_INTERVALS { hi } else { lo + h * i as f32 };
@@ -471,12 +492,13 @@ impl RingVortexModel {
                 };
                 if dist <= best_dist {
                     best = (prev_nu, nu);
+                    rising = prev_f <= 0.0;
                     best_dist = dist;
                 }
             }
             prev_nu = nu;
             prev_f = f;
         }
-        (best.0, best.1, roots)
+        (best.0, best.1, roots, rising)
     }
 }

@@ -29,15 +29,19 @@ impl Status {
     /// has not settled: its last step exceeded [`crate::rvm::TRACK_TOLERANCE`] · ν. The value
     /// is the latest iterate, inside the root's bracket; it settles within a few updates.
     pub const TRACKING: Status = Status(1 << 5);
+    /// The point is inside a boundary region that is still open at the end of its table
+    /// ([`crate::boundary::MU_BAR_SCAN_MAX`]): no forward speed within the table leaves it.
+    pub const REGION_OPEN: Status = Status(1 << 6);
 
     /// All flags, with their names (for display and logs).
-    pub const NAMED: [(Status, &'static str); 6] = [
+    pub const NAMED: [(Status, &'static str); 7] = [
         (Status::INPUT_NOT_FINITE, "input_not_finite"),
         (Status::INPUT_CLAMPED, "input_clamped"),
         (Status::ROOT_NOT_UNIQUE, "root_not_unique"),
         (Status::TABLE_DOMAIN_LEFT, "table_domain_left"),
         (Status::NOT_CONVERGED, "not_converged"),
         (Status::TRACKING, "tracking"),
+        (Status::REGION_OPEN, "region_open"),
     ];
 
     /// The raw bits.

@@ -105,12 +105,12 @@ fn margins_are_consistent_with_the_boundary() {
     // f32: V_h and η differ from the test's by a few ulps.
     assert!((out.rings_3.descent_margin_m_s.unwrap() - (0.0 - e3) * vh).abs() < 1e-3);
     assert!((out.rings_2.descent_margin_m_s.unwrap() - (0.0 - e2) * vh).abs() < 1e-3);
-    assert_eq!(out.rings_3.forward_speed_to_exit_m_s, 0.0);
+    assert_eq!(out.rings_3.forward_speed_to_exit_m_s, Some(0.0));
     let (mu, eta) = (0.1, -0.9);
     let out = base.clone().update(0.1, &at(mu, eta));
     assert_eq!(out.level, AlertLevel::Warning);
     assert_eq!(out.rings_2.descent_margin_m_s, Some(0.0));
-    let dv = out.rings_2.forward_speed_to_exit_m_s;
+    let dv = out.rings_2.forward_speed_to_exit_m_s.expect("the region closes");
     assert!(dv > 0.0);
     let mu_out = mu + dv / vh;
     assert!(!base.warning_boundary().contains(mu_out + 1e-3, eta));

@@ -4,6 +4,7 @@
 //! whole microseconds, unusable samples transparent within the hold, holds bounded).
 
 use std::sync::OnceLock;
+use vrs_monitor::boundary::BOUNDARY_NODES;
 use vrs_monitor::models::ComparisonModel;
 use vrs_monitor::monitor::{
     AlertLevel, ConfigError, Hysteresis, InputFlags, Inputs, Monitor, MonitorConfig, MonitorModel, Thrust, G,
@@ -11,7 +12,6 @@ use vrs_monitor::monitor::{
 use vrs_monitor::params::{RvmConfig, RvmConstants};
 use vrs_monitor::rotor::Rotor;
 use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
-use vrs_monitor::boundary::BOUNDARY_NODES;
 use vrs_monitor::Status;
 
 mod reference_model;
@@ -208,8 +208,13 @@ fn warning_is_inside_caution_for_the_reproducer() {
         twist_rad: -0.45629346,
         rotor_speed_rad_s: 7.6284504,
     };
-    let constants =
-        RvmConstants { k_gamma: 1.0, nu_peak: 4.821883, eta_peak: -1.3945287, core_radius: 0.4833709, spacing_factor: 16.0 };
+    let constants = RvmConstants {
+        k_gamma: 1.0,
+        nu_peak: 4.821883,
+        eta_peak: -1.3945287,
+        core_radius: 0.4833709,
+        spacing_factor: 16.0,
+    };
     let config = MonitorConfig {
         rotor,
         model: MonitorModel::Rvm(constants),

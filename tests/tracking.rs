@@ -182,14 +182,15 @@ fn exit_speed_matches_a_brute_force_march() {
                 let p = table.position(mu, eta);
                 assert_eq!(p.inside, table.contains(mu, eta));
                 if !p.inside {
-                    assert_eq!(p.mu_bar_to_leave, mu);
+                    assert_eq!(p.mu_bar_to_leave, Some(mu));
                     continue;
                 }
                 let mut m = mu;
                 while table.contains(m, eta) && m < 10.0 {
                     m += 1e-4;
                 }
-                assert!((p.mu_bar_to_leave - m).abs() <= 2e-4, "mu {mu} eta {eta}: {} vs {m}", p.mu_bar_to_leave);
+                let leave = p.mu_bar_to_leave.expect("the region closes");
+                assert!((leave - m).abs() <= 2e-4, "mu {mu} eta {eta}: {leave} vs {m}");
                 checked += 1;
             }
         }

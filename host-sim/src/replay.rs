@@ -215,7 +215,7 @@ fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 17] {
         o.rings_2.eta_plus_nu.to_string(),
         opt(o.rings_3.descent_margin_m_s),
         opt(o.rings_2.descent_margin_m_s),
-        o.rings_3.forward_speed_to_exit_m_s.to_string(),
+        opt(o.rings_3.forward_speed_to_exit_m_s),
         opt(o.time_to_warning_s),
         flag_names(o),
     ]

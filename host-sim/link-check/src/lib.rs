@@ -141,7 +141,7 @@ pub fn vrs_check_update(m: &mut Monitor, dt: f32, inputs: &Inputs) -> Outputs {
 
 /// The boundary test of a table.
 #[no_mangle]
-pub fn vrs_check_boundary(t: &RegionTable, mu_bar: f32, eta: f32) -> (bool, f32) {
+pub fn vrs_check_boundary(t: &RegionTable, mu_bar: f32, eta: f32) -> (bool, Option<f32>) {
     (t.contains(mu_bar, eta), t.mu_bar_to_leave(mu_bar, eta))
 }
 

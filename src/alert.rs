@@ -1,0 +1,197 @@
+//! The alert logic (README "Alert rules"): from each sample's raw level to the level shown,
+//! with time hysteresis per threshold in the manner of PX4's land detector. A pure state
+//! machine: it is fed the time step and the raw level, never reads a clock, and costs the same
+//! for every sample.
+//!
+//! Rules (the tests in `tests/stress_regressions.rs` and `tests/alert_logic.rs` check them):
+//! 1. **Two thresholds**, "at least Caution" and "at least Warning", each with its own shown
+//!    state. The level shown is Warning when the Warning threshold is shown, else Caution when
+//!    the Caution threshold is, else Clear. A raw Warning is also at least Caution, so raw
+//!    levels alternating between Caution and Warning keep the Caution threshold's run going.
+//! 2. **Persistence.** A threshold changes state at the first usable sample at which every
+//!    usable sample since the *first sample of the new state* was in that state and the time
+//!    since that first sample is at least `entry_s` (raising) or `exit_s` (lowering). The time
+//!    is the sum of the later samples' dt, each rounded to whole microseconds, so 50 × 0.1 s is
+//!    exactly 5 s. With a wait of 0 the change shows at its first sample.
+//! 3. **Time steps.** A sample whose dt is invalid carries the last valid dt (the sample rate
+//!    is taken as unchanged). Before any valid dt there is no clock: changes show at once and
+//!    nothing is held.
+//! 4. **Unusable samples** (no raw level) neither confirm nor break a run; time goes on. While
+//!    the time since the last usable sample is at most `invalid_hold_s`, the logic keeps its
+//!    state: a shown Caution or Warning is held (flagged), a shown Clear reads `Invalid` (an
+//!    unusable sample never reads Clear). Past the hold the state is forgotten and `Invalid`
+//!    is shown.
+//! 5. **First verdict.** At start and after a forgotten state, the first usable sample's raw
+//!    level is shown at once (there is no known level for hysteresis to filter).
+
+/// The alert level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum AlertLevel {
+    /// Outside the Caution region: heave stable even with the advance-warning ring count.
+    Clear,
+    /// Inside the Caution region (N = 3, advance warning), outside the Warning region.
+    Caution,
+    /// Inside the Warning region (N = 2): heave unstable with the nominal rings (VRS).
+    Warning,
+    /// Inputs unusable (longer than the hold time, or since start): no verdict.
+    Invalid,
+}
+
+impl AlertLevel {
+    /// Lower-case name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            AlertLevel::Clear => "clear",
+            AlertLevel::Caution => "caution",
+            AlertLevel::Warning => "warning",
+            AlertLevel::Invalid => "invalid",
+        }
+    }
+}
+
+/// Time hysteresis (rules in the module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Hysteresis {
+    /// Time a more severe threshold must persist before it is shown, s (0 ..= 10).
+    pub entry_s: f32,
+    /// Time a less severe threshold must persist before it is shown, s (0 ..= 30).
+    pub exit_s: f32,
+    /// Longest time since the last usable sample for which the state is kept and a Caution or
+    /// Warning held, s (0 ..= 10); then `Invalid`.
+    pub invalid_hold_s: f32,
+}
+
+/// No run in progress.
+const NO_RUN: u32 = u32::MAX;
+
+/// Seconds to whole microseconds (inputs ≤ 30 s: no overflow; `as` saturates NaN to 0).
+fn micros(s: f32) -> u32 {
+    libm::roundf(s * 1.0e6) as u32
+}
+
+/// One threshold: its shown state and the time since the first sample of a run of the other
+/// state (µs, [`NO_RUN`] when none).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+struct Threshold {
+    shown: bool,
+    run_us: u32,
+}
+
+impl Threshold {
+    const DOWN: Threshold = Threshold { shown: false, run_us: NO_RUN };
+
+    /// One usable sample that is (`above`) or is not past this threshold.
+    fn sample(&mut self, above: bool, entry_us: u32, exit_us: u32, clock: bool) {
+        if above == self.shown {
+            self.run_us = NO_RUN;
+            return;
+        }
+        if self.run_us == NO_RUN {
+            self.run_us = 0;
+        }
+        let wait = if above { entry_us } else { exit_us };
+        if !clock || self.run_us >= wait {
+            self.shown = above;
+            self.run_us = NO_RUN;
+        }
+    }
+}
+
+/// What the alert logic shows after a sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Shown {
+    /// The level shown.
+    pub level: AlertLevel,
+    /// An unusable sample for which a Caution or Warning is being held.
+    pub holding: bool,
+}
+
+/// The alert logic's state (rules in the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct AlertLogic {
+    entry_us: u32,
+    exit_us: u32,
+    hold_us: u32,
+    /// "At least Caution", "at least Warning".
+    thresholds: [Threshold; 2],
+    /// A state is known (false at start and after it was forgotten).
+    known: bool,
+    /// The last valid dt, µs (0: none yet, no clock).
+    period_us: u32,
+    /// Time since the last usable sample, µs.
+    unusable_us: u32,
+    shown: AlertLevel,
+}
+
+impl AlertLogic {
+    /// The logic with hysteresis `h` (checked by the caller), showing `Invalid`.
+    pub fn new(h: &Hysteresis) -> AlertLogic {
+        AlertLogic {
+            entry_us: micros(h.entry_s),
+            exit_us: micros(h.exit_s),
+            hold_us: micros(h.invalid_hold_s),
+            thresholds: [Threshold::DOWN; 2],
+            known: false,
+            period_us: 0,
+            unusable_us: 0,
+            shown: AlertLevel::Invalid,
+        }
+    }
+
+    /// The level shown after the last sample.
+    pub fn level(&self) -> AlertLevel {
+        self.shown
+    }
+
+    /// One sample: `dt_s` its time step when valid (None: invalid), `raw` its level when the
+    /// inputs were usable (None: unusable).
+    pub fn step(&mut self, dt_s: Option<f32>, raw: Option<AlertLevel>) -> Shown {
+        if let Some(dt) = dt_s {
+            self.period_us = micros(dt);
+        }
+        let dt_us = self.period_us;
+        let clock = dt_us > 0;
+        for t in &mut self.thresholds {
+            if t.run_us != NO_RUN {
+                t.run_us = t.run_us.saturating_add(dt_us);
+            }
+        }
+        let holding = match raw {
+            Some(raw) => {
+                self.unusable_us = 0;
+                let above = [raw != AlertLevel::Clear, raw == AlertLevel::Warning];
+                for (t, above) in self.thresholds.iter_mut().zip(above) {
+                    if self.known {
+                        t.sample(above, self.entry_us, self.exit_us, clock);
+                    } else {
+                        *t = Threshold { shown: above, run_us: NO_RUN };
+                    }
+                }
+                self.known = true;
+                false
+            }
+            None => {
+                self.unusable_us = self.unusable_us.saturating_add(dt_us);
+                if !clock || self.unusable_us > self.hold_us {
+                    self.known = false;
+                    self.thresholds = [Threshold::DOWN; 2];
+                }
+                self.known && self.thresholds[0].shown
+            }
+        };
+        self.shown = match (self.known, raw.is_some() || holding, self.thresholds) {
+            (false, _, _) | (true, false, _) => AlertLevel::Invalid,
+            (true, true, [_, Threshold { shown: true, .. }]) => AlertLevel::Warning,
+            (true, true, [Threshold { shown: true, .. }, _]) => AlertLevel::Caution,
+            (true, true, _) => AlertLevel::Clear,
+        };
+        Shown { level: self.shown, holding }
+    }
+}
