@@ -226,7 +226,8 @@ impl RegionTable {
     /// last node of a closing table or in an empty one; an open table's last interval goes on
     /// beyond its end.
     fn span(&self, mu_bar: f32) -> Option<(f32, f32)> {
-        (!self.empty && !(self.closes && mu_bar > self.mu_bar_max)).then(|| self.lerp(mu_bar))
+        let past_end = self.closes && mu_bar > self.mu_bar_max;
+        (!self.empty && !past_end).then(|| self.lerp(mu_bar))
     }
 
     /// Widens this table so that it contains `inner`'s region at each of its nodes: the μ̄
@@ -243,7 +244,14 @@ impl RegionTable {
         *self = RegionTable { mu_bar_max, closes, empty: false, ..RegionTable::EMPTY };
         for i in 0..BOUNDARY_NODES {
             let mu = mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
-            let (e, x) = match (old.span(mu), inner.span(mu)) {
+            // On an unchanged range the own nodes are taken as they are (no re-interpolation).
+            let same_range = mu_bar_max == old.mu_bar_max && closes == old.closes;
+            let own = if same_range {
+                old.eta_entry.get(i).zip(old.eta_exit.get(i)).map(|(e, x)| (*e, *x))
+            } else {
+                old.span(mu)
+            };
+            let (e, x) = match (own, inner.span(mu)) {
                 (Some((e1, x1)), Some((e2, x2))) => (e1.max(e2), x1.min(x2)),
                 (Some(a), None) | (None, Some(a)) => a,
                 // Past both closures (rounding at the last node): the last closing point.

@@ -251,6 +251,76 @@ fn replay_reports_bad_rows_and_keeps_good_ones() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// Issue #11, defect 1 through the CLI: V_z held at −5.5 and −6.3 m/s alternately every 0.5 s
+/// at V_x = 2.74 m/s (raw Caution and Warning, never Clear) for 55 s: Caution must show 1 s
+/// after the first row (main showed Clear throughout), and Warning never persisted 1 s.
+#[test]
+fn replay_alternating_caution_and_warning_shows_caution() {
+    let dir = std::env::temp_dir().join(format!("host-sim-alternate-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("alternate.csv");
+    let mut rows = vec!["time_s,vx_m_s,vz_m_s,mass_kg,density_kg_m3".to_string()];
+    rows.push("0.00,2.74,0,3500,1.225".into());
+    for k in 1..=1100 {
+        let t = 0.05 * k as f64;
+        let vz = if ((t - 0.05) / 0.5).floor() as i64 % 2 == 0 { -5.5 } else { -6.3 };
+        rows.push(format!("{t:.2},2.74,{vz},3500,1.225"));
+    }
+    std::fs::write(&input, rows.join("\n") + "\n").unwrap();
+    let output = dir.join("out.csv");
+    let (ok, _, err) = host_sim(&["replay", input.to_str().unwrap(), "-o", output.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let csv = std::fs::read_to_string(&output).unwrap();
+    let mut first_caution = None;
+    for l in csv.lines().skip(2) {
+        let f: Vec<&str> = l.split(',').collect();
+        let (t, level, raw): (f64, &str, &str) = (f[1].parse().unwrap(), f[2], f[3]);
+        assert!(raw == "caution" || raw == "warning", "t = {t}: raw {raw}");
+        assert_ne!(level, "warning", "t = {t}: no Warning lasted 1 s");
+        if level == "caution" && first_caution.is_none() {
+            first_caution = Some(t);
+        }
+    }
+    // The run starts at t = 0.05 s; shown 1 s later.
+    let t = first_caution.expect("Caution shown");
+    assert!((t - 1.05).abs() < 1e-6, "first Caution at {t} s");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Issue #11, defect 1: `profile constant-vx --vx-over-vh 0.23 --ramp-m-s2 3`: main showed
+/// Clear from 6.05 to 7.95 s while the raw level was Caution then Warning, skipping Caution.
+/// Now each level shows 1 s after its own first raw sample, Caution before Warning.
+#[test]
+fn fast_ramp_shows_caution_then_warning_after_their_entry_times() {
+    let dir = std::env::temp_dir().join(format!("host-sim-ramp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (p, r) = (dir.join("p.csv"), dir.join("r.csv"));
+    let (ok, _, err) =
+        host_sim(&["profile", "-o", p.to_str().unwrap(), "constant-vx", "--vx-over-vh", "0.23", "--ramp-m-s2", "3"]);
+    assert!(ok, "{err}");
+    let (ok, _, err) = host_sim(&["replay", p.to_str().unwrap(), "-o", r.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let csv = std::fs::read_to_string(&r).unwrap();
+    let rows: Vec<(f64, String, String)> = csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[1].parse().unwrap(), f[2].to_string(), f[3].to_string())
+        })
+        .collect();
+    let first = |col: usize, level: &str| {
+        rows.iter().find(|r| if col == 1 { r.1 == level } else { r.2 == level }).map(|r| r.0).unwrap()
+    };
+    let (raw_c, raw_w) = (first(2, "caution"), first(2, "warning"));
+    let (shown_c, shown_w) = (first(1, "caution"), first(1, "warning"));
+    // The ramp is monotonic (no noise): each raw level persists once reached.
+    assert!((shown_c - raw_c - 1.0).abs() < 1e-6, "Caution shown at {shown_c}, raw from {raw_c}");
+    assert!((shown_w - raw_w - 1.0).abs() < 1e-6, "Warning shown at {shown_w}, raw from {raw_w}");
+    assert!(shown_c < shown_w);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 /// A clean synthetic profile replays with exit status 0 and reaches Warning in the ramp.
 #[test]
 fn profile_then_replay() {
