@@ -224,7 +224,8 @@ impl RegionTable {
 
     /// The node values at μ̄ (degenerate, entry = exit, at a closing point), or None past the
     /// last node of a closing table or in an empty one; an open table's last interval goes on
-    /// beyond its end.
+    /// beyond its end. Configuration time only (out of line: one copy in a firmware image).
+    #[inline(never)]
     fn span(&self, mu_bar: f32) -> Option<(f32, f32)> {
         let past_end = self.closes && mu_bar > self.mu_bar_max;
         (!self.empty && !past_end).then(|| self.lerp(mu_bar))
@@ -234,6 +235,7 @@ impl RegionTable {
     /// range becomes the larger of the two (an open table stays open), and each node's
     /// interval the hull of both. The monitor's Caution table encloses its Warning table this
     /// way (Warning ⊆ Caution by construction; between nodes the monitor unites the two).
+    #[inline(never)]
     pub fn enclose(&mut self, inner: &RegionTable) {
         if inner.empty {
             return;

@@ -131,6 +131,19 @@ fn check(name: &'static str, value: f32, min: f32, max: f32) -> Result<(), Confi
     }
 }
 
+/// Refuses a boundary table whose region reaches above [`HOVER_CLEARANCE_ETA`] (configuration
+/// time only; kept out of line so that the firmware image carries one copy).
+#[inline(never)]
+fn check_clear_of_hover(t: &RegionTable) -> Result<(), ConfigError> {
+    let step = t.mu_bar_max / (crate::boundary::BOUNDARY_NODES - 1) as f32;
+    for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
+        if !t.empty && eta_entry > HOVER_CLEARANCE_ETA {
+            return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar: step * i as f32 });
+        }
+    }
+    Ok(())
+}
+
 /// Thrust input: measured, or from mass and load factor.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -501,14 +514,8 @@ impl<I: Inflows> Monitor<I> {
         check("nominal C_T (from mass, density, rotor)", ct, crate::limits::CT_MIN, crate::limits::CT_MAX)?;
         let sigma_a = r.solidity * r.lift_slope_per_rad;
         let (inflows, boundary_2, boundary_3) = I::build(&config.model, r.blades, sigma_a, ct)?;
-        for t in [&boundary_2, &boundary_3] {
-            for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
-                if !t.empty && eta_entry > HOVER_CLEARANCE_ETA {
-                    let mu_bar = t.mu_bar_max * i as f32 / (crate::boundary::BOUNDARY_NODES - 1) as f32;
-                    return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar });
-                }
-            }
-        }
+        check_clear_of_hover(&boundary_2)?;
+        check_clear_of_hover(&boundary_3)?;
         Ok(Self {
             config,
             inflows,
