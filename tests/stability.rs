@@ -250,3 +250,51 @@ fn johnson_zero_damping_points() {
     assert!((f64::from(n) - en).abs() < 1e-6 && (f64::from(x) - ex).abs() < 1e-6);
     assert!(johnson2005::zero_damping_points(0.95).is_none());
 }
+
+/// Issue #12, the criterion: with the inflow lagging its steady value (MODEL.md §6, τ > 0), the
+/// coupled heave–inflow system linearised about a steady descent is, per unit thrust slope
+/// k_T = ρAΩR σa/4 and with c = D − 1 (the V_h feedback of (M7)),
+/// J = [[−a, −a], [(ν_η − c)/τ, −(1 + c)/τ]] in (δV_z, δV_i), a = k_T/m: det J = a (1 + ν_η)/τ,
+/// trace J = −a − D/τ. Where D > 0 the trace is negative, so an eigenvalue crosses into the
+/// right half-plane exactly where 1 + ν_η < 0: the dynamic boundary is the quasi-steady one,
+/// for every τ. Checked here: D > 0 on the Dauphin grid (N = 2, 3, calibrated), and the
+/// largest real part of J's eigenvalues (closed form of a 2 × 2 matrix, a = 1, τ = 0.1 and 1)
+/// has the sign of −(1 + ν_η) at every grid point where |1 + ν_η| > 1e-6.
+#[test]
+fn coupled_heave_inflow_eigenvalue_has_the_quasi_steady_boundary() {
+    let r = Rotor::DAUPHIN;
+    let sa = r.solidity * r.lift_slope_per_rad;
+    let ct = 0.006754;
+    let (mut points, mut d_min) = (0, f32::INFINITY);
+    for rings in [2u8, 3] {
+        let m = RingVortexModel::new(RvmConfig { constants: RvmConstants::CALIBRATED, rings, blades: 4 }).unwrap();
+        for i in 0..=24 {
+            let mu_bar = 0.05 * i as f32;
+            let mut prev = f32::NAN;
+            for j in 0..=140 {
+                let eta = 0.5 - 0.025 * j as f32;
+                let s = m.solve(FlightPoint { eta, mu_bar, ct }, RootChoice::Near(prev));
+                prev = s.nu;
+                let (g, d) = heave_factors(sa, ct, &s);
+                d_min = d_min.min(d);
+                assert!(d > 0.0, "D = {d} at mu_bar {mu_bar}, eta {eta}");
+                if g.abs() <= 1e-6 {
+                    continue;
+                }
+                for tau in [0.1f64, 1.0] {
+                    let (a, c, nu_eta) = (1.0f64, f64::from(d) - 1.0, f64::from(s.nu_eta));
+                    let (j11, j12, j21, j22) = (-a, -a, (nu_eta - c) / tau, -(1.0 + c) / tau);
+                    let (tr, det) = (j11 + j22, j11 * j22 - j12 * j21);
+                    let disc = tr * tr - 4.0 * det;
+                    let re_max = if disc >= 0.0 { 0.5 * (tr + disc.sqrt()) } else { 0.5 * tr };
+                    assert_eq!(re_max > 0.0, g < 0.0, "mu_bar {mu_bar}, eta {eta}, tau {tau}: 1 + nu_eta = {g}");
+                }
+                points += 1;
+            }
+        }
+    }
+    report::report(
+        "stability",
+        &format!("coupled heave-inflow eigenvalue = quasi-steady boundary at {points} points (min D {d_min:.3})"),
+    );
+}

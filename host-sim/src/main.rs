@@ -9,6 +9,7 @@ mod callgrind;
 #[path = "../firmware/src/canned.rs"]
 mod canned;
 mod castles_gray;
+mod closure_study;
 mod curve;
 mod dauphin;
 mod grid_dump;
@@ -78,6 +79,8 @@ enum Command {
     BemtBoundary(bemt_boundary::Args),
     /// Fit the RVM constants to the Castles & Gray data and to Johnson's zero-damping region.
     Calibrate(calibrate::Args),
+    /// Why the reduced model's VRS regions close where they do in forward flight (issue #12)
+    ClosureStudy(closure_study::Args),
 }
 
 fn main() -> ExitCode {
@@ -101,6 +104,7 @@ fn main() -> ExitCode {
         Command::Kring(a) => kring::run(&a),
         Command::Curve(a) => curve::run(&a),
         Command::Calibrate(a) => calibrate::run(&a),
+        Command::ClosureStudy(a) => closure_study::run(&a),
         Command::Boundary(a) => boundary_cmd::run(&a),
         Command::BemtBoundary(a) => bemt_boundary::run(&a),
         Command::Validate(a) => validate::run(&a),
