@@ -14,10 +14,10 @@ pub struct Args {
     #[arg(long, value_delimiter = ',', default_values_t = [0u8, 1, 2, 3, 4])]
     pub rings: Vec<u8>,
     /// μ̄ = V_x / V_h.
-    #[arg(long = "mu-bar", default_value_t = 0.0)]
+    #[arg(long = "mu-bar", default_value_t = 0.0, value_parser = crate::flags::in_range(0.0f32, 10.0))]
     pub mu_bar: f32,
     /// Thrust coefficient C_T.
-    #[arg(long, default_value_t = 0.006)]
+    #[arg(long, default_value_t = 0.006, value_parser = crate::flags::in_range(1e-4f32, 0.05))]
     pub ct: f32,
     /// Number of blades N_b.
     #[arg(long, default_value_t = 4)]

@@ -1,6 +1,7 @@
 //! `host-sim inflow`: one evaluation of momentum theory (P1), the augmented equation (P13) or
 //! the ring vortex model (M3), in f32 by the crate and in f64 by the reference.
 
+use crate::flags::in_range;
 use crate::presets::{self, ModelPreset};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
@@ -24,20 +25,20 @@ pub enum Model {
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
-    /// η = V_z / V_h, positive in climb.
-    #[arg(long, allow_hyphen_values = true)]
+    /// η = V_z / V_h, positive in climb (−30 to 10).
+    #[arg(long, value_parser = in_range(-30.0f32, 10.0))]
     pub eta: f32,
-    /// μ̄ = V_x / V_h.
-    #[arg(long = "mu-bar", allow_hyphen_values = true, default_value_t = 0.0)]
+    /// μ̄ = V_x / V_h (0 to 10).
+    #[arg(long = "mu-bar", default_value_t = 0.0, value_parser = in_range(0.0f32, 10.0))]
     pub mu_bar: f32,
     /// Number of rings N (0–4).
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(0..=4))]
     pub rings: u8,
-    /// Thrust coefficient C_T.
-    #[arg(long, default_value_t = 0.006)]
+    /// Thrust coefficient C_T (0.0001 to 0.05).
+    #[arg(long, default_value_t = 0.006, value_parser = in_range(1e-4f32, 0.05))]
     pub ct: f32,
-    /// Number of blades N_b.
-    #[arg(long, default_value_t = 4)]
+    /// Number of blades N_b (2–12).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u8).range(2..=12))]
     pub blades: u8,
     /// Inflow model.
     #[arg(long, value_enum, default_value_t = Model::Rvm)]

@@ -12,6 +12,7 @@ mod castles_gray;
 mod closure_study;
 mod curve;
 mod dauphin;
+mod flags;
 mod grid_dump;
 mod inflow;
 mod kring;
@@ -28,7 +29,7 @@ mod simulate;
 mod target_bench;
 mod validate;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -83,8 +84,25 @@ enum Command {
     ClosureStudy(closure_study::Args),
 }
 
+/// The command line with negative numbers accepted as values everywhere (`--ct -0.006`), in
+/// every subcommand.
+fn command_line() -> clap::Command {
+    fn allow_negative(c: clap::Command) -> clap::Command {
+        c.allow_negative_numbers(true).mut_subcommands(allow_negative)
+    }
+    allow_negative(Cli::command())
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // A closed pipe (`host-sim grid-dump | head -c 10`) ends the program quietly, as it does
+    // any Unix filter, instead of a panic in `println!`.
+    #[cfg(unix)]
+    // SAFETY: called first, before any thread exists; restores the default disposition of one
+    // signal and touches no Rust state.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+    let cli = Cli::from_arg_matches(&command_line().get_matches()).unwrap_or_else(|e| e.exit());
     let code = match &cli.command {
         Command::Replay(a) => Some(replay::run(a)),
         Command::TargetBench(a) => Some(target_bench::run_cmd(a)),

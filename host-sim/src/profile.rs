@@ -8,6 +8,7 @@
 //! - `segmented-approach` (noise abatement): a steep segment at constant speed, then a shallow
 //!   decelerating segment to hover.
 
+use crate::flags::in_range;
 use crate::presets::{self, RotorPreset};
 use clap::{Args as ClapArgs, Subcommand};
 use rand::SeedableRng;
@@ -25,11 +26,11 @@ pub struct Args {
     /// Rotor preset (V_h, mass, density, rotor speed).
     #[arg(long, default_value = "dauphin", global = true)]
     pub rotor: String,
-    /// Sample rate, Hz.
-    #[arg(long, default_value_t = 20.0, global = true)]
+    /// Sample rate, Hz (1 to 1000).
+    #[arg(long, default_value_t = 20.0, global = true, value_parser = in_range(1.0, 1000.0))]
     pub rate_hz: f64,
-    /// Standard deviation of Gaussian noise added to V_x and V_z, m/s (0: none).
-    #[arg(long, default_value_t = 0.0, global = true)]
+    /// Standard deviation of Gaussian noise added to V_x and V_z, m/s (0: none; 0 to 20).
+    #[arg(long, default_value_t = 0.0, global = true, value_parser = in_range(0.0, 20.0))]
     pub noise_m_s: f64,
     /// Seed of the noise.
     #[arg(long, default_value_t = 1, global = true)]
@@ -40,41 +41,47 @@ pub struct Args {
 pub enum Kind {
     /// Constant V_x, then a descent-rate ramp (the Dauphin test technique).
     ConstantVx {
-        /// V_x / V_h (the Dauphin tests: 0, 0.23, 0.69, 0.92, 1.16, 1.85).
-        #[arg(long)]
+        /// V_x / V_h (the Dauphin tests: 0, 0.23, 0.69, 0.92, 1.16, 1.85; accepted 0 to 5).
+        #[arg(long, value_parser = in_range(0.0, 5.0))]
         vx_over_vh: f64,
-        /// Hold before the ramp, s.
-        #[arg(long, default_value_t = 5.0)]
+        /// Hold before the ramp, s (0 to 600).
+        #[arg(long, default_value_t = 5.0, value_parser = in_range(0.0, 600.0))]
         hold_s: f64,
-        /// Rate of increase of the descent rate, m/s².
-        #[arg(long, default_value_t = 0.3)]
+        /// Rate of increase of the descent rate, m/s² (0.01 to 10).
+        #[arg(long, default_value_t = 0.3, value_parser = in_range(0.01, 10.0))]
         ramp_m_s2: f64,
-        /// Largest descent rate, m/s (then held for 5 s).
-        #[arg(long, default_value_t = 25.0)]
+        /// Largest descent rate, m/s (then held for 5 s; 0.1 to 100).
+        #[arg(long, default_value_t = 25.0, value_parser = in_range(0.1, 100.0))]
         max_descent_m_s: f64,
     },
     /// Constant descent rate while decelerating to hover.
     SteepApproach {
-        #[arg(long, default_value_t = 25.0)]
+        /// Initial forward speed, m/s (0 to 100).
+        #[arg(long, default_value_t = 25.0, value_parser = in_range(0.0, 100.0))]
         start_speed_m_s: f64,
-        #[arg(long, default_value_t = 4.0)]
+        /// Descent rate, m/s (0 to 100).
+        #[arg(long, default_value_t = 4.0, value_parser = in_range(0.0, 100.0))]
         descent_m_s: f64,
-        #[arg(long, default_value_t = 0.5)]
+        /// Deceleration, m/s² (0.01 to 10).
+        #[arg(long, default_value_t = 0.5, value_parser = in_range(0.01, 10.0))]
         decel_m_s2: f64,
     },
     /// A steep segment at constant speed, then a shallow decelerating one to hover.
     SegmentedApproach {
-        #[arg(long, default_value_t = 30.0)]
+        /// Forward speed of the steep segment, m/s (0 to 100).
+        #[arg(long, default_value_t = 30.0, value_parser = in_range(0.0, 100.0))]
         speed_m_s: f64,
-        /// Glide angle of the first segment, degrees.
-        #[arg(long, default_value_t = 9.0)]
+        /// Glide angle of the first segment, degrees (0 to 89).
+        #[arg(long, default_value_t = 9.0, value_parser = in_range(0.0, 89.0))]
         steep_deg: f64,
-        #[arg(long, default_value_t = 40.0)]
+        /// Duration of the steep segment, s (0 to 600).
+        #[arg(long, default_value_t = 40.0, value_parser = in_range(0.0, 600.0))]
         steep_s: f64,
-        /// Glide angle of the second segment, degrees.
-        #[arg(long, default_value_t = 4.0)]
+        /// Glide angle of the second segment, degrees (0 to 89).
+        #[arg(long, default_value_t = 4.0, value_parser = in_range(0.0, 89.0))]
         shallow_deg: f64,
-        #[arg(long, default_value_t = 0.4)]
+        /// Deceleration of the second segment, m/s² (0.01 to 10).
+        #[arg(long, default_value_t = 0.4, value_parser = in_range(0.01, 10.0))]
         decel_m_s2: f64,
     },
 }

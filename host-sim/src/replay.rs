@@ -30,8 +30,8 @@ pub struct Args {
     /// Output CSV (one row per good input row).
     #[arg(short = 'o', long)]
     pub output: Option<PathBuf>,
-    /// Descent rate whose first exceedance ends the warning lead time, m/s.
-    #[arg(long, default_value_t = 10.0)]
+    /// Descent rate whose first exceedance ends the warning lead time, m/s (0 to 150).
+    #[arg(long, default_value_t = 10.0, value_parser = crate::flags::in_range(0.0f32, 150.0))]
     pub descent_threshold_m_s: f32,
     /// Machine-readable summary on stdout.
     #[arg(long)]
@@ -345,11 +345,11 @@ pub fn run(a: &Args) -> Result<u8, String> {
         ProgressStyle::with_template("{spinner} replay [{bar:40}] {bytes}/{total_bytes} {bytes_per_sec} eta {eta}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
+    // The input must open before anything is created, and the output must not be the input;
+    // rows go to a temporary file beside the output, renamed over it only at the end.
+    std::fs::File::open(&a.file).map_err(|e| format!("cannot open {}: {e}", a.file.display()))?;
     let mut file_out = match &a.output {
-        Some(p) => Some(std::io::BufWriter::with_capacity(
-            1 << 16,
-            std::fs::File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()))?,
-        )),
+        Some(p) => Some(std::io::BufWriter::with_capacity(1 << 16, OutputFile::create(p, &a.file)?)),
         None => None,
     };
     let name = a.file.display().to_string();
@@ -365,12 +365,60 @@ pub fn run(a: &Args) -> Result<u8, String> {
         },
     )?;
     progress.finish_and_clear();
+    if let Some(w) = file_out {
+        w.into_inner().map_err(|e| e.to_string())?.persist()?;
+    }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&s).map_err(|e| e.to_string())?);
     } else {
         print_summary(&s);
     }
     Ok(if s.rows_rejected > 0 { 3 } else { 0 })
+}
+
+/// An output file written through a temporary file in the same folder and renamed over the
+/// destination by [`OutputFile::persist`]; dropped unpersisted (an error), it is removed and
+/// the destination is untouched.
+pub struct OutputFile {
+    tmp: tempfile::NamedTempFile,
+    path: PathBuf,
+}
+
+impl OutputFile {
+    /// Refuses `path` when it is `input` (the same file by any name), else creates the
+    /// temporary file.
+    pub fn create(path: &Path, input: &Path) -> Result<OutputFile, String> {
+        if let (Ok(a), Ok(b)) = (std::fs::canonicalize(path), std::fs::canonicalize(input)) {
+            if a == b {
+                return Err(format!("the output {} is the input file: refusing to overwrite it", path.display()));
+            }
+        }
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(".host-sim-");
+        // The finished file gets the usual permissions of a new file, not a temporary's 0600.
+        #[cfg(unix)]
+        builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644));
+        let tmp = builder.tempfile_in(dir).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
+        Ok(OutputFile { tmp, path: path.to_path_buf() })
+    }
+
+    /// Renames the finished file over the destination.
+    pub fn persist(self) -> Result<(), String> {
+        self.tmp.persist(&self.path).map(|_| ()).map_err(|e| format!("cannot write {}: {e}", self.path.display()))
+    }
+}
+
+impl Write for OutputFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.tmp.write(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.tmp.flush()
+    }
 }
 
 fn t(v: Option<f64>) -> String {

@@ -508,3 +508,80 @@ fn calibrate_to_the_blade_element_model() {
     let (ok, _, err) = host_sim(&["inflow", "--eta", "-1", "--preset", path.to_str().unwrap(), "--json"]);
     assert!(ok, "{err}");
 }
+
+/// Issue #13, items 4, 10 and 11: negative numbers take a space (`--ct -0.006`); a value
+/// outside a flag's range, NaN or infinite is refused with the flag and its range named (exit
+/// 2, no panic); main panicked inside the f64 reference or printed NaN.
+#[test]
+fn numeric_flags_are_range_checked_and_take_negative_numbers() {
+    let v = json(&["inflow", "--eta", "-1.5", "--mu-bar", "0.1", "--ct", "0.006", "--json"]);
+    assert!((v["eta"].as_f64().unwrap() + 1.5).abs() < 1e-6);
+    for (args, flag, why) in [
+        (vec!["inflow", "--eta", "-1.5", "--ct", "-0.006"], "--ct", "outside the accepted range 0.0001 to 0.05"),
+        (vec!["inflow", "--eta", "-1.5", "--ct=nan"], "--ct", "not finite"),
+        (vec!["inflow", "--eta", "-1.5", "--mu-bar", "nan"], "--mu-bar", "not finite"),
+        (vec!["inflow", "--eta", "inf"], "--eta", "not finite"),
+        (vec!["inflow", "--eta", "1e39"], "--eta", "too large for single precision"),
+        (vec!["inflow", "--eta", "-1", "--ct", "1"], "--ct", "outside the accepted range"),
+        (vec!["curve", "--ct", "nan", "--out", "/nonexistent"], "--ct", "not finite"),
+        (vec!["replay", "x.csv", "--descent-threshold-m-s", "nan"], "--descent-threshold-m-s", "not finite"),
+        (vec!["profile", "constant-vx", "--vx-over-vh", "50"], "--vx-over-vh", "outside the accepted range 0 to 5"),
+        (vec!["profile", "--noise-m-s=-1", "constant-vx", "--vx-over-vh", "0.2"], "--noise-m-s", "outside"),
+        (vec!["profile", "constant-vx", "--vx-over-vh", "0.2", "--ramp-m-s2=-0.3"], "--ramp-m-s2", "outside"),
+        (vec!["profile", "steep-approach", "--decel-m-s2", "0"], "--decel-m-s2", "outside"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_host-sim")).args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(flag) && err.contains(why), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+/// Issue #13, item 4: a closed pipe ends the program quietly (main panicked in `println!`).
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_host-sim"))
+        .arg("grid-dump")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 10];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap(); // then the pipe closes
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.is_empty(), "stderr after a closed pipe: {err}");
+}
+
+/// Issue #13, item 5: `replay same.csv -o same.csv` refuses and keeps the input (main emptied
+/// it); a missing input leaves no output file (main left an empty one); an existing output is
+/// replaced only by a finished run.
+#[test]
+fn replay_never_destroys_data() {
+    let dir = std::env::temp_dir().join(format!("host-sim-nodestroy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("same.csv");
+    let text = "time_s,vx_m_s,vz_m_s,mass_kg,density_kg_m3\n0.0,0,0,3500,1.225\n0.1,0,-1,3500,1.225\n";
+    std::fs::write(&input, text).unwrap();
+    let (ok, _, err) = host_sim(&["replay", input.to_str().unwrap(), "-o", input.to_str().unwrap()]);
+    assert!(!ok && err.contains("is the input file"), "{err}");
+    assert_eq!(std::fs::read_to_string(&input).unwrap(), text, "the input was changed");
+    let out = dir.join("out.csv");
+    let (ok, _, err) = host_sim(&["replay", dir.join("missing.csv").to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(!ok && err.contains("cannot open"), "{err}");
+    assert!(!out.exists(), "an output was created for a missing input");
+    std::fs::write(&out, "keep me").unwrap();
+    let (ok, _, err) = host_sim(&["replay", input.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 3, "header and two rows");
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().starts_with(".host-sim-"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
