@@ -16,6 +16,7 @@ mod flags;
 mod grid_dump;
 mod inflow;
 mod kring;
+mod lines;
 mod model_spec;
 mod plot;
 mod power;

@@ -7,6 +7,7 @@
 //! ones come from the rotor preset. Exit status: 0 all rows good, 3 some rows rejected,
 //! 1 the file could not be read at all.
 
+use crate::lines::{quote, split_fields, Line, PhysicalLines};
 use crate::model_spec::ModelSpec;
 use crate::presets::{self, RotorPreset};
 use clap::Args as ClapArgs;
@@ -72,6 +73,8 @@ pub struct Summary {
     pub warning_lead_s: Option<f64>,
     pub bad_rows: Vec<BadRow>,
     pub bad_rows_truncated: bool,
+    /// Time segments: 1, plus one for each jump of the recording's clock (see [`replay`]).
+    pub time_segments: u64,
 }
 
 /// Column indices of an input file.
@@ -112,9 +115,14 @@ fn field(rec: &csv::StringRecord, i: usize, name: &str) -> Result<f32, String> {
     if s.is_empty() {
         return Err(format!("field `{name}` is empty"));
     }
-    let v: f32 = s.parse().map_err(|_| format!("field `{name}` = `{s}` is not a number"))?;
+    let v: f32 = s.parse().map_err(|_| format!("field `{name}` = `{}` is not a number", quote(s)))?;
     if !v.is_finite() {
-        return Err(format!("field `{name}` = `{s}` is not finite"));
+        let why = if s.to_ascii_lowercase().contains("inf") || s.to_ascii_lowercase().contains("nan") {
+            "is not finite"
+        } else {
+            "overflows single precision"
+        };
+        return Err(format!("field `{name}` = `{}` {why}", quote(s)));
     }
     Ok(v)
 }
@@ -134,9 +142,12 @@ fn parse_row(rec: &csv::StringRecord, c: &Columns, rotor: &RotorPreset) -> Resul
         .ok_or("field `time_s` missing")?
         .trim()
         .parse::<f64>()
-        .map_err(|_| format!("field `time_s` = `{}` is not a number", rec.get(c.time).unwrap_or("")))?;
+        .map_err(|_| format!("field `time_s` = `{}` is not a number", quote(rec.get(c.time).unwrap_or(""))))?;
     if !time.is_finite() {
         return Err("field `time_s` is not finite".into());
+    }
+    if time.abs() > TIME_LIMIT_S {
+        return Err(format!("time_s = {time:e} s is implausible (accepted ±{TIME_LIMIT_S:e} s)"));
     }
     let vx = range("vx_m_s", field(rec, c.vx, "vx_m_s")?, -150.0, 150.0, "m/s")?;
     let vz = range("vz_m_s", field(rec, c.vz, "vz_m_s")?, -150.0, 150.0, "m/s")?;
@@ -221,65 +232,41 @@ fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 17] {
     ]
 }
 
-/// Replays `path` through `monitor`, writing rows to `out` (if any). Constant memory: one
-/// record at a time; bad rows beyond [`BAD_ROWS_KEPT`] are counted, not kept.
-pub fn replay(
-    path: &Path,
-    rotor: &RotorPreset,
-    mut monitor: Monitor,
-    out: Option<&mut dyn Write>,
+/// Longest accepted step between consecutive rows, s (the monitor's longest dt).
+pub const MAX_GAP_S: f64 = 10.0;
+/// Accepted |time_s|, s (about 115 days).
+pub const TIME_LIMIT_S: f64 = 1.0e7;
+
+/// A good row: its line, time and inputs.
+struct Row {
+    line: u64,
+    time: f64,
+    inputs: Inputs,
+}
+
+/// The replay's running state: the monitor (and a fresh copy for a new time segment), the
+/// writer and the summary.
+struct Replayer<'w> {
+    fresh: Monitor,
+    monitor: Monitor,
+    writer: Option<csv::Writer<&'w mut dyn Write>>,
     threshold: f32,
-    progress: &ProgressBar,
-    mut on_bad: impl FnMut(&BadRow),
-) -> Result<Summary, String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-    let mut rdr =
-        csv::ReaderBuilder::new().flexible(true).from_reader(std::io::BufReader::with_capacity(1 << 16, file));
-    let header = rdr.headers().map_err(|e| format!("{}: line 1: {e}", path.display()))?.clone();
-    let cols = Columns::new(&header).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut writer = out.map(csv::Writer::from_writer);
-    if let Some(w) = writer.as_mut() {
-        w.write_record(OUTPUT_HEADER).map_err(|e| e.to_string())?;
-    }
-    let mut s = Summary { file: path.display().to_string(), descent_threshold_m_s: threshold, ..Summary::default() };
-    let mut prev_time: Option<f64> = None;
-    let mut rec = csv::StringRecord::new();
-    loop {
-        match rdr.read_record(&mut rec) {
-            Ok(false) => break,
-            Ok(true) => {}
-            Err(e) => {
-                let line = e.position().map_or(0, |p| p.line());
-                s.rows_read += 1;
-                reject(&mut s, BadRow { line, reason: e.to_string() }, &mut on_bad);
-                continue;
-            }
+    s: Summary,
+    last_time: Option<f64>,
+}
+
+impl Replayer<'_> {
+    /// Runs one good row through the monitor (`restart`: as the first row of a new segment).
+    fn process(&mut self, r: &Row, restart: bool) -> Result<(), String> {
+        if restart {
+            self.monitor = self.fresh.clone();
+            self.s.time_segments += 1;
+            self.last_time = None;
         }
-        s.rows_read += 1;
-        let line = rec.position().map_or(0, |p| p.line());
-        if s.rows_read.is_multiple_of(4096) {
-            progress.set_position(rec.position().map_or(0, |p| p.byte()));
-        }
-        let (time, inputs) = match parse_row(&rec, &cols, rotor) {
-            Ok(v) => v,
-            Err(reason) => {
-                reject(&mut s, BadRow { line, reason }, &mut on_bad);
-                continue;
-            }
-        };
-        if let Some(p) = prev_time {
-            if time <= p {
-                reject(
-                    &mut s,
-                    BadRow { line, reason: format!("time_s = {time} does not increase (previous good row: {p})") },
-                    &mut on_bad,
-                );
-                continue;
-            }
-        }
-        let dt = prev_time.map_or(0.0, |p| time - p);
-        prev_time = Some(time);
-        let o = monitor.update(dt as f32, &inputs);
+        let dt = self.last_time.map_or(0.0, |p| r.time - p);
+        self.last_time = Some(r.time);
+        let o = self.monitor.update(dt as f32, &r.inputs);
+        let s = &mut self.s;
         s.rows_processed += 1;
         match o.level {
             AlertLevel::Clear => s.time_clear_s += dt,
@@ -288,23 +275,141 @@ pub fn replay(
             AlertLevel::Invalid => s.time_invalid_s += dt,
         }
         if matches!(o.level, AlertLevel::Caution | AlertLevel::Warning) && s.first_caution_s.is_none() {
-            s.first_caution_s = Some(time);
-            s.first_caution_vz_m_s = Some(inputs.vz_m_s);
+            s.first_caution_s = Some(r.time);
+            s.first_caution_vz_m_s = Some(r.inputs.vz_m_s);
         }
         if o.level == AlertLevel::Warning && s.first_warning_s.is_none() {
-            s.first_warning_s = Some(time);
-            s.first_warning_vz_m_s = Some(inputs.vz_m_s);
+            s.first_warning_s = Some(r.time);
+            s.first_warning_vz_m_s = Some(r.inputs.vz_m_s);
         }
-        if -inputs.vz_m_s > threshold && s.threshold_exceeded_s.is_none() {
-            s.threshold_exceeded_s = Some(time);
+        if -r.inputs.vz_m_s > self.threshold && s.threshold_exceeded_s.is_none() {
+            s.threshold_exceeded_s = Some(r.time);
         }
-        if let Some(w) = writer.as_mut() {
-            w.write_record(output_row(line, time, &o)).map_err(|e| e.to_string())?;
+        if let Some(w) = self.writer.as_mut() {
+            w.write_record(output_row(r.line, r.time, &o)).map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+}
+
+/// Why `t` does not follow `prev` (None: it does: later, by at most [`MAX_GAP_S`]).
+fn time_step_fault(t: f64, prev: f64) -> Option<String> {
+    if t <= prev {
+        Some(format!("time_s = {t} does not increase (previous good row: {prev})"))
+    } else if t - prev > MAX_GAP_S {
+        Some(format!(
+            "time_s = {t} jumps {:.6} s after the previous good row ({prev}; at most {MAX_GAP_S} s)",
+            t - prev
+        ))
+    } else {
+        None
+    }
+}
+
+/// Replays `path` through `monitor`, writing rows to `out` (if any). Constant memory: one
+/// physical line at a time (LF, CRLF or CR endings; numbered as an editor numbers them);
+/// bad rows beyond [`BAD_ROWS_KEPT`] are counted, not kept.
+///
+/// Time rule: a row must come later than the previous good row by at most [`MAX_GAP_S`]. A
+/// row that does not is held back one row: if the next row follows the previous good row, the
+/// held row was a glitch and is rejected; if the next row follows the held row, the recording
+/// jumped, and the held row starts a new time segment (a fresh monitor: no hysteresis or
+/// filter state carries over the gap).
+pub fn replay(
+    path: &Path,
+    rotor: &RotorPreset,
+    monitor: Monitor,
+    out: Option<&mut dyn Write>,
+    threshold: f32,
+    progress: &ProgressBar,
+    mut on_bad: impl FnMut(&BadRow),
+) -> Result<Summary, String> {
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let mut lines = PhysicalLines::new(std::io::BufReader::with_capacity(1 << 16, file));
+    let read_err = |e: std::io::Error| format!("cannot read {}: {e}", path.display());
+    let header = match lines.next_line().map_err(read_err)? {
+        Some(Line::Text(_, h)) => csv::StringRecord::from(h.split(',').collect::<Vec<_>>()),
+        Some(Line::Bad(_, why)) => return Err(format!("{}: line 1 (header): {why}", path.display())),
+        None => return Err(format!("{}: empty file (no header line)", path.display())),
+    };
+    let cols = Columns::new(&header).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut r = Replayer {
+        fresh: monitor.clone(),
+        monitor,
+        writer: out.map(csv::Writer::from_writer),
+        threshold,
+        s: Summary {
+            file: path.display().to_string(),
+            descent_threshold_m_s: threshold,
+            time_segments: 1,
+            ..Summary::default()
+        },
+        last_time: None,
+    };
+    if let Some(w) = r.writer.as_mut() {
+        w.write_record(OUTPUT_HEADER).map_err(|e| e.to_string())?;
+    }
+    let mut held: Option<Row> = None;
+    let mut rec = csv::StringRecord::new();
+    let mut bytes = 0u64;
+    while let Some(l) = lines.next_line().map_err(read_err)? {
+        let (line, parsed) = match l {
+            Line::Bad(line, why) => (line, Err(why)),
+            Line::Text(_, t) if t.trim().is_empty() => continue,
+            Line::Text(line, t) => {
+                bytes += t.len() as u64 + 1;
+                split_fields(t, &mut rec);
+                (line, parse_row(&rec, &cols, rotor))
+            }
+        };
+        r.s.rows_read += 1;
+        if r.s.rows_read.is_multiple_of(4096) {
+            progress.set_position(bytes);
+        }
+        let row = match parsed {
+            Ok((time, inputs)) => Row { line, time, inputs },
+            Err(reason) => {
+                reject(&mut r.s, BadRow { line, reason }, &mut on_bad);
+                continue;
+            }
+        };
+        let Some(prev) = r.last_time else {
+            r.process(&row, false)?;
+            continue;
+        };
+        match time_step_fault(row.time, prev) {
+            None => {
+                if let Some(h) = held.take() {
+                    let reason = time_step_fault(h.time, prev).unwrap_or_default();
+                    reject(&mut r.s, BadRow { line: h.line, reason }, &mut on_bad);
+                }
+                r.process(&row, false)?;
+            }
+            Some(_) => match held.take() {
+                Some(h) if time_step_fault(row.time, h.time).is_none() => {
+                    r.process(&h, true)?;
+                    r.process(&row, false)?;
+                }
+                Some(h) => {
+                    let reason = time_step_fault(h.time, prev).unwrap_or_default();
+                    reject(&mut r.s, BadRow { line: h.line, reason }, &mut on_bad);
+                    held = Some(row);
+                }
+                None => held = Some(row),
+            },
         }
     }
-    if let Some(w) = writer.as_mut() {
+    if let (Some(h), Some(prev)) = (held.take(), r.last_time) {
+        let reason = format!(
+            "{} (the last row: no later row confirms a jump)",
+            time_step_fault(h.time, prev).unwrap_or_default()
+        );
+        reject(&mut r.s, BadRow { line: h.line, reason }, &mut on_bad);
+    }
+    if let Some(w) = r.writer.as_mut() {
         w.flush().map_err(|e| e.to_string())?;
     }
+    let mut s = r.s;
     s.warning_lead_s = match (s.first_warning_s, s.threshold_exceeded_s) {
         (Some(w), Some(t)) => Some(t - w),
         _ => None,

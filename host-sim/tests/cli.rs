@@ -62,9 +62,19 @@ fn kring_json() {
 
 #[test]
 fn bad_configuration_is_reported_with_field_and_range() {
+    // The flag's range is checked by the parser (issue #13)...
     let (ok, _, stderr) = host_sim(&["inflow", "--eta", "-1", "--rings", "7"]);
     assert!(!ok);
-    assert!(stderr.contains("rings = 7 is outside the accepted range [0, 4]"), "{stderr}");
+    assert!(stderr.contains("--rings") && stderr.contains("7 is not in 0..=4"), "{stderr}");
+    // ... and a model constant by the crate's validation, named with its range.
+    let dir = std::env::temp_dir().join(format!("host-sim-badpreset-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let preset = dir.join("bad.toml");
+    std::fs::write(&preset, "k_gamma = 2.0\nnu_peak = 2.5\neta_peak = -1.5\ncore_radius = 0.1034\nspacing_factor = 1.0\n").unwrap();
+    let (ok, _, stderr) = host_sim(&["inflow", "--eta", "-1", "--preset", preset.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(stderr.contains("k_gamma = 2 is outside the accepted range [0, 1]"), "{stderr}");
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// `curve` writes a CSV with a column per ring count and an SVG.
@@ -583,5 +593,94 @@ fn replay_never_destroys_data() {
         .filter(|e| e.file_name().to_string_lossy().starts_with(".host-sim-"))
         .collect();
     assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Issue #13, items 6, 7 and 9: a 1 M-row replay file with known bad rows of every kind
+/// (missing field, not a number, not finite, implausible value, a stray quote, a non-UTF-8
+/// line, time going back, a one-row clock glitch of +9999 s, t = 1e300) and blank lines, in LF,
+/// CRLF and CR endings: every bad row is reported at its physical line, every good row reaches
+/// the output with its physical line (main lost a million rows after a stray quote, shifted
+/// CRLF lines by one, called every CR-only row line 1, and rejected every row after a clock
+/// glitch).
+#[test]
+fn a_million_rows_with_every_kind_of_bad_row_in_every_line_ending() {
+    let dir = std::env::temp_dir().join(format!("host-sim-million-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad_kinds: [&dyn Fn(f64) -> Vec<u8>; 9] = [
+        &|t| format!("{t:.2},0").into_bytes(),
+        &|t| format!("{t:.2},0,abc,3500,1.225").into_bytes(),
+        &|t| format!("{t:.2},0,inf,3500,1.225").into_bytes(),
+        &|t| format!("{t:.2},0,-500,3500,1.225").into_bytes(),
+        &|t| format!("{t:.2},0,\"-1,3500,1.225").into_bytes(),
+        &|t| [format!("{t:.2},0,").as_bytes(), b"\xff\xfe", b",3500,1.225"].concat(),
+        &|t| format!("{:.2},0,-1,3500,1.225", t - 1.0).into_bytes(),
+        &|t| format!("{:.2},0,-1,3500,1.225", t + 9999.0).into_bytes(),
+        &|_| b"1e300,0,-1,3500,1.225".to_vec(),
+    ];
+    for (name, ending, rows) in [("lf", &b"\n"[..], 1_000_000usize), ("crlf", b"\r\n", 200_000), ("cr", b"\r", 200_000)]
+    {
+        let input = dir.join(format!("{name}.csv"));
+        let (mut text, mut good, mut bad) = (Vec::with_capacity(rows * 24), Vec::new(), Vec::new());
+        text.extend_from_slice(b"time_s,vx_m_s,vz_m_s,mass_kg,density_kg_m3");
+        text.extend_from_slice(ending);
+        let mut line = 1u64;
+        for k in 0..rows {
+            let t = 0.05 * k as f64;
+            if k % 5000 == 2500 {
+                text.extend_from_slice(ending); // a blank line
+                line += 1;
+            }
+            line += 1;
+            if k % 997 == 500 {
+                text.extend_from_slice(&bad_kinds[(k / 997) % bad_kinds.len()](t));
+                bad.push(line);
+            } else {
+                text.extend_from_slice(format!("{t:.2},2,{:.3},3500,1.225", -((k % 200) as f64) * 0.01).as_bytes());
+                good.push(line);
+            }
+            text.extend_from_slice(ending);
+        }
+        std::fs::write(&input, &text).unwrap();
+        let output = dir.join(format!("{name}.out.csv"));
+        let out = Command::new(env!("CARGO_BIN_EXE_host-sim"))
+            .args(["replay", input.to_str().unwrap(), "-o", output.to_str().unwrap(), "--json"])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(3), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let reported: Vec<u64> =
+            stderr.lines().filter_map(|l| l.split(": rejected:").next()?.rsplit(':').next()?.parse().ok()).collect();
+        assert_eq!(reported, bad, "{name}: rejected lines");
+        assert!(stderr.lines().all(|l| l.len() < 300), "{name}: a message longer than 300 characters");
+        let csv = std::fs::read_to_string(&output).unwrap();
+        let lines: Vec<u64> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap().parse().unwrap()).collect();
+        assert_eq!(lines.len(), good.len(), "{name}: good rows in the output");
+        assert!(lines == good, "{name}: output lines differ from the good input lines");
+        let summary: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(summary["rows_processed"], good.len() as u64);
+        assert_eq!(summary["rows_rejected"], bad.len() as u64);
+        assert_eq!(summary["time_segments"], 1);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Issue #13, item 9: a real jump of the recording's clock (every row after it follows it)
+/// starts a new time segment instead of rejecting the rest of the file.
+#[test]
+fn a_real_clock_jump_starts_a_new_segment() {
+    let dir = std::env::temp_dir().join(format!("host-sim-jump-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("jump.csv");
+    let mut rows = vec!["time_s,vx_m_s,vz_m_s".to_string()];
+    for k in 0..100 {
+        let t = if k < 50 { 0.05 * k as f64 } else { 500.0 + 0.05 * k as f64 };
+        rows.push(format!("{t:.2},0,-1"));
+    }
+    std::fs::write(&input, rows.join("\n") + "\n").unwrap();
+    let v = json(&["replay", input.to_str().unwrap(), "--json"]);
+    assert_eq!(v["rows_processed"], 100);
+    assert_eq!(v["rows_rejected"], 0);
+    assert_eq!(v["time_segments"], 2);
     std::fs::remove_dir_all(&dir).ok();
 }
