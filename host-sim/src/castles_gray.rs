@@ -1,6 +1,7 @@
 //! The Castles & Gray (1951) wind-tunnel table (`host-sim/data/`, copied from the project's
 //! shared data with its SOURCES note): loading with line-numbered errors.
 
+use crate::lines::{quote, split_fields, Line, PhysicalLines};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -49,28 +50,50 @@ pub struct BadLine {
     pub reason: String,
 }
 
-/// Parses the table; every good row is kept, every bad one reported with its line.
+/// Parses the table; every good row is kept, every bad one reported with its physical line
+/// (any line ending; blank lines skipped and counted).
 pub fn parse(text: &str) -> (Vec<Point>, Vec<BadLine>) {
-    let mut rdr = csv::ReaderBuilder::new().flexible(false).from_reader(text.as_bytes());
+    let mut lines = PhysicalLines::new(text.as_bytes());
     let mut good = Vec::new();
     let mut bad = Vec::new();
-    for (i, rec) in rdr.deserialize::<Row>().enumerate() {
-        let line = i + 2;
-        let rec = rec.map_err(|e| e.to_string()).and_then(|r| {
+    let header = match lines.next_line() {
+        Ok(Some(Line::Text(_, h))) => csv::StringRecord::from(h.split(',').map(str::trim).collect::<Vec<_>>()),
+        _ => {
+            bad.push(BadLine { line: 1, reason: "no header line".into() });
+            return (good, bad);
+        }
+    };
+    let mut rec = csv::StringRecord::new();
+    while let Ok(Some(l)) = lines.next_line() {
+        let (line, text) = match l {
+            Line::Text(_, t) if t.trim().is_empty() => continue,
+            Line::Text(n, t) => (n as usize, t),
+            Line::Bad(n, why) => {
+                bad.push(BadLine { line: n as usize, reason: why });
+                continue;
+            }
+        };
+        split_fields(text, &mut rec);
+        rec.trim();
+        let row = rec.deserialize::<Row>(Some(&header)).map_err(|e| quote(&e.to_string())).and_then(|r| {
             let l2 = match (r.lambda2_descent_over_vh, r.v_over_omega_r) {
                 (Some(l2), _) => l2,
                 (None, Some(0.0)) => 0.0,
                 _ => return Err("lambda2_descent_over_vh is empty and V/ΩR is not 0".to_string()),
             };
+            let values = [("ct", Some(r.ct)), ("rpm", Some(r.rpm)), ("lambda1_thrust", r.lambda1_thrust)];
+            if let Some((name, v)) = values.iter().find(|(_, v)| v.is_some_and(|v| !v.is_finite())) {
+                return Err(format!("{name} = {} is not finite", v.unwrap_or(f64::NAN)));
+            }
+            if !(0.0..=5.0).contains(&l2) {
+                return Err(format!("lambda2_descent_over_vh = {l2} outside [0, 5]"));
+            }
+            if !(1e-4..=0.05).contains(&r.ct) {
+                return Err(format!("ct = {} outside [0.0001, 0.05]", r.ct));
+            }
             Ok((r, l2))
         });
-        match rec {
-            Ok((_, l2)) if !(0.0..=5.0).contains(&l2) => {
-                bad.push(BadLine { line, reason: format!("lambda2_descent_over_vh = {l2} outside [0, 5]") })
-            }
-            Ok((r, _)) if !(1e-4..=0.05).contains(&r.ct) => {
-                bad.push(BadLine { line, reason: format!("ct = {} outside [0.0001, 0.05]", r.ct) })
-            }
+        match row {
             Ok((r, l2)) => good.push(Point {
                 line,
                 run: r.run,
@@ -99,6 +122,17 @@ pub fn load(path: Option<&Path>) -> Result<(String, Vec<Point>, Vec<BadLine>), S
         Some(p) => {
             let text = std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
             let (g, b) = parse(&text);
+            // A file with no usable row is an error, not a result over zero points.
+            if !g.iter().any(|p| p.lambda1_thrust.is_some()) {
+                let first = b.iter().take(3).map(|b| format!("line {}: {}", b.line, b.reason)).collect::<Vec<_>>();
+                return Err(format!(
+                    "{}: no usable row ({} rejected{}{})",
+                    p.display(),
+                    b.len(),
+                    if first.is_empty() { "" } else { "; " },
+                    first.join("; ")
+                ));
+            }
             Ok((p.display().to_string(), g, b))
         }
     }

@@ -6,6 +6,7 @@
 //! are shipped or invented here — supply them with `--points` (see README).
 
 use crate::boundary_cmd;
+use crate::lines::{quote, split_fields, Line, PhysicalLines};
 use crate::plot::{line_plot, palette, region_plot_with_markers, Markers, Series, Style};
 use crate::presets;
 use crate::profile::{self, Kind};
@@ -130,34 +131,44 @@ fn descent(monitor: &Monitor, rotor: &presets::RotorPreset, vx_over_vh: f64) -> 
 
 /// Scores points against the monitor's tables. Positives: `vrs`, `entry`, `exit` (entry and
 /// exit points lie on the observed boundary, inside VRS); negatives: `no_vrs`.
-pub fn score(monitor: &Monitor, text: &str, file: &str) -> PointsOut {
+pub fn score(monitor: &Monitor, text: &str, file: &str) -> Result<PointsOut, String> {
     let mut warning = Score::default();
     let mut caution = Score::default();
     let mut rejected = Vec::new();
     let mut classified = Vec::new();
-    let mut rdr = csv::ReaderBuilder::new().flexible(true).from_reader(text.as_bytes());
-    let header = rdr.headers().cloned().unwrap_or_default();
-    let col = |n: &str| header.iter().position(|h| h.trim() == n);
+    let mut lines = PhysicalLines::new(text.as_bytes());
+    let header = match lines.next_line() {
+        Ok(Some(Line::Text(_, h))) => h.split(',').map(|c| c.trim().to_string()).collect::<Vec<_>>(),
+        _ => return Err(format!("{file}: line 1: no header line")),
+    };
+    let col = |n: &str| header.iter().position(|h| h == n);
     let (cx, cz, co) = (col("vx_over_vh"), col("vz_over_vh"), col("observed"));
     if cx.is_none() || cz.is_none() || co.is_none() {
-        rejected.push(format!(
-            "line 1: header must have vx_over_vh, vz_over_vh, observed (got {})",
-            header.iter().collect::<Vec<_>>().join(",")
+        return Err(format!(
+            "{file}: line 1: header must have vx_over_vh, vz_over_vh, observed (got `{}`)",
+            quote(&header.join(","))
         ));
     }
-    for rec in rdr.records() {
-        let Ok(rec) = rec else {
-            rejected.push(format!("unreadable row: {}", rec.err().map(|e| e.to_string()).unwrap_or_default()));
-            continue;
+    let mut rec = csv::StringRecord::new();
+    while let Ok(Some(l)) = lines.next_line() {
+        let line = match l {
+            Line::Text(_, t) if t.trim().is_empty() => continue,
+            Line::Text(n, t) => {
+                split_fields(t, &mut rec);
+                n
+            }
+            Line::Bad(n, why) => {
+                rejected.push(format!("line {n}: {why}"));
+                continue;
+            }
         };
-        let line = rec.position().map_or(0, |p| p.line());
         let get = |c: Option<usize>| c.and_then(|i| rec.get(i)).map(str::trim).unwrap_or("");
         let num = |c: Option<usize>, n: &str| -> Result<f32, String> {
             let s = get(c);
             s.parse::<f32>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| format!("line {line}: {n} = `{s}` is not a number"))
+                .ok_or_else(|| format!("line {line}: {n} = `{}` is not a number", quote(s)))
         };
         let parsed = num(cx, "vx_over_vh").and_then(|x| num(cz, "vz_over_vh").map(|z| (x, z))).and_then(|(x, z)| {
             if !(0.0..=5.0).contains(&x.abs()) || !(-5.0..=2.0).contains(&z) {
@@ -166,7 +177,7 @@ pub fn score(monitor: &Monitor, text: &str, file: &str) -> PointsOut {
             match get(co) {
                 "vrs" | "entry" | "exit" => Ok((x, z, true)),
                 "no_vrs" => Ok((x, z, false)),
-                o => Err(format!("line {line}: observed = `{o}` (accepted: vrs, no_vrs, entry, exit)")),
+                o => Err(format!("line {line}: observed = `{}` (accepted: vrs, no_vrs, entry, exit)", quote(o))),
             }
         });
         let (x, z, positive) = match parsed {
@@ -187,7 +198,15 @@ pub fn score(monitor: &Monitor, text: &str, file: &str) -> PointsOut {
         }
         classified.push((x, z, get(co).to_string(), level.name().to_string()));
     }
-    PointsOut { file: file.to_string(), n_points: classified.len(), warning, caution, rejected, classified }
+    if classified.is_empty() {
+        let first = rejected.iter().take(3).cloned().collect::<Vec<_>>().join("; ");
+        return Err(format!(
+            "{file}: no usable row ({} rejected{}{first})",
+            rejected.len(),
+            if first.is_empty() { "" } else { "; " }
+        ));
+    }
+    Ok(PointsOut { file: file.to_string(), n_points: classified.len(), warning, caution, rejected, classified })
 }
 
 fn inflow_plot(path: &Path, rvm: &AnyModel, ct: f32, preset: &str) -> Result<(), String> {
@@ -273,7 +292,7 @@ pub fn compute(a: &Args) -> Result<Out, String> {
     let points = match &a.points {
         Some(p) => {
             let text = std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-            Some(score(&monitor, &text, &p.display().to_string()))
+            Some(score(&monitor, &text, &p.display().to_string())?)
         }
         None => None,
     };

@@ -70,7 +70,11 @@ fn bad_configuration_is_reported_with_field_and_range() {
     let dir = std::env::temp_dir().join(format!("host-sim-badpreset-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let preset = dir.join("bad.toml");
-    std::fs::write(&preset, "k_gamma = 2.0\nnu_peak = 2.5\neta_peak = -1.5\ncore_radius = 0.1034\nspacing_factor = 1.0\n").unwrap();
+    std::fs::write(
+        &preset,
+        "k_gamma = 2.0\nnu_peak = 2.5\neta_peak = -1.5\ncore_radius = 0.1034\nspacing_factor = 1.0\n",
+    )
+    .unwrap();
     let (ok, _, stderr) = host_sim(&["inflow", "--eta", "-1", "--preset", preset.to_str().unwrap()]);
     assert!(!ok);
     assert!(stderr.contains("k_gamma = 2 is outside the accepted range [0, 1]"), "{stderr}");
@@ -682,5 +686,44 @@ fn a_real_clock_jump_starts_a_new_segment() {
     assert_eq!(v["rows_processed"], 100);
     assert_eq!(v["rows_rejected"], 0);
     assert_eq!(v["time_segments"], 2);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Issue #13, item 8: unusable data is listed and skipped, and a file with no usable row is an
+/// error (main scored 0 points with exit 0, wrote a preset fitted to 0 points, and gave RMS NaN
+/// for every model from one λ1 = NaN row).
+#[test]
+fn unusable_data_is_rejected_and_an_empty_file_is_an_error() {
+    let dir = std::env::temp_dir().join(format!("host-sim-baddata-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let garbage = dir.join("garbage.txt");
+    std::fs::write(&garbage, "garbage\nfoo\n").unwrap();
+    let g = garbage.to_str().unwrap();
+    for args in [
+        vec!["dauphin", "--points", g, "--json"],
+        vec!["validate", "castles-gray", "--data", g, "--json"],
+        vec!["calibrate", "--data", g, "--iterations", "1", "--out", dir.join("c.toml").to_str().unwrap()],
+    ] {
+        let (ok, _, err) = host_sim(&args);
+        assert!(!ok, "{args:?} accepted a file with no usable row");
+        assert!(err.contains("garbage.txt"), "{args:?}: {err}");
+    }
+    assert!(!dir.join("c.toml").exists(), "a preset was written from no data");
+    // One λ1 = NaN row (line 3 of the shipped table, behind a blank line: physical line 4).
+    let shipped =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/castles_gray_1951_table1.csv")).unwrap();
+    let mut lines: Vec<String> = shipped.lines().map(String::from).collect();
+    lines[2] = lines[2].replace(",1.98,", ",NaN,");
+    lines.insert(1, String::new());
+    let nan = dir.join("nan.csv");
+    std::fs::write(&nan, lines.join("\r\n") + "\r\n").unwrap();
+    let (ok, stdout, err) = host_sim(&["validate", "castles-gray", "--data", nan.to_str().unwrap(), "--json"]);
+    assert!(ok, "{err}");
+    let v: Value = serde_json::from_str(&stdout).unwrap();
+    let rejected = v["data"]["rejected"].as_array().unwrap();
+    assert!(rejected.iter().any(|r| r.as_str().unwrap().starts_with("line 4: lambda1_thrust = NaN")), "{rejected:?}");
+    for m in v["models"].as_array().unwrap() {
+        assert!(m["rms"].as_f64().is_some_and(f64::is_finite), "{}: {}", m["name"], m["rms"]);
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
