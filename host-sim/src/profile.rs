@@ -87,64 +87,76 @@ pub enum Kind {
 }
 
 /// (t, V_x, V_z) samples of a profile, without noise.
-pub fn samples(kind: &Kind, v_h: f64, rate_hz: f64) -> Vec<(f64, f64, f64)> {
+pub fn samples(kind: &Kind, v_h: f64, rate_hz: f64) -> Samples {
     let dt = 1.0 / rate_hz;
-    let mut out = Vec::new();
-    match *kind {
-        Kind::ConstantVx { vx_over_vh, hold_s, ramp_m_s2, max_descent_m_s } => {
-            let vx = vx_over_vh * v_h;
-            let t_ramp = max_descent_m_s / ramp_m_s2;
-            let total = hold_s + t_ramp + 5.0;
-            let n = (total / dt).round() as usize;
-            for k in 0..=n {
-                let t = k as f64 * dt;
-                let descent = ((t - hold_s).max(0.0) * ramp_m_s2).min(max_descent_m_s);
-                out.push((t, vx, -descent));
-            }
+    let duration = match *kind {
+        Kind::ConstantVx { hold_s, ramp_m_s2, max_descent_m_s, .. } => hold_s + max_descent_m_s / ramp_m_s2 + 5.0,
+        Kind::SteepApproach { start_speed_m_s, decel_m_s2, .. } => start_speed_m_s / decel_m_s2 + 10.0,
+        Kind::SegmentedApproach { speed_m_s, steep_s, decel_m_s2, .. } => steep_s + speed_m_s / decel_m_s2 + 10.0,
+    };
+    Samples { kind: kind.clone(), v_h, dt, k: 0, n: (duration / dt).round() as u64 + 1 }
+}
+
+/// The rows of a profile, computed one at a time (constant memory).
+pub struct Samples {
+    kind: Kind,
+    v_h: f64,
+    dt: f64,
+    k: u64,
+    n: u64,
+}
+
+impl Samples {
+    /// Rows in the profile.
+    pub fn len(&self) -> u64 {
+        self.n
+    }
+}
+
+impl Iterator for Samples {
+    type Item = (f64, f64, f64);
+    fn next(&mut self) -> Option<(f64, f64, f64)> {
+        if self.k >= self.n {
+            return None;
         }
-        Kind::SteepApproach { start_speed_m_s, descent_m_s, decel_m_s2 } => {
-            let t_end = start_speed_m_s / decel_m_s2;
-            let n = ((t_end + 10.0) / dt).round() as usize;
-            for k in 0..=n {
-                let t = k as f64 * dt;
+        let t = self.k as f64 * self.dt;
+        self.k += 1;
+        Some(match self.kind {
+            Kind::ConstantVx { vx_over_vh, hold_s, ramp_m_s2, max_descent_m_s } => {
+                let descent = ((t - hold_s).max(0.0) * ramp_m_s2).min(max_descent_m_s);
+                (t, vx_over_vh * self.v_h, -descent)
+            }
+            Kind::SteepApproach { start_speed_m_s, descent_m_s, decel_m_s2 } => {
+                let t_end = start_speed_m_s / decel_m_s2;
                 let v = (start_speed_m_s - decel_m_s2 * t).max(0.0);
                 // Level-off over the last 5 s of the deceleration.
                 let vz = -descent_m_s * ((t_end + 5.0 - t) / 5.0).clamp(0.0, 1.0);
-                out.push((t, v, vz));
+                (t, v, vz)
             }
-        }
-        Kind::SegmentedApproach { speed_m_s, steep_deg, steep_s, shallow_deg, decel_m_s2 } => {
-            let t2 = speed_m_s / decel_m_s2;
-            let n = ((steep_s + t2 + 10.0) / dt).round() as usize;
-            for k in 0..=n {
-                let t = k as f64 * dt;
+            Kind::SegmentedApproach { speed_m_s, steep_deg, steep_s, shallow_deg, decel_m_s2 } => {
                 let (v, gamma) = if t < steep_s {
                     (speed_m_s, steep_deg)
                 } else {
                     ((speed_m_s - decel_m_s2 * (t - steep_s)).max(0.0), shallow_deg)
                 };
                 let g = gamma.to_radians();
-                out.push((t, v * g.cos(), -v * g.sin()));
+                (t, v * g.cos(), -v * g.sin())
             }
-        }
+        })
     }
-    out
 }
 
+/// Most rows a profile may have (a stated limit: 10 M rows is about 250 MB of CSV).
+pub const MAX_ROWS: u64 = 10_000_000;
+
 /// Writes a profile in the replay format.
-pub fn write(
-    w: &mut dyn Write,
-    rows: &[(f64, f64, f64)],
-    rotor: &RotorPreset,
-    noise_m_s: f64,
-    seed: u64,
-) -> Result<(), String> {
+pub fn write(w: &mut dyn Write, rows: Samples, rotor: &RotorPreset, noise_m_s: f64, seed: u64) -> Result<(), String> {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     let normal = Normal::new(0.0, noise_m_s.max(0.0)).map_err(|e| e.to_string())?;
     let mut c = csv::Writer::from_writer(w);
     c.write_record(["time_s", "vx_m_s", "vz_m_s", "mass_kg", "density_kg_m3", "rotor_rad_s"])
         .map_err(|e| e.to_string())?;
-    for &(t, vx, vz) in rows {
+    for (t, vx, vz) in rows {
         let (nx, nz) = if noise_m_s > 0.0 { (normal.sample(&mut rng), normal.sample(&mut rng)) } else { (0.0, 0.0) };
         c.write_record([
             format!("{t:.4}"),
@@ -161,19 +173,22 @@ pub fn write(
 
 pub fn run(a: &Args) -> Result<(), String> {
     let rotor = presets::rotor(&a.rotor)?;
-    if !(a.rate_hz > 0.0 && a.rate_hz <= 10_000.0) {
-        return Err(format!("--rate-hz = {} is outside the accepted range (0, 10000]", a.rate_hz));
-    }
     let rows = samples(&a.kind, f64::from(rotor.v_h_m_s()), a.rate_hz);
+    let n = rows.len();
+    if n > MAX_ROWS {
+        return Err(format!(
+            "the profile would have {n} rows, more than the limit of {MAX_ROWS}: lower --rate-hz or the durations"
+        ));
+    }
     match &a.output {
         Some(p) => {
             let mut f = std::io::BufWriter::new(
                 std::fs::File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()))?,
             );
-            write(&mut f, &rows, &rotor, a.noise_m_s, a.seed)?;
-            eprintln!("wrote {} rows to {}", rows.len(), p.display());
+            write(&mut f, rows, &rotor, a.noise_m_s, a.seed)?;
+            eprintln!("wrote {n} rows to {}", p.display());
         }
-        None => write(&mut std::io::stdout().lock(), &rows, &rotor, a.noise_m_s, a.seed)?,
+        None => write(&mut std::io::stdout().lock(), rows, &rotor, a.noise_m_s, a.seed)?,
     }
     Ok(())
 }

@@ -327,6 +327,10 @@ struct Case {
 /// (time, value) pairs.
 type History = Vec<(f64, f64)>;
 
+/// Longest custom scenario, s (the simulation samples at a fixed step; a stated bound keeps
+/// its time and memory bounded).
+pub const CUSTOM_MAX_S: f64 = 3600.0;
+
 fn custom_input(path: &std::path::Path) -> Result<(History, History, f64), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut rdr = csv::Reader::from_reader(text.as_bytes());
@@ -350,6 +354,12 @@ fn custom_input(path: &std::path::Path) -> Result<(History, History, f64), Strin
         let t = num(ct, "time_s")?;
         if t <= prev_t || t < 0.0 {
             return Err(format!("{}:{line}: time_s = {t} must increase from 0", path.display()));
+        }
+        if t > CUSTOM_MAX_S {
+            return Err(format!(
+                "{}:{line}: time_s = {t} beyond the {CUSTOM_MAX_S} s a custom scenario may last",
+                path.display()
+            ));
         }
         let delta = num(cc, "collective_delta_deg")?;
         if delta.abs() > 10.0 {

@@ -727,3 +727,41 @@ fn unusable_data_is_rejected_and_an_empty_file_is_an_error() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Issue #13, item 3: every length has a stated bound: a profile beyond 10 M rows and a custom
+/// simulation beyond 3 600 s are refused with the limit named (main was killed at 24 GB, or ran
+/// past 100 s growing to 1.7 GB); a long profile streams (checked by its row count here, its
+/// memory by the README's command).
+#[test]
+fn lengths_are_bounded_with_a_clear_error() {
+    let (ok, _, err) = host_sim(&[
+        "profile",
+        "--rate-hz",
+        "1000",
+        "constant-vx",
+        "--vx-over-vh",
+        "0.2",
+        "--ramp-m-s2",
+        "0.01",
+        "--max-descent-m-s",
+        "100",
+        "--hold-s",
+        "600",
+    ]);
+    assert!(!ok && err.contains("more than the limit of 10000000"), "{err}");
+    let dir = std::env::temp_dir().join(format!("host-sim-bounds-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("custom.csv");
+    std::fs::write(&input, "time_s,collective_delta_deg\n0,0\n1e9,-0.5\n").unwrap();
+    let (ok, _, err) = host_sim(&[
+        "simulate",
+        "--scenario",
+        "custom",
+        "--input",
+        input.to_str().unwrap(),
+        "--out",
+        dir.join("out").to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains(":3: time_s = 1000000000 beyond the 3600 s"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
