@@ -96,19 +96,34 @@ pub fn blade(rotor: &str) -> Result<Blade, String> {
     }
 }
 
-/// First stable → unstable and next unstable → stable change of `unstable(i)` along the grid
-/// `eta` (descending), with the indicator `g` (negative = unstable) interpolated linearly.
+/// First stable → unstable and next unstable → stable change of the indicator `g` (negative =
+/// unstable) along the grid `eta` (descending), interpolated linearly between grid points. A
+/// NaN value (a point that rests on a trim that did not converge) is unknown: it is skipped,
+/// so an edge only ever lies between two known points (issue #13).
 fn interval(eta: &[f32], g: &[f32]) -> Option<Interval> {
-    let cross = |i: usize| eta[i] + (eta[i + 1] - eta[i]) * g[i] / (g[i] - g[i + 1]);
-    let mut entry = if g[0] < 0.0 { Some(eta[0]) } else { None };
-    for i in 0..g.len() - 1 {
+    let known: Vec<(f32, f32)> = eta.iter().zip(g).filter(|(_, g)| g.is_finite()).map(|(e, g)| (*e, *g)).collect();
+    let cross = |i: usize| {
+        let ((e0, g0), (e1, g1)) = (known[i], known[i + 1]);
+        e0 + (e1 - e0) * g0 / (g0 - g1)
+    };
+    let mut entry = match known.first() {
+        Some(&(e, g)) if g < 0.0 => Some(e),
+        _ => None,
+    };
+    for i in 0..known.len().saturating_sub(1) {
+        let (g0, g1) = (known[i].1, known[i + 1].1);
         match entry {
-            None if g[i] >= 0.0 && g[i + 1] < 0.0 => entry = Some(cross(i)),
-            Some(e) if g[i] < 0.0 && g[i + 1] >= 0.0 => return Some(Interval { entry: e, exit: cross(i) }),
+            None if g0 >= 0.0 && g1 < 0.0 => entry = Some(cross(i)),
+            Some(e) if g0 < 0.0 && g1 >= 0.0 => return Some(Interval { entry: e, exit: cross(i) }),
             _ => {}
         }
     }
     entry.map(|e| Interval { entry: e, exit: ETA_BOTTOM })
+}
+
+/// Whether a trim converged (its values may define a boundary).
+fn converged(s: &vrs_monitor::bemt::BemtSolution) -> bool {
+    !s.status.contains(vrs_monitor::Status::NOT_CONVERGED)
 }
 
 pub fn compute(a: &Args) -> Result<Out, String> {
@@ -151,7 +166,11 @@ pub fn compute(a: &Args) -> Result<Out, String> {
             let one_plus: Vec<f32> = (0..eta.len())
                 .map(|i| {
                     let (i0, i1) = (i.saturating_sub(1), (i + 1).min(eta.len() - 1));
-                    1.0 + (trims[i1].nu - trims[i0].nu) / (eta[i1] - eta[i0])
+                    if converged(&trims[i0]) && converged(&trims[i1]) {
+                        1.0 + (trims[i1].nu - trims[i0].nu) / (eta[i1] - eta[i0])
+                    } else {
+                        f32::NAN
+                    }
                 })
                 .collect();
             // −∂C_T/∂μ_z at fixed collective (negative = unstable).
@@ -160,6 +179,9 @@ pub fn compute(a: &Args) -> Result<Out, String> {
                 .iter()
                 .zip(&trims)
                 .map(|(&e, s)| {
+                    if !converged(s) {
+                        return f32::NAN;
+                    }
                     let fixed = Cyclic::Fixed(s.theta_1s);
                     let up = b.solve_inclined(Some(&m), s.theta_0, fixed, e * lh + d, mu).ct;
                     let down = b.solve_inclined(Some(&m), s.theta_0, fixed, e * lh - d, mu).ct;
@@ -284,4 +306,19 @@ pub fn run(a: &Args) -> Result<(), String> {
         );
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A NaN (unconverged) point never defines an edge: the crossing is taken between the
+    /// known neighbours, and a lone NaN dip below zero makes no region.
+    #[test]
+    fn unknown_points_define_no_edge() {
+        let eta = [0.5, 0.4, 0.3, 0.2, 0.1, 0.0];
+        assert_eq!(interval(&eta, &[1.0, f32::NAN, 1.0, 1.0, 1.0, 1.0]), None);
+        let i = interval(&eta, &[1.0, 1.0, f32::NAN, -1.0, 1.0, 1.0]).unwrap();
+        assert!((i.entry - 0.3).abs() < 1e-6 && (i.exit - 0.15).abs() < 1e-6, "{i:?}");
+    }
 }
