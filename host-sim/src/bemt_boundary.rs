@@ -40,6 +40,7 @@ pub struct Args {
     /// Write bemt_boundary.json and bemt_boundary.svg (regions in V_x/V_h – V_z/V_h) here.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
+    /// Machine-readable output (JSON on stdout).
     #[arg(long)]
     pub json: bool,
 }

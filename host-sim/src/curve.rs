@@ -11,7 +11,7 @@ use vrs_monitor::rvm::{FlightPoint, RootChoice};
 #[derive(ClapArgs, Debug)]
 pub struct Args {
     /// Ring counts, comma-separated (each 0–4).
-    #[arg(long, value_delimiter = ',', default_values_t = [0u8, 1, 2, 3, 4])]
+    #[arg(long, value_delimiter = ',', default_value = "0,1,2,3,4")]
     pub rings: Vec<u8>,
     /// μ̄ = V_x / V_h.
     #[arg(long = "mu-bar", default_value_t = 0.0, value_parser = crate::flags::in_range(0.0f32, 10.0))]

@@ -34,7 +34,13 @@ use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "host-sim", version, about = "Ring-vortex-model harness for the vrs-monitor crate")]
+#[command(
+    name = "host-sim",
+    version,
+    about = "Ring-vortex-model harness for the vrs-monitor crate",
+    after_help = "Exit status: 0 success; 1 an error (the message on stderr names the file, line or flag); \
+                  2 bad command-line arguments; replay: 3 some rows were rejected (listed on stderr)."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -37,6 +37,7 @@ pub struct Args {
     /// Output folder for power.csv, power.svg (and power_trend.svg with the data).
     #[arg(long, default_value = "out/power")]
     pub out: PathBuf,
+    /// Machine-readable output (JSON on stdout).
     #[arg(long)]
     pub json: bool,
 }

@@ -19,13 +19,14 @@ use vrs_monitor::monitor::{AlertLevel, InputFlags, Inputs, Monitor, MonitorConfi
 use vrs_monitor::Status;
 
 #[derive(ClapArgs, Debug)]
+#[command(after_long_help = REPLAY_HELP)]
 pub struct Args {
-    /// Input CSV.
+    /// Input CSV (see below for the columns).
     pub file: PathBuf,
     /// Rotor: dauphin, castles-gray, or a rotor TOML file.
     #[arg(long, default_value = "dauphin")]
     pub rotor: String,
-    /// Inflow model (see `validate --help` for the names).
+    /// Inflow model: mt, augmented, rvm (= rvm-calibrated), rvm-paper, rvm-calibrated, rvm:FILE.toml, johnson2005, leishman, young, johnson1980 (leishman is refused: heave-unstable at hover).
     #[arg(long, default_value = "rvm-calibrated")]
     pub model: String,
     /// Output CSV (one row per good input row).
@@ -38,6 +39,27 @@ pub struct Args {
     #[arg(long)]
     pub json: bool,
 }
+
+/// `replay --help`: columns, ranges, rules and exit codes.
+const REPLAY_HELP: &str = "\
+Input columns, by header name (any order, LF, CRLF or CR line endings, no quoting):
+  time_s         required; increasing by at most 10 s per row; |time_s| <= 1e7
+  vx_m_s         required; in-plane airspeed, |vx| <= 150 m/s
+  vz_m_s         required; axial airspeed (positive up), |vz| <= 150 m/s
+  thrust_n       optional; 1e-3 to 1e7 N (else mass_kg x g x load_factor)
+  mass_kg        optional; 0.1 to 1e5 kg (else the rotor preset's mass)
+  load_factor    optional; 0.2 to 4 (default 1)
+  density_kg_m3  optional; 0.3 to 1.5 (else the rotor preset's)
+  rotor_rad_s    optional; 0.3 to 2 x nominal (else nominal)
+Bad rows are listed on stderr as FILE:LINE: rejected: REASON (physical line numbers) and
+skipped; every good row is processed. A row that jumps in time is held one row: a glitch if the
+next row follows the previous good row (rejected), a clock jump if it follows the held row (a
+new time segment with a fresh monitor).
+Output columns (-o): line, time_s, level, raw_level, eta, mu_bar, v_h_m_s, nu_2, nu_3,
+  z_w_2_per_s, z_w_3_per_s, eta_plus_nu_2, descent_margin_caution_m_s,
+  descent_margin_warning_m_s, forward_speed_to_clear_m_s, time_to_warning_s, flags.
+Exit status: 0 every row good; 3 some rows rejected; 1 the input could not be read (nothing
+written); 2 bad command-line arguments.";
 
 /// Bad rows kept in the JSON summary (all are printed on stderr).
 pub const BAD_ROWS_KEPT: usize = 10_000;

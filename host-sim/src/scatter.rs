@@ -28,8 +28,10 @@ pub struct Args {
     /// Model constants: paper, calibrated, or a preset TOML file.
     #[arg(long, default_value = "calibrated")]
     pub preset: String,
+    /// Folder for scatter.csv and scatter.svg.
     #[arg(long, default_value = "out/scatter")]
     pub out: PathBuf,
+    /// Machine-readable output (JSON on stdout).
     #[arg(long)]
     pub json: bool,
 }

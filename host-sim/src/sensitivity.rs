@@ -50,6 +50,7 @@ pub struct Args {
     /// Output folder for sensitivity_<study>.csv / .svg.
     #[arg(long, default_value = "out/sensitivity")]
     pub out: PathBuf,
+    /// Machine-readable output (JSON on stdout).
     #[arg(long)]
     pub json: bool,
 }

@@ -33,7 +33,8 @@ pub struct Args {
     /// A file with the same columns instead of the shipped table.
     #[arg(long)]
     pub data: Option<PathBuf>,
-    /// Models, comma-separated, or `all`.
+    /// Models, comma-separated, or `all`: mt, augmented, rvm (= rvm-calibrated), rvm-paper, rvm-calibrated, rvm:FILE.toml, johnson2005, leishman, young, johnson1980; blade-element: bemt-rvm, bemt-rvm-paper,
+    /// bemt-uniform-rvm, bemt-uniform-rvm-paper.
     #[arg(long, value_delimiter = ',', default_value = "all")]
     pub models: Vec<String>,
     /// Machine-readable output.

@@ -765,3 +765,47 @@ fn lengths_are_bounded_with_a_clear_error() {
     assert!(!ok && err.contains(":3: time_s = 1000000000 beyond the 3600 s"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Issue #13, item 12: the help a user reads: `replay --help` lists the columns, ranges and
+/// exit codes; the model names are listed where a model is chosen; every `--json` flag says
+/// what it does; the `--rings` default shows as it is typed.
+#[test]
+fn help_lists_columns_names_and_exit_codes() {
+    let help = |args: &[&str]| host_sim(args).1;
+    let replay = help(&["replay", "--help"]);
+    for want in [
+        "time_s",
+        "density_kg_m3",
+        "rotor_rad_s",
+        "0.3 to 1.5",
+        "Exit status: 0",
+        "3 some rows rejected",
+        "forward_speed_to_clear_m_s",
+    ] {
+        assert!(replay.contains(want), "replay --help lacks {want}");
+    }
+    for cmd in ["replay", "validate"] {
+        assert!(help(&[cmd, "--help"]).contains("johnson2005"), "{cmd} --help lists no model names");
+    }
+    for cmd in ["power", "scatter", "sensitivity", "bemt-boundary", "boundary", "inflow", "validate"] {
+        let h = help(&[cmd, "--help"]);
+        // The description is on the flag's line or, in clap's wide layout, on the next one.
+        let lines: Vec<&str> = h.lines().collect();
+        let i = lines.iter().position(|l| l.trim_start().starts_with("--json")).expect("--json listed");
+        let text = format!("{} {}", lines[i].trim(), lines.get(i + 1).map_or("", |l| l.trim()));
+        assert!(text.contains("Machine-readable"), "{cmd}: `{text}`");
+    }
+    for cmd in [["profile", "steep-approach"], ["profile", "segmented-approach"]] {
+        let h = help(&[cmd[0], cmd[1], "--help"]);
+        let lines: Vec<&str> = h.lines().collect();
+        for (i, l) in
+            lines.iter().enumerate().filter(|(_, l)| l.trim_start().starts_with("--") && !l.contains("--help"))
+        {
+            let next = lines.get(i + 1).map_or("", |n| n.trim());
+            let described = l.split_whitespace().count() > 2 || (!next.is_empty() && !next.starts_with('-'));
+            assert!(described, "{cmd:?}: option without a description: `{l}`");
+        }
+    }
+    assert!(help(&["curve", "--help"]).contains("[default: 0,1,2,3,4]"));
+    assert!(help(&["--help"]).contains("Exit status"));
+}
