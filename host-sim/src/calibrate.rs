@@ -321,11 +321,11 @@ pub fn print_residuals(name: &str, r: &Residuals) {
         r.castles_gray_rms, r.castles_gray_points, r.boundary_rms
     );
     println!(
-        "    mu_bar = 0: N = 2 {}; N = 3 {}; closes at mu_bar: N = 2 {:?}, N = 3 {:?}; nested: {}",
+        "    mu_bar = 0: N = 2 {}; N = 3 {}; closes at mu_bar: N = 2 {}, N = 3 {}; nested: {}",
         fmt_interval(r.n2_at_0),
         fmt_interval(r.n3_at_0),
-        r.n2_closes_at,
-        r.n3_closes_at,
+        r.n2_closes_at.map_or("never".to_string(), |m| format!("{m:.3}")),
+        r.n3_closes_at.map_or("never".to_string(), |m| format!("{m:.3}")),
         r.nested
     );
 }

@@ -153,7 +153,18 @@ fn range(name: &str, v: f32, lo: f32, hi: f32, unit: &str) -> Result<f32, String
     if v >= lo && v <= hi {
         Ok(v)
     } else {
-        Err(format!("{name} = {v} {unit} is implausible (accepted {lo} ..= {hi} {unit})"))
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        Err(format!("{name} = {}{unit} is implausible (accepted {lo} to {hi}{unit})", compact(v)))
+    }
+}
+
+/// A number as a reader wants it: plain in the usual range, in exponent form when very large
+/// or very small (not 31 digits for 1e30).
+fn compact(v: f32) -> String {
+    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -561,7 +572,14 @@ pub fn print_summary(s: &Summary) {
         "  time in level: clear {:.1} s, caution {:.1} s, warning {:.1} s, invalid {:.1} s",
         s.time_clear_s, s.time_caution_s, s.time_warning_s, s.time_invalid_s
     );
-    println!("  first caution: {}, first warning: {}", t(s.first_caution_s), t(s.first_warning_s));
+    let at = |v: Option<f32>| v.map_or(String::new(), |v| format!(" (V_z {v:.2} m/s)"));
+    println!(
+        "  first caution: {}{}, first warning: {}{}",
+        t(s.first_caution_s),
+        at(s.first_caution_vz_m_s),
+        t(s.first_warning_s),
+        at(s.first_warning_vz_m_s)
+    );
     println!(
         "  descent rate first above {} m/s: {}; warning lead time: {}",
         s.descent_threshold_m_s,

@@ -15,7 +15,7 @@ pub struct Args {
 
 /// (file, caption) of every figure, in page order.
 pub const FIGURES: [(&str, &str); 7] = [
-    ("simulate/collectivesteps_eta.svg", "Heave simulation of three −0.15° collective steps from hover (paper Fig. 12): momentum theory settles in a small descent, the calibrated RVM runs away to η ≈ −1.5; the markers show where the monitor first gives Caution and Warning."),
+    ("simulate/collective-steps_eta.svg", "Heave simulation of three −0.15° collective steps from hover (paper Fig. 12): momentum theory settles in a small descent, the calibrated RVM runs away to η ≈ −1.5; the markers show where the monitor first gives Caution and Warning."),
     ("dauphin_boundary.svg", "Dauphin: the N = 2 (Warning) and N = 3 (Caution) heave-stability boundaries of the calibrated RVM, Johnson's 2005 zero-damping region, and where the six synthetic test descents first show Caution and Warning."),
     ("dauphin_inflow.svg", "Dauphin: mean induced velocity of the calibrated RVM (N = 2) at the six flight-test speeds V_x/V_h, with momentum theory dashed."),
     ("validation.svg", "Castles & Gray (1951) wind-tunnel points against every model (axial descent, 3 blades)."),

@@ -209,7 +209,7 @@ pub fn compute(a: &Args) -> Result<Out, String> {
         });
     }
     Ok(Out {
-        study: format!("{:?}", a.study).to_lowercase(),
+        study: clap::ValueEnum::to_possible_value(&a.study).map_or_else(String::new, |v| v.get_name().to_string()),
         preset: a.preset.clone(),
         ct: a.ct,
         rings: a.rings,

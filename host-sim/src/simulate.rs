@@ -515,7 +515,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             style: Style::Line,
         });
     }
-    let name = format!("{:?}", a.scenario).to_lowercase();
+    let name = clap::ValueEnum::to_possible_value(&a.scenario).map_or_else(String::new, |v| v.get_name().to_string());
     eta_series.push(Series {
         label: "first Caution (monitor)".into(),
         points: cautions,

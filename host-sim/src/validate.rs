@@ -340,13 +340,19 @@ pub fn run(a: &Args) -> Result<(), String> {
         return Ok(());
     }
     println!(
-        "Castles & Gray: {} rows read, {} compared (λ1 from thrust, λ2 ≤ {LAMBDA2_MAX}); data peak ν = {:.3} at η = {:.2}",
-        out.data.n_points, out.data.n_compared, out.data.peak_nu, out.data.peak_eta
+        "Castles & Gray: {} rows accepted, {} rejected, {} compared (λ1 from thrust, λ2 ≤ {LAMBDA2_MAX}); data peak ν = {:.3} at η = {:.2}",
+        out.data.n_points,
+        out.data.rejected.len(),
+        out.data.n_compared,
+        out.data.peak_nu,
+        out.data.peak_eta
     );
-    println!(
-        "{:<16} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>12}",
-        "model", "RMS", "λ2<1", "1–1.6", "1.6–2.4", "max|e|", "peak ν", "peak η", "Δpeak ν/η"
-    );
+    if !out.models.is_empty() {
+        println!(
+            "{:<16} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>12}",
+            "model", "RMS", "λ2<1", "1–1.6", "1.6–2.4", "max|e|", "peak ν", "peak η", "Δpeak ν/η"
+        );
+    }
     for m in &out.models {
         let r = &m.rms_by_range;
         println!(

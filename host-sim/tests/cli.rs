@@ -809,3 +809,36 @@ fn help_lists_columns_names_and_exit_codes() {
     assert!(help(&["curve", "--help"]).contains("[default: 0,1,2,3,4]"));
     assert!(help(&["--help"]).contains("Exit status"));
 }
+
+/// Issue #13, item 13: what a user reads: an implausible value in exponent form, no stray space
+/// before a closing parenthesis, an f32 overflow called that, the summary's V_z at the first
+/// Caution and Warning, calibrate's closures without `Some(…)`, hyphens kept in file names.
+#[test]
+fn messages_read_well() {
+    let dir = std::env::temp_dir().join(format!("host-sim-messages-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("in.csv");
+    let mut rows = vec![
+        "time_s,vx_m_s,vz_m_s,mass_kg,load_factor".to_string(),
+        "0,0,-1e30,3500,1".into(),
+        "0.05,0,0,3500,9".into(),
+        "0.1,0,1e39,3500,1".into(),
+    ];
+    for k in 3..400 {
+        rows.push(format!("{:.2},0,{:.3},3500,1", 0.05 * k as f64, -0.05 * k as f64));
+    }
+    std::fs::write(&input, rows.join("\n") + "\n").unwrap();
+    let (_, stdout, stderr) = host_sim(&["replay", input.to_str().unwrap()]);
+    assert!(stderr.contains("vz_m_s = -1e30 m/s is implausible (accepted -150 to 150 m/s)"), "{stderr}");
+    assert!(stderr.contains("load_factor = 9 is implausible (accepted 0.2 to 4)"), "{stderr}");
+    assert!(stderr.contains("`1e39` overflows single precision"), "{stderr}");
+    assert!(stdout.contains("first caution: ") && stdout.contains("(V_z -"), "{stdout}");
+    let (ok, stdout, err) =
+        host_sim(&["calibrate", "--iterations", "1", "--out", dir.join("c.toml").to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(!stdout.contains("Some(") && !stdout.contains("None"), "{stdout}");
+    let (ok, _, err) = host_sim(&["simulate", "--scenario", "collective-steps", "--out", dir.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(dir.join("collective-steps_eta.svg").exists(), "hyphen lost in the file name");
+    std::fs::remove_dir_all(&dir).ok();
+}
