@@ -31,11 +31,11 @@ pub struct Args {
     /// Model constants: paper, calibrated, or a preset TOML file.
     #[arg(long, default_value = "paper")]
     pub preset: String,
-    /// Grid step in η.
-    #[arg(long, default_value_t = 0.025)]
+    /// Grid step in η (0.005 to 0.2).
+    #[arg(long, default_value_t = 0.025, value_parser = crate::flags::in_range(0.005f32, 0.2))]
     pub step: f32,
     /// μ̄ = V_x/V_h values, comma-separated (0 ..= 2).
-    #[arg(long, value_delimiter = ',', default_values_t = [0.0f32])]
+    #[arg(long, value_delimiter = ',', default_value = "0", value_parser = crate::flags::in_range(0.0f32, 2.0))]
     pub mu_bar: Vec<f32>,
     /// Write bemt_boundary.json and bemt_boundary.svg (regions in V_x/V_h – V_z/V_h) here.
     #[arg(long)]

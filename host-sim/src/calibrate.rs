@@ -24,11 +24,11 @@ pub struct Args {
     /// Where to write the preset (TOML).
     #[arg(long, default_value = "out/calibrated.toml")]
     pub out: PathBuf,
-    /// Nelder–Mead iterations per start.
-    #[arg(long, default_value_t = 250)]
+    /// Nelder–Mead iterations per start (1–10000).
+    #[arg(long, default_value_t = 250, value_parser = clap::value_parser!(u64).range(1..=10_000))]
     pub iterations: u64,
-    /// Weight of the boundary target against the Castles & Gray target.
-    #[arg(long, default_value_t = 1.0)]
+    /// Weight of the boundary target against the Castles & Gray target (0 to 100).
+    #[arg(long, default_value_t = 1.0, value_parser = crate::flags::in_range(0.0, 100.0))]
     pub boundary_weight: f64,
     /// Castles & Gray data (default: the shipped table).
     #[arg(long)]

@@ -9,14 +9,14 @@ use vrs_tables_gen::reference;
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
-    /// In-plane offset of the ring centre, x / R.
-    #[arg(long, allow_hyphen_values = true)]
+    /// In-plane offset of the ring centre, x / R (−10 to 10).
+    #[arg(long, value_parser = crate::flags::in_range(-10.0f32, 10.0))]
     pub x: f32,
-    /// Axial offset of the ring, z / R (positive below the disk).
-    #[arg(long, allow_hyphen_values = true)]
+    /// Axial offset of the ring, z / R (positive below the disk; −10 to 10).
+    #[arg(long, value_parser = crate::flags::in_range(-10.0f32, 10.0))]
     pub z: f32,
-    /// Core radius δ / R (M5); default: the paper's 0.1034.
-    #[arg(long, default_value_t = RvmConstants::PAPER.core_radius)]
+    /// Core radius δ / R (M5; 0.05 to 1); default: the paper's 0.1034.
+    #[arg(long, default_value_t = RvmConstants::PAPER.core_radius, value_parser = crate::flags::in_range(0.05f32, 1.0))]
     pub core: f32,
     /// Machine-readable output.
     #[arg(long)]

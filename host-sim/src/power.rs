@@ -31,8 +31,8 @@ pub struct Args {
     /// Models, comma-separated, or `all`.
     #[arg(long, value_delimiter = ',', default_value = "mt,augmented,rvm-paper,rvm-calibrated,johnson2005")]
     pub models: Vec<String>,
-    /// Thrust coefficient (default: the rotor preset's nominal).
-    #[arg(long)]
+    /// Thrust coefficient (default: the rotor preset's nominal; 0.0001 to 0.05).
+    #[arg(long, value_parser = crate::flags::in_range(1e-4f32, 0.05))]
     pub ct: Option<f32>,
     /// Output folder for power.csv, power.svg (and power_trend.svg with the data).
     #[arg(long, default_value = "out/power")]

@@ -22,8 +22,8 @@ pub struct Args {
     /// Seed of the ring-count draws.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Samples per data point.
-    #[arg(long, default_value_t = 20)]
+    /// Samples per data point (1–10000).
+    #[arg(long, default_value_t = 20, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=10_000))]
     pub n: usize,
     /// Model constants: paper, calibrated, or a preset TOML file.
     #[arg(long, default_value = "calibrated")]

@@ -38,11 +38,11 @@ pub struct Args {
     /// Model constants: paper, calibrated, or a TOML file.
     #[arg(long, default_value = "paper")]
     pub preset: String,
-    /// Thrust coefficient of the trim.
-    #[arg(long, default_value_t = 0.004)]
+    /// Thrust coefficient of the trim (0.0001 to 0.05).
+    #[arg(long, default_value_t = 0.004, value_parser = crate::flags::in_range(1e-4f32, 0.05))]
     pub ct: f32,
-    /// Number of rings.
-    #[arg(long, default_value_t = 2)]
+    /// Number of rings (0–4).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(0..=4))]
     pub rings: u8,
     /// Baseline inflow of the blade-element rotor: three-state (the paper's) or uniform.
     #[arg(long, default_value = "three-state", value_parser = ["three-state", "uniform"])]

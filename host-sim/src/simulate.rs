@@ -45,8 +45,8 @@ pub struct Args {
     /// Rotor preset (mass, density and rotor speed from it).
     #[arg(long, default_value = "dauphin")]
     pub rotor: String,
-    /// Ring count of the RVM runs (collective-pull: the initial count).
-    #[arg(long, default_value_t = 2)]
+    /// Ring count of the RVM runs (collective-pull: the initial count; 0–3).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(0..=3))]
     pub rings: u8,
     /// Models to run (collective-steps, custom; names as in `validate`).
     #[arg(long, value_delimiter = ',', default_value = "mt,rvm-paper,rvm-calibrated")]

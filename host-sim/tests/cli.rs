@@ -543,6 +543,15 @@ fn numeric_flags_are_range_checked_and_take_negative_numbers() {
         (vec!["profile", "--noise-m-s=-1", "constant-vx", "--vx-over-vh", "0.2"], "--noise-m-s", "outside"),
         (vec!["profile", "constant-vx", "--vx-over-vh", "0.2", "--ramp-m-s2=-0.3"], "--ramp-m-s2", "outside"),
         (vec!["profile", "steep-approach", "--decel-m-s2", "0"], "--decel-m-s2", "outside"),
+        (vec!["kring", "--x", "-0.5", "--z", "nan"], "--z", "not finite"),
+        (vec!["power", "--ct", "inf"], "--ct", "not finite"),
+        (vec!["sensitivity", "twist", "--ct", "0"], "--ct", "outside"),
+        (vec!["bemt-boundary", "--mu-bar", "0,5"], "--mu-bar", "outside the accepted range 0 to 2"),
+        (vec!["bemt-boundary", "--step", "nan"], "--step", "not finite"),
+        (vec!["calibrate", "--boundary-weight", "nan"], "--boundary-weight", "not finite"),
+        (vec!["calibrate", "--iterations", "0"], "--iterations", "1..=10000"),
+        (vec!["scatter", "--n", "0"], "--n", "1..=10000"),
+        (vec!["simulate", "--rings", "4"], "--rings", "0..=3"),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_host-sim")).args(&args).output().unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
