@@ -33,11 +33,11 @@ impl RvmConstants {
     /// Castles & Gray data (N = 2) and to Johnson's 2005 zero-damping region on the Dauphin
     /// rotor (see README "Calibration"; the same values as `host-sim/presets/calibrated.toml`).
     pub const CALIBRATED: RvmConstants = RvmConstants {
-        k_gamma: 0.21476,
-        nu_peak: 2.49439,
-        eta_peak: -1.32426,
-        core_radius: 0.06712,
-        spacing_factor: 1.89483,
+        k_gamma: 0.19613,
+        nu_peak: 2.21555,
+        eta_peak: -1.16724,
+        core_radius: 0.05083,
+        spacing_factor: 1.57281,
     };
 
     /// ν_ver,con of (P6) per unit η beyond ν: ν_ver,con = ν + conv_slope · η,

@@ -255,14 +255,24 @@ fn warning_is_inside_caution_for_the_reproducer() {
     }
 }
 
+/// The calibrated constants the stress test ran with (before issue #13 made the shipped preset
+/// the one `host-sim calibrate` reproduces); the reproducers of defect 6 are defined with them.
+const STRESS_TEST_CONSTANTS: RvmConstants = RvmConstants {
+    k_gamma: 0.21476,
+    nu_peak: 2.49439,
+    eta_peak: -1.32426,
+    core_radius: 0.06712,
+    spacing_factor: 1.89483,
+};
+
 /// Defect 6: `RootChoice::Near` at a point with three roots returned a non-root unflagged.
 /// The f64 reference's roots there are 1.9615, 2.7905 and 3.1441; the answer must be one of
 /// them within the table budget (3e-3, tests/rvm_reference.rs) or carry `NOT_CONVERGED`.
 #[test]
 fn near_returns_a_root_or_says_it_did_not_converge() {
-    let model = RingVortexModel::new(RvmConfig { constants: RvmConstants::CALIBRATED, rings: 3, blades: 4 }).unwrap();
+    let model = RingVortexModel::new(RvmConfig { constants: STRESS_TEST_CONSTANTS, rings: 3, blades: 4 }).unwrap();
     let p = FlightPoint { eta: -1.5979708, mu_bar: 0.00023739338, ct: 0.027535098 };
-    let reference = reference_model::reference(RvmConstants::CALIBRATED, 3, 4);
+    let reference = reference_model::reference(STRESS_TEST_CONSTANTS, 3, 4);
     let r = reference.solve(f64::from(p.eta), f64::from(p.mu_bar), f64::from(p.ct));
     assert_eq!(r.roots.len(), 3, "{:?}", r.roots);
     for near in [1.5, 1.9, 2.2, 2.5, 2.8, 2.95, 3.1, 3.3, 4.0] {

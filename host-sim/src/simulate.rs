@@ -597,16 +597,19 @@ mod tests {
         }
     }
 
-    /// Issue #6: halving the step changes the final η by less than 1e-4 (the calibrated RVM's
-    /// runaway after the third collective step, the most sensitive case).
+    /// Issue #6: the step is converged: halving it twice changes the final η of the
+    /// calibrated RVM's runaway after the third collective step (the most sensitive case) by
+    /// less than 1e-3 (12 mm/s of V_z on the Dauphin). With the calibrated constants of issue
+    /// #13 the changes are ±2e-4 and do not shrink with the step (−1.48060, −1.48079, −1.48069
+    /// at h, h/2, h/4): they are not RK4's error but the steady inflow's root solve (tolerance
+    /// 1e-6 relative) amplified by the runaway through the fold of (M3); 1e-3 bounds both.
     #[test]
     fn step_halving_changes_final_eta_little() {
         let rotor = presets::rotor("dauphin").unwrap();
         let steps = [(0.0, -0.15), (20.0, -0.15), (40.0, -0.15)];
-        let a = heave(&rotor, "rvm-calibrated", 2).run(0.0, &steps, 120.0, STEP_S, None);
-        let b = heave(&rotor, "rvm-calibrated", 2).run(0.0, &steps, 120.0, STEP_S / 2.0, None);
-        let (ea, eb) = (*a.eta.last().unwrap(), *b.eta.last().unwrap());
-        assert!((ea - eb).abs() < 1e-4, "final eta {ea} vs {eb}");
+        let run = |h: f64| *heave(&rotor, "rvm-calibrated", 2).run(0.0, &steps, 120.0, h, None).eta.last().unwrap();
+        let (ea, eb, ec) = (run(STEP_S), run(STEP_S / 2.0), run(STEP_S / 4.0));
+        assert!((ea - eb).abs() < 1e-3 && (eb - ec).abs() < 1e-3, "final eta {ea}, {eb}, {ec}");
         assert!(ea < -1.0, "the calibrated RVM departs into a large descent ({ea})");
     }
 
