@@ -21,6 +21,8 @@ fn axes<'a, 'b>(
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 20))
         .margin(15)
+        // Room for the last x tick's label (e.g. "120") at the right edge.
+        .margin_right(40)
         .x_label_area_size(45)
         .y_label_area_size(60)
         .build_cartesian_2d(x, y)
@@ -31,9 +33,29 @@ fn axes<'a, 'b>(
         .y_desc(y_label)
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .draw()
         .map_err(|e| err(&e))?;
     Ok(chart)
+}
+
+/// A tick label: at most three decimals, trailing zeros dropped, and never "-0".
+fn tick(v: f64) -> String {
+    let v = if v.abs() < 5e-4 { 0.0 } else { v };
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
+}
+
+/// Gap in a legend swatch, px: a dashed series' swatch is two dashes, a solid one's two
+/// segments that meet.
+fn swatch_gap(dashed: bool) -> i32 {
+    if dashed {
+        5
+    } else {
+        0
+    }
 }
 
 /// The legend box, then the file written.
@@ -100,9 +122,13 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
         return Err(format!("nothing to plot in {}", path.display()));
     }
     let pad = 0.05 * (y1 - y0).max(1e-9);
+    // Head room for the legend (upper right) above the data: about one text line per entry
+    // on a 600-px plot, so that it covers no curve or data point.
+    let labels = series.iter().filter(|s| !s.label.is_empty()).count() as f64;
+    let legend = (y1 - y0).max(1e-9) * 0.075 * (labels + 1.0);
     let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
     let err = |e: &dyn std::fmt::Display| format!("plotting {}: {e}", path.display());
-    let mut chart = axes(&root, title, x_label, y_label, x0..x1, (y0 - pad)..(y1 + pad))?;
+    let mut chart = axes(&root, title, x_label, y_label, x0..x1, (y0 - pad)..(y1 + pad + legend))?;
     for s in series {
         let color = s.color;
         let style = ShapeStyle { color: color.to_rgba(), filled: false, stroke_width: 2 };
@@ -118,7 +144,13 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series:
             if s.style == Style::Points {
                 anno.label(s.label.clone()).legend(move |(x, y)| Circle::new((x + 10, y), 3, color));
             } else {
-                anno.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+                let gap = swatch_gap(s.style == Style::Dashed);
+                anno.label(s.label.clone()).legend(move |(x, y)| {
+                    let style = ShapeStyle { color: color.to_rgba(), filled: false, stroke_width: 2 };
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (8, 0)], style)
+                        + PathElement::new(vec![(8 + gap, 0), (20, 0)], style)
+                });
             }
         }
     }
@@ -182,7 +214,12 @@ pub fn region_plot_with_markers(
         } else {
             chart.draw_series(LineSeries::new(closed, style)).map_err(|e| err(&e))?
         };
-        anno.label(r.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        let gap = swatch_gap(r.dashed);
+        anno.label(r.label.clone()).legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (8, 0)], style)
+                + PathElement::new(vec![(8 + gap, 0), (20, 0)], style)
+        });
     }
     for m in markers {
         let color = m.color;

@@ -849,5 +849,15 @@ fn messages_read_well() {
     let (ok, _, err) = host_sim(&["simulate", "--scenario", "collective-steps", "--out", dir.to_str().unwrap()]);
     assert!(ok, "{err}");
     assert!(dir.join("collective-steps_eta.svg").exists(), "hyphen lost in the file name");
+    // Plots: no "-0" tick, and the last time tick (120 s) is drawn.
+    let svg = std::fs::read_to_string(dir.join("collective-steps_eta.svg")).unwrap();
+    let texts: Vec<&str> = svg
+        .split("<text")
+        .skip(1)
+        .filter_map(|t| t.split_once('>').and_then(|(_, rest)| rest.split("</text>").next()))
+        .map(str::trim)
+        .collect();
+    assert!(!texts.iter().any(|t| *t == "-0" || *t == "-0.0"), "a -0 tick label: {texts:?}");
+    assert!(texts.contains(&"120"), "the last x tick label is missing: {texts:?}");
     std::fs::remove_dir_all(&dir).ok();
 }
