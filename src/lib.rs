@@ -16,6 +16,8 @@
 //! - [`solver`]: the bounded, bracketed Newton iteration both solvers use.
 //! - [`params`]: the validated configuration ([`params::RvmConfig`]) and its typed errors.
 //! - [`limits`] and [`Status`]: accepted input ranges and the flags every result carries.
+//! - [`alert`]: the alert logic — raw level to level shown, hysteresis per threshold, bounded
+//!   holds (a pure state machine fed the time step); [`monitor`] runs it on every sample.
 //!
 //! ## Contracts
 //! - **Configuration** is validated once ([`rvm::RingVortexModel::new`]) and fails with a
