@@ -5,7 +5,7 @@
 //! Input columns (by header name): `time_s`, `vx_m_s`, `vz_m_s` required; `thrust_n`, or
 //! `mass_kg` with an optional `load_factor`; `density_kg_m3`; `rotor_rad_s` — optional, missing
 //! ones come from the rotor preset. Exit status: 0 all rows good, 3 some rows rejected,
-//! 1 the file could not be read at all.
+//! 1 the file could not be read at all or has no data rows.
 
 use crate::lines::{quote, split_fields, Line, PhysicalLines};
 use crate::model_spec::ModelSpec;
@@ -58,8 +58,8 @@ new time segment with a fresh monitor).
 Output columns (-o): line, time_s, level, raw_level, eta, mu_bar, v_h_m_s, nu_2, nu_3,
   z_w_2_per_s, z_w_3_per_s, eta_plus_nu_2, descent_margin_caution_m_s,
   descent_margin_warning_m_s, forward_speed_to_clear_m_s, time_to_warning_s, flags.
-Exit status: 0 every row good; 3 some rows rejected; 1 the input could not be read (nothing
-written); 2 bad command-line arguments.";
+Exit status: 0 every row good; 3 some rows rejected; 1 the input could not be read or has no
+data rows (nothing written); 2 bad command-line arguments.";
 
 /// Bad rows kept in the JSON summary (all are printed on stderr).
 pub const BAD_ROWS_KEPT: usize = 10_000;
@@ -441,6 +441,9 @@ pub fn replay(
     }
     if let Some(w) = r.writer.as_mut() {
         w.flush().map_err(|e| e.to_string())?;
+    }
+    if r.s.rows_read == 0 {
+        return Err(format!("{}: no data rows after the header", path.display()));
     }
     let mut s = r.s;
     s.warning_lead_s = match (s.first_warning_s, s.threshold_exceeded_s) {

@@ -596,6 +596,11 @@ fn replay_never_destroys_data() {
     let (ok, _, err) = host_sim(&["replay", dir.join("missing.csv").to_str().unwrap(), "-o", out.to_str().unwrap()]);
     assert!(!ok && err.contains("cannot open"), "{err}");
     assert!(!out.exists(), "an output was created for a missing input");
+    let header_only = dir.join("header.csv");
+    std::fs::write(&header_only, "time_s,vx_m_s,vz_m_s\n\n").unwrap();
+    let (ok, _, err) = host_sim(&["replay", header_only.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(!ok && err.contains("no data rows"), "a header-only file gave a summary: {err}");
+    assert!(!out.exists(), "an output was created for a header-only input");
     std::fs::write(&out, "keep me").unwrap();
     let (ok, _, err) = host_sim(&["replay", input.to_str().unwrap(), "-o", out.to_str().unwrap()]);
     assert!(ok, "{err}");
