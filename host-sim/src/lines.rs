@@ -69,6 +69,8 @@ impl<R: BufRead> PhysicalLines<R> {
             return Ok(Some(Line::Bad(self.line, format!("line longer than {MAX_LINE_BYTES} bytes"))));
         }
         match std::str::from_utf8(&self.buf) {
+            // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first line's text.
+            Ok(s) if self.line == 1 => Ok(Some(Line::Text(self.line, s.strip_prefix('\u{feff}').unwrap_or(s)))),
             Ok(s) => Ok(Some(Line::Text(self.line, s))),
             Err(_) => Ok(Some(Line::Bad(self.line, "not UTF-8 text".into()))),
         }
@@ -120,6 +122,7 @@ mod tests {
         assert_eq!(lines(b"a,b\n\r\nc\rd,e\r\nf\n"), want);
         assert!(lines(b"").is_empty());
         assert_eq!(lines(b"\xff\n"), vec![(1, "BAD not UTF-8 text".to_string())]);
+        assert_eq!(lines(b"\xef\xbb\xbftime_s\n1"), vec![(1, "time_s".to_string()), (2, "1".to_string())]);
     }
 
     #[test]
