@@ -186,11 +186,15 @@ impl AlertLogic {
                 self.known && self.thresholds[0].shown
             }
         };
-        self.shown = match (self.known, raw.is_some() || holding, self.thresholds) {
-            (false, _, _) | (true, false, _) => AlertLevel::Invalid,
-            (true, true, [_, Threshold { shown: true, .. }]) => AlertLevel::Warning,
-            (true, true, [Threshold { shown: true, .. }, _]) => AlertLevel::Caution,
-            (true, true, _) => AlertLevel::Clear,
+        let [caution, warning] = self.thresholds;
+        self.shown = if !self.known || (raw.is_none() && !holding) {
+            AlertLevel::Invalid
+        } else if warning.shown {
+            AlertLevel::Warning
+        } else if caution.shown {
+            AlertLevel::Caution
+        } else {
+            AlertLevel::Clear
         };
         Shown { level: self.shown, holding }
     }

@@ -135,9 +135,12 @@ fn check(name: &'static str, value: f32, min: f32, max: f32) -> Result<(), Confi
 /// time only; kept out of line so that the firmware image carries one copy).
 #[inline(never)]
 fn check_clear_of_hover(t: &RegionTable) -> Result<(), ConfigError> {
+    if t.empty {
+        return Ok(());
+    }
     let step = t.mu_bar_max / (crate::boundary::BOUNDARY_NODES - 1) as f32;
     for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
-        if !t.empty && eta_entry > HOVER_CLEARANCE_ETA {
+        if eta_entry > HOVER_CLEARANCE_ETA {
             return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar: step * i as f32 });
         }
     }
@@ -222,7 +225,8 @@ impl InputFlags {
     pub const ROTOR_SPEED_NOT_FINITE: InputFlags = InputFlags(1 << 8);
     /// Rotor speed outside 0.3 ..= 2 × nominal.
     pub const ROTOR_SPEED_OUT_OF_RANGE: InputFlags = InputFlags(1 << 9);
-    /// dt is NaN, ≤ 0 or > 10 s: timers did not advance.
+    /// dt is NaN, ≤ 0 or > 10 s: the sample is still classified and the alert timers advance
+    /// by the last valid dt (before any valid dt there is no clock; see [`crate::alert`]).
     pub const DT_INVALID: InputFlags = InputFlags(1 << 10);
     /// η, μ̄ or C_T was outside the model's range and was clamped (the level is still valid).
     pub const MODEL_INPUT_CLAMPED: InputFlags = InputFlags(1 << 11);
@@ -349,8 +353,9 @@ pub struct Outputs {
     pub ct: f32,
     /// Criteria with N = 2 (Warning boundary).
     pub rings_2: RingCriteria,
-    /// Criteria with N = 3 (Caution boundary); for a comparison model, the same model as
-    /// `rings_2` with an empty region.
+    /// Criteria with N = 3 (Caution boundary), which contain the Warning region: `inside` also
+    /// where `rings_2.inside` is (README "Warning ⊆ Caution"); for a comparison model, the same
+    /// model as `rings_2` with an empty region of its own.
     pub rings_3: RingCriteria,
     /// Filtered dV_z/dt, m/s² (negative: descent rate increasing).
     pub vz_rate_m_s2: f32,
