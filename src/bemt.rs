@@ -337,18 +337,20 @@ impl Blade {
     ) -> (f32, [f32; STATIONS], Status) {
         let base = crate::momentum::solve(crate::momentum::MassFlow::Augmented, eta, mu_bar);
         let point = FlightPoint { eta, mu_bar, ct };
-        self.with_rings(model, point, &base, &[base.nu; STATIONS], RootChoice::HoverSide)
+        self.with_rings(model, point, &base, &base, &[base.nu; STATIONS], RootChoice::HoverSide)
     }
 
     /// Adds the rings to the baseline ν_b(r) (`baseline`, mean `base.nu`): the (M3) root ν with
-    /// that baseline, and ν(r) = ν_b(r) + k_Γ ν Σ_m w̄(r; x_m, ζ_m), w̄ the unit ring's field
-    /// averaged over the azimuth at radius r for a ring displaced by x_m (exact on the axis,
-    /// x_m = 0). Without a model, the baseline.
+    /// that baseline, and ν(r) = ν_b(r) + Γ/(R V_h) Σ_m w̄(r; x_m, ζ_m), w̄ the unit ring's
+    /// field averaged over the azimuth at radius r for a ring displaced by x_m (exact on the
+    /// axis, x_m = 0), Γ of (P8) with (M9) (`p13` is the (P13) solution at the point, for the
+    /// strength offset). Without a model, the baseline.
     fn with_rings(
         &self,
         model: Option<&RingVortexModel>,
         point: FlightPoint,
         base: &MomentumSolution,
+        p13: &MomentumSolution,
         baseline: &[f32; STATIONS],
         choice: RootChoice,
     ) -> (f32, [f32; STATIONS], Status) {
@@ -356,7 +358,8 @@ impl Blade {
             return (base.nu, *baseline, base.status);
         };
         let mut radial = *baseline;
-        let s = m.solve_with_baseline(point, choice, base);
+        let axial = crate::momentum::solve(crate::momentum::MassFlow::Augmented, point.eta, 0.0);
+        let s = m.solve_with_baseline(point, choice, base, &m.strength_offset(p13, &axial));
         let c = m.config().constants;
         let spacing = ring_spacing(point.ct, m.config().blades, c.spacing_factor);
         let nu_ver = vertical_convection(s.nu, s.eta, c.conv_slope());
@@ -367,10 +370,10 @@ impl Blade {
                 if k > usize::from(m.config().rings) {
                     break;
                 }
-                let (x, z) = ring_position(k, spacing, s.mu_bar, nu_ver);
+                let (x, z) = ring_position(k, spacing, s.mu_bar, nu_ver, c.in_plane_age_offset);
                 sum += azimuthal_mean_field(r, x, crate::math::sqrt(z * z + c.core_radius * c.core_radius));
             }
-            *out += c.k_gamma * s.nu * sum;
+            *out += s.strength * sum;
         }
         (s.nu, radial, s.status)
     }
@@ -399,6 +402,7 @@ impl Blade {
         // The rings' (M3) root is continued from one fixed-point step to the next (the map
         // stays continuous where (M3) has several roots).
         let mut prev_nu = f32::NAN;
+        let p13 = crate::momentum::solve(crate::momentum::MassFlow::Augmented, eta, mu_bar);
         let mut evaluate = |x: &[f32; STATES]| {
             let mut baseline = [0.0; STATIONS];
             let mut mean = 0.0;
@@ -411,7 +415,7 @@ impl Blade {
             let area = 1.0 - self.root_cutout * self.root_cutout;
             let base = MomentumSolution { nu: mean / area, nu_eta: 0.0, nu_mu: 0.0, iterations: 0, status: mf.status };
             let choice = RootChoice::Near(prev_nu);
-            let out = self.with_rings(model, FlightPoint { eta, mu_bar, ct }, &base, &baseline, choice);
+            let out = self.with_rings(model, FlightPoint { eta, mu_bar, ct }, &base, &p13, &baseline, choice);
             prev_nu = out.0;
             out
         };

@@ -11,7 +11,6 @@ pub use crate::alert::{AlertLevel, Hysteresis};
 use crate::boundary::RegionTable;
 use crate::inflow::InflowModel;
 use crate::models::ComparisonModel;
-use crate::momentum::{self, MassFlow};
 use crate::params::{ParamError, RvmConfig, RvmConstants};
 use crate::rotor::{Rotor, RotorError};
 use crate::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
@@ -393,6 +392,7 @@ pub struct RvmInflows {
     rings_2: RingVortexModel,
     rings_3: RingVortexModel,
     nu0: f32,
+    nu0_axial: f32,
     nu_2: f32,
     nu_3: f32,
 }
@@ -412,15 +412,20 @@ impl Inflows for RvmInflows {
         let warning = RegionTable::compute(&rings_2, sigma_a, ct);
         let mut caution = RegionTable::compute(&rings_3, sigma_a, ct);
         caution.enclose(&warning);
-        Ok((RvmInflows { rings_2, rings_3, nu0: f32::NAN, nu_2: f32::NAN, nu_3: f32::NAN }, warning, caution))
+        Ok((
+            RvmInflows { rings_2, rings_3, nu0: f32::NAN, nu0_axial: f32::NAN, nu_2: f32::NAN, nu_3: f32::NAN },
+            warning,
+            caution,
+        ))
     }
 
     fn evaluate(&mut self, point: FlightPoint) -> (InflowSolution, InflowSolution) {
-        // Fixed cost: one tracked (P13) baseline for both ring counts, one ring step each.
-        let base = momentum::track(MassFlow::Augmented, point.eta, point.mu_bar, self.nu0);
-        let s2 = self.rings_2.track(point, self.nu_2, &base);
-        let s3 = self.rings_3.track(point, self.nu_3, &base);
-        (self.nu0, self.nu_2, self.nu_3) = (base.nu, s2.nu, s3.nu);
+        // Fixed cost: one tracked (P13) baseline at (η, μ̄) and one at (η, 0) for (M9), shared
+        // by both ring counts (same constants), one ring step each.
+        let (base, axial, offset) = self.rings_2.track_baseline(point, self.nu0, self.nu0_axial);
+        let s2 = self.rings_2.track(point, self.nu_2, &base, &offset);
+        let s3 = self.rings_3.track(point, self.nu_3, &base, &offset);
+        (self.nu0, self.nu0_axial, self.nu_2, self.nu_3) = (base.nu, axial.nu, s2.nu, s3.nu);
         (s2, s3)
     }
 }

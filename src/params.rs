@@ -22,22 +22,42 @@ pub struct RvmConstants {
     /// Ring spacing in units of one blade passage (M1): 1 is the formula of the paper,
     /// N_b is one ring per rotor revolution (MODEL.md §3). Accepted 0.25 ..= 16.
     pub spacing_factor: f32,
+    /// p of (M9), 0 ..= 1: the share of the (P13) baseline's in-plane dilution that the ring
+    /// strength does not follow, Γ = k_Γ R V_h (ν + p (ν0(η, 0) − ν0(η, μ̄))). 0 is (P8) as the
+    /// paper writes it; 1 keeps the rings as strong in forward flight as in axial flight at the
+    /// same η (the blade's bound circulation is set by the thrust, not by μ̄).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub axial_strength: f32,
+    /// a of (M10), 0 ..= ½: the in-plane sweep of ring m is x_m = μ̄ s (m − a). 0 is (M1) as
+    /// the paper writes it; ½ places the ring at the mean age of the vorticity it stands for
+    /// (shed over one ring interval). Not fitted: fixed by that kinematic argument.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub in_plane_age_offset: f32,
 }
 
 impl RvmConstants {
     /// The paper's constants (MODEL.md §3 "Defaults from the paper").
-    pub const PAPER: RvmConstants =
-        RvmConstants { k_gamma: 0.13335, nu_peak: 2.5, eta_peak: -1.5, core_radius: 0.1034, spacing_factor: 1.0 };
+    pub const PAPER: RvmConstants = RvmConstants {
+        k_gamma: 0.13335,
+        nu_peak: 2.5,
+        eta_peak: -1.5,
+        core_radius: 0.1034,
+        spacing_factor: 1.0,
+        axial_strength: 0.0,
+        in_plane_age_offset: 0.0,
+    };
 
     /// The calibrated constants, the monitor's default: fitted by `host-sim calibrate` to the
     /// Castles & Gray data (N = 2) and to Johnson's 2005 zero-damping region on the Dauphin
     /// rotor (see README "Calibration"; the same values as `host-sim/presets/calibrated.toml`).
     pub const CALIBRATED: RvmConstants = RvmConstants {
-        k_gamma: 0.19613,
-        nu_peak: 2.21555,
-        eta_peak: -1.16724,
-        core_radius: 0.05083,
-        spacing_factor: 1.57281,
+        k_gamma: 0.20305,
+        nu_peak: 2.97540,
+        eta_peak: -1.64238,
+        core_radius: 0.05021,
+        spacing_factor: 2.33458,
+        axial_strength: 0.99998,
+        in_plane_age_offset: 0.5,
     };
 
     /// ν_ver,con of (P6) per unit η beyond ν: ν_ver,con = ν + conv_slope · η,
@@ -84,6 +104,10 @@ pub enum Field {
     Blades,
     /// [`RvmConstants::spacing_factor`].
     SpacingFactor,
+    /// [`RvmConstants::axial_strength`].
+    AxialStrength,
+    /// [`RvmConstants::in_plane_age_offset`].
+    InPlaneAgeOffset,
     /// κ of a comparison model (Johnson 2005, Leishman).
     Kappa,
     /// f, the VRS-increment scale of Johnson 2005.
@@ -101,6 +125,8 @@ impl Field {
             Field::Rings => "rings",
             Field::Blades => "blades",
             Field::SpacingFactor => "spacing_factor",
+            Field::AxialStrength => "axial_strength",
+            Field::InPlaneAgeOffset => "in_plane_age_offset",
             Field::Kappa => "kappa",
             Field::IncrementScale => "f",
         }
@@ -160,6 +186,10 @@ pub mod range {
     pub const BLADES: (u8, u8) = (2, 12);
     /// Spacing factor.
     pub const SPACING_FACTOR: (f32, f32) = (0.25, 16.0);
+    /// p of (M9): from (P8) (0) to the axial-flight strength (1).
+    pub const AXIAL_STRENGTH: (f32, f32) = (0.0, 1.0);
+    /// a of (M10): from the ring's newest vorticity (0, the paper) to its mean age (½).
+    pub const IN_PLANE_AGE_OFFSET: (f32, f32) = (0.0, 0.5);
     /// κ of the comparison models (induced-power factor).
     pub const KAPPA: (f32, f32) = (0.5, 2.0);
     /// f of Johnson 2005 (0 disables the VRS increment).
@@ -188,6 +218,8 @@ impl RvmConfig {
         check(Field::Rings, f32::from(self.rings), (0.0, MAX_RINGS as f32))?;
         check(Field::Blades, f32::from(self.blades), (f32::from(range::BLADES.0), f32::from(range::BLADES.1)))?;
         check(Field::SpacingFactor, c.spacing_factor, range::SPACING_FACTOR)?;
+        check(Field::AxialStrength, c.axial_strength, range::AXIAL_STRENGTH)?;
+        check(Field::InPlaneAgeOffset, c.in_plane_age_offset, range::IN_PLANE_AGE_OFFSET)?;
         let gain = f32::from(self.rings) * c.k_gamma * K_RING.lookup(0.0, c.core_radius).value;
         if gain >= range::MAX_LOOP_GAIN {
             return Err(ParamError::LoopGainTooLarge { gain, max: range::MAX_LOOP_GAIN });

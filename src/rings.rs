@@ -16,12 +16,14 @@ pub fn vertical_convection(nu: f32, eta: f32, conv_slope: f32) -> f32 {
     nu + conv_slope * eta
 }
 
-/// (M1) Position of ring m (1 = youngest) in rotor radii: (x_m, z_m) = (μ̄, ν_ver,con) · s · m,
-/// x swept aft in the disk plane, z positive below the disk — the components of the (P7)
-/// convection ν_con = sqrt(ν_ver,con² + μ̄²), whose magnitude is not needed itself.
-pub fn ring_position(m: usize, spacing: f32, mu_bar: f32, nu_ver_con: f32) -> (f32, f32) {
-    let d = spacing * m as f32;
-    (mu_bar * d, nu_ver_con * d)
+/// (M1) with (M10): position of ring m (1 = youngest) in rotor radii,
+/// x_m = μ̄ s (m − a) swept aft in the disk plane, z_m = ν_ver,con s m positive below the disk —
+/// the components of the (P7) convection ν_con = sqrt(ν_ver,con² + μ̄²). `age_offset` a is
+/// [`crate::params::RvmConstants::in_plane_age_offset`]: 0 is (M1) as the paper writes it, ½
+/// puts the ring at the mean age of the vorticity it stands for (M10).
+pub fn ring_position(m: usize, spacing: f32, mu_bar: f32, nu_ver_con: f32, age_offset: f32) -> (f32, f32) {
+    let age = m as f32;
+    (mu_bar * (spacing * (age - age_offset)), nu_ver_con * (spacing * age))
 }
 
 /// (M2) with core (M5): k_ring(x, z) for core radius δ/R = `core`, and its slopes ∂/∂x, ∂/∂z.

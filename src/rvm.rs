@@ -97,6 +97,8 @@ pub struct InflowSolution {
     pub nu: f32,
     /// ν0 from (P13), the baseline without rings.
     pub nu0: f32,
+    /// Γ / (R V_h) of every ring, (P8) with (M9): k_Γ (ν + δ); 0 without rings.
+    pub strength: f32,
     /// η + ν, total normalised flow through the disk (positive down).
     pub eta_plus_nu: f32,
     /// ∂ν/∂η at fixed μ̄ and C_T.
@@ -138,6 +140,7 @@ impl InflowSolution {
             mu_bar,
             nu,
             nu0: nu,
+            strength: 0.0,
             eta_plus_nu: eta + nu,
             nu_eta,
             nu_mu,
@@ -159,6 +162,7 @@ impl InflowSolution {
             mu_bar: f32::NAN,
             nu: f32::NAN,
             nu0: f32::NAN,
+            strength: f32::NAN,
             eta_plus_nu: f32::NAN,
             nu_eta: f32::NAN,
             nu_mu: f32::NAN,
@@ -168,6 +172,19 @@ impl InflowSolution {
             status: Status::INPUT_NOT_FINITE,
         }
     }
+}
+
+/// (M9) δ = p (ν0(η, 0) − ν0(η, μ̄)), the part of the ring strength Γ / (k_Γ R V_h) = ν + δ
+/// that the in-plane flow does not dilute, with ∂δ/∂η and ∂δ/∂μ̄. Zero for p = 0 ((P8)).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct StrengthOffset {
+    /// δ.
+    pub delta: f32,
+    /// ∂δ/∂η.
+    pub d_eta: f32,
+    /// ∂δ/∂μ̄.
+    pub d_mu: f32,
 }
 
 /// The sum over rings S = Σ k_ring(x_m, z_m) and its partial derivatives, at one ν.
@@ -233,20 +250,22 @@ impl RingVortexModel {
     fn ring_sum<const FULL: bool>(&self, nu: f32, eta: f32, mu: f32, spacing: f32) -> RingSum {
         let n = usize::from(self.config.rings);
         let core = self.config.constants.core_radius;
+        let age = self.config.constants.in_plane_age_offset;
         let mut out = RingSum { eta, mu, ..RingSum::default() };
         let nu_ver = vertical_convection(nu, eta, self.conv_slope);
         for m in 1..=MAX_RINGS {
             if m > n {
                 break;
             }
-            let (x, z) = ring_position(m, spacing, mu, nu_ver);
+            let (x, z) = ring_position(m, spacing, mu, nu_ver, age);
             let k = k_ring(x, z, core);
-            let dz = spacing * m as f32; // ∂z_m/∂ν; ∂z_m/∂η = conv_slope · dz; ∂x_m/∂μ̄ = dz
+            let dz = spacing * m as f32; // ∂z_m/∂ν; ∂z_m/∂η = conv_slope · dz
+            let dx = spacing * (m as f32 - age); // ∂x_m/∂μ̄
             out.sum += k.value;
             out.d_nu += k.d_b * dz;
             if FULL {
                 out.d_eta += k.d_b * dz * self.conv_slope;
-                out.d_mu += k.d_a * dz;
+                out.d_mu += k.d_a * dx;
                 out.outside |= k.outside;
                 if let Some(r) = out.rings.get_mut(m - 1) {
                     *r = Ring { x, z, k_ring: k.value };
@@ -256,27 +275,61 @@ impl RingVortexModel {
         out
     }
 
-    /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 and F'(ν) (with `FULL`, the whole ring sum too).
-    fn residual<const FULL: bool>(&self, nu: f32, nu0: f32, eta: f32, mu: f32, spacing: f32) -> (f32, f32, RingSum) {
+    /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 − k_Γ δ S(ν) (M3 with M9) and F'(ν) (with `FULL`, the
+    /// whole ring sum too).
+    #[allow(clippy::too_many_arguments)]
+    fn residual<const FULL: bool>(
+        &self,
+        nu: f32,
+        nu0: f32,
+        delta: f32,
+        eta: f32,
+        mu: f32,
+        spacing: f32,
+    ) -> (f32, f32, RingSum) {
         let kg = self.config.constants.k_gamma;
         let s = self.ring_sum::<FULL>(nu, eta, mu, spacing);
-        (nu * (1.0 - kg * s.sum) - nu0, 1.0 - kg * s.sum - kg * nu * s.d_nu, s)
+        (nu * (1.0 - kg * s.sum) - nu0 - kg * delta * s.sum, 1.0 - kg * s.sum - kg * (nu + delta) * s.d_nu, s)
+    }
+
+    /// (M9) δ and its slopes from the (P13) baseline at (η, μ̄) and at (η, 0).
+    pub fn strength_offset(&self, p13: &MomentumSolution, p13_axial: &MomentumSolution) -> StrengthOffset {
+        let p = self.config.constants.axial_strength;
+        StrengthOffset {
+            delta: p * (p13_axial.nu - p13.nu),
+            d_eta: p * (p13_axial.nu_eta - p13.nu_eta),
+            d_mu: -p * p13.nu_mu,
+        }
+    }
+
+    /// The root's bracket: ν = (ν0 + k_Γ δ S) / (1 − k_Γ S) rises with S (ν0 + δ > 0), so the
+    /// table's bounds on S give it.
+    fn bracket(&self, nu0: f32, delta: f32) -> (f32, f32) {
+        let kg = self.config.constants.k_gamma;
+        let n = f32::from(self.config.rings);
+        let at = |k: f32| (nu0 + kg * delta * n * k) / (1.0 - kg * n * k);
+        (at(self.k_min), at(self.k_max))
     }
 
     /// Solves (M3) at `point`. Never panics; non-finite inputs give NaN outputs flagged
     /// [`Status::INPUT_NOT_FINITE`], out-of-range inputs are clamped and flagged.
     pub fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution {
-        self.solve_with_baseline(point, choice, &momentum::solve(MassFlow::Augmented, point.eta, point.mu_bar))
+        let base = momentum::solve(MassFlow::Augmented, point.eta, point.mu_bar);
+        let axial = momentum::solve(MassFlow::Augmented, point.eta, 0.0);
+        self.solve_with_baseline(point, choice, &base, &self.strength_offset(&base, &axial))
     }
 
-    /// [`RingVortexModel::solve`] with the (P13) baseline already computed by the caller, who
-    /// solves several ring counts at one point: `base` must be `momentum::solve(
-    /// MassFlow::Augmented, point.eta, point.mu_bar)`.
+    /// [`RingVortexModel::solve`] with the baseline and the strength offset already computed by
+    /// the caller, who solves several ring counts at one point: `base` is normally
+    /// `momentum::solve(MassFlow::Augmented, point.eta, point.mu_bar)` (the blade-element
+    /// model passes its own baseline) and `offset` [`RingVortexModel::strength_offset`] of the
+    /// (P13) solutions at (η, μ̄) and (η, 0).
     pub fn solve_with_baseline(
         &self,
         point: FlightPoint,
         choice: RootChoice,
         base: &MomentumSolution,
+        offset: &StrengthOffset,
     ) -> InflowSolution {
         let (eta, s_eta) = limits::eta(point.eta);
         let (mu, s_mu) = limits::mu_bar(point.mu_bar);
@@ -289,7 +342,24 @@ impl RingVortexModel {
         if status.is_unusable() || base.status.is_unusable() {
             return InflowSolution::unusable(self.config.rings);
         }
-        self.solve_checked(eta, mu, ct, status, choice, base)
+        self.solve_checked(eta, mu, ct, status, choice, base, offset)
+    }
+
+    /// The baselines of the fixed-cost path at `point`: (P13) at (η, μ̄) and at (η, 0), each
+    /// continued from its previous root by [`momentum::track`] (NaN: none), and the (M9)
+    /// offset they give. The first carries the flags of both (pass it to
+    /// [`RingVortexModel::track`] with the offset); the second is returned so that its root can
+    /// be continued at the next sample.
+    pub fn track_baseline(
+        &self,
+        point: FlightPoint,
+        prev_nu0: f32,
+        prev_axial: f32,
+    ) -> (MomentumSolution, MomentumSolution, StrengthOffset) {
+        let base = momentum::track(MassFlow::Augmented, point.eta, point.mu_bar, prev_nu0);
+        let axial = momentum::track(MassFlow::Augmented, point.eta, 0.0, prev_axial);
+        let offset = self.strength_offset(&base, &axial);
+        (MomentumSolution { status: base.status | axial.status, ..base }, axial, offset)
     }
 
     /// (M3) at `point` continued from `prev_nu`, the root at a nearby earlier point (NaN: none;
@@ -301,9 +371,16 @@ impl RingVortexModel {
     /// [`TRACK_TOLERANCE`] · ν; until then [`Status::TRACKING`] is set). Following the
     /// previous root keeps the branch the rotor is on, as [`RootChoice::Near`] does; where
     /// that branch ends (a fold) the steps move to the remaining root.
-    /// `base` must be `momentum::solve` or `momentum::track` at the same (η, μ̄); its flags
-    /// carry over. Never panics; unusable inputs give NaN outputs as `solve`.
-    pub fn track(&self, point: FlightPoint, prev_nu: f32, base: &MomentumSolution) -> InflowSolution {
+    /// `base` must be `momentum::solve` or `momentum::track` at the same (η, μ̄), `offset`
+    /// [`RingVortexModel::strength_offset`] of it and of the same at (η, 0); the flags of
+    /// `base` carry over. Never panics; unusable inputs give NaN outputs as `solve`.
+    pub fn track(
+        &self,
+        point: FlightPoint,
+        prev_nu: f32,
+        base: &MomentumSolution,
+        offset: &StrengthOffset,
+    ) -> InflowSolution {
         let (eta, s_eta) = limits::eta(point.eta);
         let (mu, s_mu) = limits::mu_bar(point.mu_bar);
         let (ct, s_ct) = limits::ct(point.ct);
@@ -313,19 +390,17 @@ impl RingVortexModel {
         }
         let nu0 = base.nu;
         let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
-        let kg = self.config.constants.k_gamma;
-        let n = f32::from(self.config.rings);
-        let lo = nu0 / (1.0 - kg * n * self.k_min);
-        let hi = nu0 / (1.0 - kg * n * self.k_max);
+        let (lo, hi) = self.bracket(nu0, offset.delta);
         let x = limits::clamp(if prev_nu.is_finite() { prev_nu } else { nu0 }, lo, hi);
-        let (f, f_nu, s) = self.residual::<true>(x, nu0, eta, mu, spacing);
+        let (f, f_nu, s) = self.residual::<true>(x, nu0, offset.delta, eta, mu, spacing);
         let nu = crate::solver::safeguarded_step(x, f, f_nu, lo, hi);
         let settled = libm::fabsf(nu - x) <= TRACK_TOLERANCE * nu;
         let iterations = Iterations { momentum: base.iterations, rings: 1, scanned: false };
-        self.with_slopes(nu, x, f_nu, &s, base, iterations, status.with_if(Status::TRACKING, !settled))
+        self.with_slopes(nu, x, f_nu, &s, base, offset, iterations, status.with_if(Status::TRACKING, !settled))
     }
 
     /// The solve proper, on checked inputs.
+    #[allow(clippy::too_many_arguments)]
     fn solve_checked(
         &self,
         eta: f32,
@@ -334,26 +409,26 @@ impl RingVortexModel {
         mut status: Status,
         choice: RootChoice,
         base: &MomentumSolution,
+        offset: &StrengthOffset,
     ) -> InflowSolution {
         status |= base.status;
-        let nu0 = base.nu;
+        let (nu0, delta) = (base.nu, offset.delta);
         let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
         let kg = self.config.constants.k_gamma;
-        let n = f32::from(self.config.rings);
 
         // Bracket and uniqueness.
-        let mut lo = nu0 / (1.0 - kg * n * self.k_min);
-        let mut hi = nu0 / (1.0 - kg * n * self.k_max);
-        // F' = 1 − k_Γ S − k_Γ ν S' bounded from below over the bracket: positive means unique.
+        let (mut lo, mut hi) = self.bracket(nu0, delta);
+        // F' = 1 − k_Γ S − k_Γ (ν + δ) S' bounded from below over the bracket: positive means
+        // unique.
         let (_, s_max, slope) = self.ring_bounds(lo, hi, eta, mu, spacing);
-        let min_slope = 1.0 - kg * s_max.max(0.0) - kg * hi * slope;
+        let min_slope = 1.0 - kg * s_max.max(0.0) - kg * (hi + delta).max(0.0) * slope;
         let mut scanned = false;
         // F rises through the root on the proven-unique bracket; a root the scan picks may be
         // a falling crossing (the middle one of three), solved as the root of −F.
         let mut sign = 1.0_f32;
         if min_slope <= 0.0 {
             scanned = true;
-            let (a, b, roots, rising) = self.scan(lo, hi, nu0, eta, mu, spacing, choice);
+            let (a, b, roots, rising) = self.scan(lo, hi, nu0, delta, eta, mu, spacing, choice);
             lo = a;
             hi = b;
             sign = if rising { 1.0 } else { -1.0 };
@@ -367,7 +442,7 @@ impl RingVortexModel {
         };
         let root = bracketed_newton(
             |nu| {
-                let (f, df, _) = self.residual::<false>(nu, nu0, eta, mu, spacing);
+                let (f, df, _) = self.residual::<false>(nu, nu0, delta, eta, mu, spacing);
                 (sign * f, sign * df)
             },
             start,
@@ -377,18 +452,18 @@ impl RingVortexModel {
             TOLERANCE,
         );
         let (nu, iterations) = (root.x, root.iterations);
-        let (f, f_nu, s) = self.residual::<true>(nu, nu0, eta, mu, spacing);
+        let (f, f_nu, s) = self.residual::<true>(nu, nu0, delta, eta, mu, spacing);
         // Whatever the iteration did, a value that does not solve (M3) is flagged.
         let converged = root.converged && libm::fabsf(f) <= RESIDUAL_TOLERANCE * nu0;
         status = status.with_if(Status::NOT_CONVERGED, !converged);
 
         let iterations = Iterations { momentum: base.iterations, rings: iterations, scanned };
-        self.with_slopes(nu, nu, f_nu, &s, base, iterations, status)
+        self.with_slopes(nu, nu, f_nu, &s, base, offset, iterations, status)
     }
 
     /// The solution with root (or latest iterate) `nu`, its slopes ν_η, ν_μ from the implicit
-    /// derivatives of F(ν, η, μ̄) = ν (1 − k_Γ S) − ν0(η, μ̄) = 0 evaluated at `x` (F'(x) =
-    /// `f_nu`, ring sum `s`), and the rings at `x`.
+    /// derivatives of F(ν, η, μ̄) = ν − ν0(η, μ̄) − k_Γ (ν + δ(η, μ̄)) S = 0 evaluated at `x`
+    /// (F'(x) = `f_nu`, ring sum `s`), and the rings at `x`.
     #[allow(clippy::too_many_arguments)]
     fn with_slopes(
         &self,
@@ -397,18 +472,21 @@ impl RingVortexModel {
         f_nu: f32,
         s: &RingSum,
         base: &MomentumSolution,
+        offset: &StrengthOffset,
         iterations: Iterations,
         status: Status,
     ) -> InflowSolution {
         let kg = self.config.constants.k_gamma;
         let f_nu = if libm::fabsf(f_nu) < 1e-6 { 1e-6 } else { f_nu };
-        let f_eta = -kg * x * s.d_eta - base.nu_eta;
-        let f_mu = -kg * x * s.d_mu - base.nu_mu;
+        let g = x + offset.delta;
+        let f_eta = -kg * g * s.d_eta - kg * s.sum * offset.d_eta - base.nu_eta;
+        let f_mu = -kg * g * s.d_mu - kg * s.sum * offset.d_mu - base.nu_mu;
         InflowSolution {
             eta: s.eta,
             mu_bar: s.mu,
             nu,
             nu0: base.nu,
+            strength: kg * (nu + offset.delta),
             eta_plus_nu: s.eta + nu,
             nu_eta: -f_eta / f_nu,
             nu_mu: -f_mu / f_nu,
@@ -460,6 +538,7 @@ impl RingVortexModel {
         lo: f32,
         hi: f32,
         nu0: f32,
+        delta: f32,
         eta: f32,
         mu: f32,
         spacing: f32,
@@ -467,14 +546,14 @@ impl RingVortexModel {
     ) -> (f32, f32, u8, bool) {
         let h = (hi - lo) / SCAN_INTERVALS as f32;
         let mut prev_nu = lo;
-        let mut prev_f = self.residual::<false>(lo, nu0, eta, mu, spacing).0;
+        let mut prev_f = self.residual::<false>(lo, nu0, delta, eta, mu, spacing).0;
         let mut roots = 0u8;
         let mut best = (lo, hi);
         let mut rising = true;
         let mut best_dist = f32::INFINITY;
         for i in 1..=SCAN_INTERVALS {
             let nu = if i == SCAN_INTERVALS { hi } else { lo + h * i as f32 };
-            let f = self.residual::<false>(nu, nu0, eta, mu, spacing).0;
+            let f = self.residual::<false>(nu, nu0, delta, eta, mu, spacing).0;
             if (prev_f <= 0.0) != (f <= 0.0) || (i == SCAN_INTERVALS && roots == 0) {
                 roots = roots.saturating_add(1);
                 let dist = match choice {

@@ -67,10 +67,10 @@ proptest! {
     #[test]
     fn configuration_is_accepted_or_rejected_with_a_named_field(
         k_gamma in any_f32(), nu_peak in any_f32(), eta_peak in any_f32(), core in any_f32(),
-        rings in any::<u8>(), blades in any::<u8>(), spacing in any_f32(),
+        rings in any::<u8>(), blades in any::<u8>(), spacing in any_f32(), axial in any_f32(), age in any_f32(),
     ) {
         let cfg = RvmConfig {
-            constants: RvmConstants { k_gamma, nu_peak, eta_peak, core_radius: core, spacing_factor: spacing },
+            constants: RvmConstants { k_gamma, nu_peak, eta_peak, core_radius: core, spacing_factor: spacing, axial_strength: axial, in_plane_age_offset: age },
             rings, blades,
         };
         match RingVortexModel::new(cfg) {
@@ -82,6 +82,7 @@ proptest! {
                 let v = match field {
                     Field::KGamma => k_gamma, Field::NuPeak => nu_peak, Field::EtaPeak => eta_peak,
                     Field::CoreRadius => core, Field::SpacingFactor => spacing,
+                    Field::AxialStrength => axial, Field::InPlaneAgeOffset => age,
                     Field::Rings => f32::from(rings), Field::Blades => f32::from(blades),
                     Field::Kappa | Field::IncrementScale => return Err(TestCaseError::fail("not an RVM field")),
                 };
@@ -154,14 +155,16 @@ proptest! {
     /// previous root was (the step stays in the root's bracket).
     #[test]
     fn tracking_steps_never_panic(
-        eta in any_f32(), mu in any_f32(), ct in any_f32(), prev0 in any_f32(), prev in any_f32(),
-        rings in 0u8..=4, calibrated in any::<bool>(),
+        eta in any_f32(), mu in any_f32(), ct in any_f32(), prev0 in any_f32(), prev_axial in any_f32(),
+        prev in any_f32(), rings in 0u8..=4, calibrated in any::<bool>(),
     ) {
         let constants = if calibrated { RvmConstants::CALIBRATED } else { RvmConstants::PAPER };
         let model = RingVortexModel::new(RvmConfig { constants, rings, blades: 4 }).unwrap();
-        let base = momentum::track(MassFlow::Augmented, eta, mu, prev0);
+        let point = FlightPoint { eta, mu_bar: mu, ct };
+        let (base, _, offset) = model.track_baseline(point, prev0, prev_axial);
         prop_assert!(!base.nu.is_nan() || base.status.is_unusable(), "silent NaN in (P13) tracking");
-        let s = model.track(FlightPoint { eta, mu_bar: mu, ct }, prev, &base);
+        prop_assert!(!offset.delta.is_nan() || base.status.is_unusable(), "silent NaN in the (M9) offset");
+        let s = model.track(point, prev, &base, &offset);
         if s.status.is_unusable() {
             prop_assert!(s.nu.is_nan());
         } else {

@@ -34,13 +34,13 @@ fn case() -> impl Strategy<Value = Case> {
             (0.0f32..1.0, 0.5f32..5.0, -3.0f32..-0.5, 0.01f32..1.0, 0.25f32..16.0),
             (0.15f32..0.4, 0.5f32..5.0, -2.0f32..-0.8, 0.03f32..0.5, 1.0f32..16.0),
         ],
-        (0.001f32..0.04, 0.3f32..1.5),
+        (0.001f32..0.04, 0.3f32..1.5, 0.0f32..1.0, 0.0f32..0.5),
     )
         .prop_map(
             |(
                 (radius_m, blades, solidity, lift, twist_rad, tip),
                 (k, nu_peak, eta_peak, core, spacing),
-                (ct, density),
+                (ct, density, axial_strength, in_plane_age_offset),
             )| {
                 Case {
                     rotor: Rotor {
@@ -57,6 +57,8 @@ fn case() -> impl Strategy<Value = Case> {
                         eta_peak,
                         core_radius: core.max(vrs_monitor::params::range::CORE_RADIUS.0),
                         spacing_factor: spacing,
+                        axial_strength,
+                        in_plane_age_offset,
                     },
                     ct,
                     density,
@@ -116,9 +118,12 @@ fn warning_lies_inside_caution() {
         let m = match Monitor::new(cfg) {
             Ok(m) => m,
             // Refused configurations are the typed errors' business, not this property's.
-            Err(ConfigError::Model(_) | ConfigError::OutOfRange { .. } | ConfigError::UnstableNearHover { .. }) => {
-                return Ok(false)
-            }
+            Err(
+                ConfigError::Rotor(_)
+                | ConfigError::Model(_)
+                | ConfigError::OutOfRange { .. }
+                | ConfigError::UnstableNearHover { .. },
+            ) => return Ok(false),
             Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
         };
         let (w, k) = (m.warning_boundary(), m.caution_boundary());
@@ -189,8 +194,9 @@ fn unflagged_roots_solve_the_ring_equation() {
                 let (e, m, ct, nu) = (f64::from(eta), f64::from(mu_bar), f64::from(c.ct), f64::from(s.nu));
                 let nu0 = p13(e, m);
                 let k = f64::from(c.constants.k_gamma);
-                let f = nu * (1.0 - k * reference.ring_sum(nu, e, m, ct)) - nu0;
-                let tol = k * nu * f64::from(rings) * 1e-3 + 2e-5 * nu0;
+                let delta = reference.strength_offset(e, m);
+                let f = nu - nu0 - k * (nu + delta) * reference.ring_sum(nu, e, m, ct);
+                let tol = k * (nu + delta.abs()) * f64::from(rings) * 1e-3 + 2e-5 * nu0;
                 prop_assert!(
                     f.abs() <= tol,
                     "{choice:?} at {p:?}: nu {nu}, |F| {:.2e} > {tol:.2e} ({:?})",

@@ -74,6 +74,7 @@ fn solution(eta: f64, mu: f64, nu: f64, nu_eta: f64, nu_mu: f64) -> InflowSoluti
         mu_bar: mu as f32,
         nu: nu as f32,
         nu0: f32::NAN,
+        strength: f32::NAN,
         eta_plus_nu: (eta + nu) as f32,
         nu_eta: nu_eta as f32,
         nu_mu: nu_mu as f32,
@@ -130,6 +131,8 @@ fn m7_matches_finite_difference_of_the_steady_solution() {
         rings: 2,
         blades: 4,
         spacing_factor: c.spacing_factor as f64,
+        axial_strength: c.axial_strength as f64,
+        in_plane_age_offset: c.in_plane_age_offset as f64,
     };
     let p13 = |e: f64, m: f64| reference::p13(e, m);
     let ring = |e: f64, m: f64| rvm.solve(e, m, ct0).nu;

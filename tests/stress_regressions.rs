@@ -43,16 +43,22 @@ fn eta(e: f32) -> Inputs {
     vz(e * vh, 0.0)
 }
 
-/// Defect 1: raw Warning and raw Caution alternating every sample (the stress test's V_z pair)
-/// is "at least Caution" throughout: Caution must show after entry_s (1 s = 50 samples; shown at
-/// the 51st sample of the run, 1.00 s after its first), not Clear for 10 s.
+/// Defect 1: raw Warning and raw Caution alternating every sample (the stress test's pair,
+/// −5.553 / −5.314 m/s, straddled the Warning entry of its calibration; here the pair is
+/// placed 0.12 m/s either side of the shipped calibration's Warning entry at V_x = 0, inside
+/// the Caution region) is "at least Caution" throughout: Caution must show after entry_s
+/// (1 s = 50 samples; shown at the 51st sample of the run, 1.00 s after its first), not Clear
+/// for 10 s.
 #[test]
 fn alternating_warning_and_caution_escalates_to_caution() {
     let mut m = dauphin();
+    let vh = MonitorConfig::DAUPHIN.rotor.hover_induced_velocity_m_s(3500.0 * G, 1.225);
+    let (entry, _) = m.warning_boundary().interval(0.0).expect("a Warning region at V_x = 0");
+    let (warning_vz, caution_vz) = (entry * vh - 0.12, entry * vh + 0.12);
     assert_eq!(m.update(0.02, &vz(0.0, 0.0)).level, AlertLevel::Clear);
     let mut first_caution = None;
     for k in 0..500 {
-        let v = if k % 2 == 0 { -5.552697 } else { -5.314203 };
+        let v = if k % 2 == 0 { warning_vz } else { caution_vz };
         let o = m.update(0.02, &vz(v, 0.0));
         assert_eq!(o.raw_level, if k % 2 == 0 { AlertLevel::Warning } else { AlertLevel::Caution }, "sample {k}");
         assert_ne!(o.level, AlertLevel::Warning, "Warning never persisted 1 s, sample {k}");
@@ -214,6 +220,8 @@ fn warning_is_inside_caution_for_the_reproducer() {
         eta_peak: -1.3945287,
         core_radius: 0.4833709,
         spacing_factor: 16.0,
+        axial_strength: 0.0,
+        in_plane_age_offset: 0.0,
     };
     let config = MonitorConfig {
         rotor,
@@ -263,6 +271,8 @@ const STRESS_TEST_CONSTANTS: RvmConstants = RvmConstants {
     eta_peak: -1.32426,
     core_radius: 0.06712,
     spacing_factor: 1.89483,
+    axial_strength: 0.0,
+    in_plane_age_offset: 0.0,
 };
 
 /// Defect 6: `RootChoice::Near` at a point with three roots returned a non-root unflagged.

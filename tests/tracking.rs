@@ -30,13 +30,13 @@ const NU_BUDGET: f64 = 5.4e-4;
 /// `steps` tracked updates at one point from a cold start; returns the last solution and the
 /// number of updates until TRACKING cleared (None: never).
 fn settle(m: &RingVortexModel, p: FlightPoint, steps: usize) -> (InflowSolution, Option<usize>) {
-    let (mut nu0, mut nu) = (f32::NAN, f32::NAN);
+    let (mut nu0, mut axial, mut nu) = (f32::NAN, f32::NAN, f32::NAN);
     let mut settled = None;
     let mut s = None;
     for k in 1..=steps {
-        let base = momentum::track(MassFlow::Augmented, p.eta, p.mu_bar, nu0);
-        nu0 = base.nu;
-        let t = m.track(p, nu, &base);
+        let (base, ax, offset) = m.track_baseline(p, nu0, axial);
+        (nu0, axial) = (base.nu, ax.nu);
+        let t = m.track(p, nu, &base, &offset);
         nu = t.nu;
         if settled.is_none() && !t.status.contains(Status::TRACKING) {
             settled = Some(k);
@@ -119,13 +119,13 @@ fn tracking_settles_on_the_reference_solution() {
 fn tracking_follows_a_descent() {
     for rings in [2u8, 3] {
         let (m, r) = (model(RvmConstants::CALIBRATED, rings), reference(RvmConstants::CALIBRATED, rings));
-        let (mut nu0, mut nu) = (f32::NAN, f32::NAN);
+        let (mut nu0, mut axial, mut nu) = (f32::NAN, f32::NAN, f32::NAN);
         let (mut worst, mut off) = (0.0f64, 0usize);
         for k in 0..=5000 {
             let p = FlightPoint { eta: -6e-4 * k as f32, mu_bar: 0.3, ct: CT };
-            let base = momentum::track(MassFlow::Augmented, p.eta, p.mu_bar, nu0);
-            nu0 = base.nu;
-            let t = m.track(p, nu, &base);
+            let (base, ax, offset) = m.track_baseline(p, nu0, axial);
+            (nu0, axial) = (base.nu, ax.nu);
+            let t = m.track(p, nu, &base, &offset);
             nu = t.nu;
             if k < 12 || k % 5 != 0 {
                 continue; // cold start; sampled every fifth update

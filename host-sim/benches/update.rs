@@ -109,9 +109,9 @@ fn benches(c: &mut Criterion) {
     let p = FlightPoint { eta: -0.9, mu_bar: 0.1, ct: 0.0068 };
     c.bench_function("rvm_solve/n2_vrs", |b| b.iter(|| model.solve(black_box(p), RootChoice::HoverSide)));
     // The monitor's fixed-cost step at the same point, continued from its root.
-    let base = vrs_monitor::momentum::solve(vrs_monitor::momentum::MassFlow::Augmented, p.eta, p.mu_bar);
+    let (base, _, offset) = model.track_baseline(p, f32::NAN, f32::NAN);
     let root = model.solve(p, RootChoice::HoverSide).nu;
-    c.bench_function("rvm_track/n2_vrs", |b| b.iter(|| model.track(black_box(p), black_box(root), &base)));
+    c.bench_function("rvm_track/n2_vrs", |b| b.iter(|| model.track(black_box(p), black_box(root), &base, &offset)));
     let core = RvmConstants::CALIBRATED.core_radius;
     c.bench_function("k_ring/table", |b| b.iter(|| k_ring(black_box(0.3), black_box(0.1), core)));
     c.bench_function("k_ring/direct_f32", |b| b.iter(|| k_ring_direct_f32(black_box(0.3), black_box(0.1), core)));

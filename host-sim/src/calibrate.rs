@@ -45,11 +45,18 @@ pub struct Args {
 }
 
 /// Fitted parameters and their search ranges (physical limits, see README "Calibration").
-pub const NAMES: [&str; 5] = ["k_gamma", "nu_peak", "eta_peak", "core_radius", "spacing_factor"];
-pub const LOWER: [f64; 5] = [0.02, 1.5, -2.2, 0.05, 0.5];
-pub const UPPER: [f64; 5] = [0.35, 4.0, -0.8, 0.4, 4.0];
-/// μ̄ samples of the boundary target.
-pub const MU_SAMPLES: [f32; 13] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2];
+pub const NAMES: [&str; 6] = ["k_gamma", "nu_peak", "eta_peak", "core_radius", "spacing_factor", "axial_strength"];
+pub const LOWER: [f64; 6] = [0.02, 1.5, -2.2, 0.05, 0.5, 0.0];
+pub const UPPER: [f64; 6] = [0.35, 4.0, -0.8, 0.4, 4.0, 1.0];
+/// a of (M10), not fitted: the mean age of a ring's vorticity (MODEL.md §3).
+pub const IN_PLANE_AGE_OFFSET: f32 = 0.5;
+/// Samples of the boundary target: μ̄ = 0, 0.025, …, 1.2. Dense, so that the target changes
+/// little when a region's closure moves between samples (each sample is a table lookup).
+pub const MU_SAMPLES: usize = 49;
+/// μ̄ of sample `i`.
+fn mu_sample(i: usize) -> f32 {
+    0.025 * i as f32
+}
 /// N = 3 entry at μ̄ = 0 must stay below this η (hover and slow descents Clear), with margin.
 pub const HOVER_CLEAR_ETA: f32 = -0.2;
 /// Weight of the hover-Clear term (a hard requirement, so heavily weighted).
@@ -57,14 +64,35 @@ const HOVER_WEIGHT: f32 = 10.0;
 /// Weight of the "fill Johnson's region" pull relative to the "stay inside" terms.
 const FILL_WEIGHT: f32 = 0.3;
 
-fn constants(p: &[f64]) -> RvmConstants {
-    RvmConstants {
-        k_gamma: p[0] as f32,
-        nu_peak: p[1] as f32,
-        eta_peak: p[2] as f32,
-        core_radius: p[3] as f32,
-        spacing_factor: p[4] as f32,
+/// The forward-flight terms of the fitted model (MODEL.md (M9), (M10)).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Mechanism {
+    /// Whether p of (M9) is fitted (false: p = 0, the paper's (P8)).
+    pub fit_axial_strength: bool,
+    /// a of (M10), held fixed.
+    pub in_plane_age_offset: f32,
+}
+
+impl Mechanism {
+    /// The monitor's model: (M9) fitted, (M10) at the mean age.
+    pub const ADOPTED: Mechanism = Mechanism { fit_axial_strength: true, in_plane_age_offset: IN_PLANE_AGE_OFFSET };
+
+    /// The constants of parameter vector `p` (order of [`NAMES`]).
+    pub fn constants(&self, p: &[f64]) -> RvmConstants {
+        RvmConstants {
+            k_gamma: p[0] as f32,
+            nu_peak: p[1] as f32,
+            eta_peak: p[2] as f32,
+            core_radius: p[3] as f32,
+            spacing_factor: p[4] as f32,
+            axial_strength: if self.fit_axial_strength { p[5] as f32 } else { 0.0 },
+            in_plane_age_offset: self.in_plane_age_offset,
+        }
     }
+}
+
+fn constants(p: &[f64]) -> RvmConstants {
+    Mechanism::ADOPTED.constants(p)
 }
 
 /// Residuals of one parameter set.
@@ -90,6 +118,7 @@ pub struct Problem {
     pub points: Vec<(f32, f32, f32)>, // (η, C_T, λ1)
     pub rotor: RotorPreset,
     pub boundary_weight: f64,
+    pub mechanism: Mechanism,
 }
 
 impl Problem {
@@ -99,7 +128,7 @@ impl Problem {
             .filter(|p| p.lambda2 <= 2.4)
             .filter_map(|p| p.lambda1_thrust.map(|l1| (-p.lambda2 as f32, p.ct as f32, l1 as f32)))
             .collect();
-        Problem { points, rotor, boundary_weight }
+        Problem { points, rotor, boundary_weight, mechanism: Mechanism::ADOPTED }
     }
 
     /// Residuals of `c`, or the configuration error.
@@ -142,7 +171,7 @@ pub fn boundary_terms(t2: &RegionTable, t3: &RegionTable) -> (Vec<f32>, bool) {
     let mut terms = Vec::new();
     let mut nested = true;
     let asym = |d: f32| if d > 0.0 { d } else { FILL_WEIGHT * d };
-    for &mu in &MU_SAMPLES {
+    for mu in (0..MU_SAMPLES).map(mu_sample) {
         let (i2, i3) = (t2.interval(mu), t3.interval(mu));
         if let Some((e2, x2)) = i2 {
             match i3 {
@@ -199,7 +228,7 @@ impl CostFunction for Problem {
         if let Some(penalty) = outside_penalty(p) {
             return Ok(penalty);
         }
-        Ok(match self.residuals(constants(p)) {
+        Ok(match self.residuals(self.mechanism.constants(p)) {
             Ok(r) => r.castles_gray_rms.powi(2) + self.boundary_weight * r.boundary_rms.powi(2),
             Err(_) => 10.0,
         })
@@ -210,10 +239,10 @@ impl CostFunction for Problem {
 /// exploratory points, and one-ring-per-revolution spacing.
 pub fn starts() -> Vec<Vec<f64>> {
     vec![
-        vec![0.13335, 2.5, -1.5, 0.1034, 1.0],
-        vec![0.28, 2.5, -1.5, 0.1034, 1.0],
-        vec![0.22, 2.5, -1.2, 0.1034, 1.0],
-        vec![0.13335, 2.5, -1.5, 0.1034, 4.0],
+        vec![0.13335, 2.5, -1.5, 0.1034, 1.0, 0.5],
+        vec![0.28, 2.5, -1.5, 0.1034, 1.0, 0.5],
+        vec![0.22, 2.5, -1.2, 0.1034, 1.0, 0.5],
+        vec![0.13335, 2.5, -1.5, 0.1034, 4.0, 0.5],
     ]
 }
 
@@ -256,9 +285,21 @@ fn fit_all<P: CostFunction<Param = Vec<f64>, Output = f64>>(
     results.into_iter().collect()
 }
 
+/// The default calibration's fit: the best start's parameters and cost, and every start's
+/// result (multi-start Nelder–Mead, [`starts`]).
+#[allow(clippy::type_complexity)]
+pub fn fit_best(
+    make: impl Fn() -> Problem + Sync,
+    iterations: u64,
+) -> Result<(Vec<f64>, f64, Vec<(Vec<f64>, f64)>), String> {
+    let results = fit_all(make, iterations, 1e-7)?;
+    let (best, cost) = results.iter().min_by(|x, y| x.1.total_cmp(&y.1)).cloned().ok_or("no start")?;
+    Ok((best, cost, results))
+}
+
 #[derive(Serialize)]
 struct Out {
-    constants: [(String, f64); 5],
+    constants: [(String, f64); 6],
     cost: f64,
     residuals: Residuals,
     paper_residuals: Residuals,
@@ -275,8 +316,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let rotor = presets::rotor("dauphin")?;
     let make = || Problem::new(&points, rotor.clone(), a.boundary_weight);
-    let results = fit_all(make, a.iterations, 1e-7)?;
-    let (best, cost) = results.iter().min_by(|x, y| x.1.total_cmp(&y.1)).cloned().ok_or("no start")?;
+    let (best, cost, results) = fit_best(make, a.iterations)?;
     let problem = make();
     let c = constants(&best);
     let residuals = problem.residuals(c)?;
@@ -336,7 +376,8 @@ fn preset_toml(c: RvmConstants, r: &Residuals, data: &str, a: &Args) -> String {
          # Targets: (a) Castles & Gray λ1 (thrust), N = 2, data {data}; (b) the Dauphin boundary\n\
          # against Johnson's 2005 zero-damping region (N = 2 inside, N = 3 around, hover Clear).\n\
          name = \"calibrated\"\n\
-         k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\n\n\
+         k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\naxial_strength = {:.5}\n\
+         # not fitted (MODEL.md (M10)):\nin_plane_age_offset = {}\n\n\
          [calibration]\n\
          castles_gray_rms = {:.5}\ncastles_gray_points = {}\nboundary_rms = {:.5}\n\
          n2_entry_at_0 = {}\nn2_exit_at_0 = {}\nn3_entry_at_0 = {}\nn3_exit_at_0 = {}\n\
@@ -348,6 +389,8 @@ fn preset_toml(c: RvmConstants, r: &Residuals, data: &str, a: &Args) -> String {
         c.eta_peak,
         c.core_radius,
         c.spacing_factor,
+        c.axial_strength,
+        c.in_plane_age_offset,
         r.castles_gray_rms,
         r.castles_gray_points,
         r.boundary_rms,
@@ -421,7 +464,7 @@ impl CostFunction for BemtProblem {
 struct BemtOut {
     target: &'static str,
     bemt_preset: String,
-    constants: [(String, f64); 5],
+    constants: [(String, f64); 6],
     rms: f64,
     rms_n2_n3: [f64; 2],
     rms_with_bemt_constants: [f64; 2],
@@ -444,7 +487,7 @@ fn run_bemt(a: &Args) -> Result<(), String> {
          # Target: the blade-element rotor with rings and the three-state inflow (constants {}), Castles & Gray\n\
          # rotor, C_T {BEMT_CT}, N = 2 and 3, eta 0.5 .. -2.4; RMS of nu {rms:.5} (N = 2 {:.5}, N = 3 {:.5}).\n\
          name = \"bemt-fit\"\n\
-         k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\n",
+         k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\naxial_strength = {:.5}\nin_plane_age_offset = {}\n",
         a.bemt_preset,
         a.iterations,
         bemt.name,
@@ -454,7 +497,9 @@ fn run_bemt(a: &Args) -> Result<(), String> {
         c.nu_peak,
         c.eta_peak,
         c.core_radius,
-        c.spacing_factor
+        c.spacing_factor,
+        c.axial_strength,
+        c.in_plane_age_offset
     );
     if let Some(dir) = a.out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

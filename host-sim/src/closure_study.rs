@@ -1,98 +1,87 @@
 //! `host-sim closure-study`: why the reduced model's VRS regions close where they do in μ̄
-//! (issue #12, item 1). Each candidate mechanism is a variant of (M3) evaluated here in f64
-//! with the crate's k_ring table (the same data as the crate), at the calibrated constants on
-//! the Dauphin rotor; no variant is recalibrated, so a row shows what that mechanism alone does
-//! to today's model. The variants are hypotheses under study, not the model: the crate keeps
-//! (M3) as MODEL.md states it.
+//! (issue #12, item 1), on the Dauphin rotor. Two tables:
+//! 1. **Mechanisms, each recalibrated**: the crate's model with or without (M9) (ring strength
+//!    tied to the axial-flight inflow, p fitted) and (M10) (in-plane sweep at the ring's mean
+//!    age), every variant fitted by `host-sim calibrate`'s own problem (Castles & Gray plus
+//!    Johnson's zero-damping region, same starts and iterations), so a row shows what the
+//!    mechanism can reach, not what it does to someone else's constants.
+//! 2. **Diagnostics at the adopted constants**, f64 variants of (M3) with the crate's k_ring
+//!    table: the adopted model itself (a check against table 1), without the aft sweep, with
+//!    the (P13) baseline frozen at μ̄ = 0, and with the ring strength fixed at the blade's
+//!    bound circulation (no free constant).
 //!
-//! Rows: today's model; two diagnostics that switch off one μ̄ dependence each (the rings' aft
-//! sweep, the (P13) baseline's μ̄); ring strength tied to the blade's bound circulation or to
-//! the axial inflow; ring centres at the mean age of their vorticity. The coupled heave–inflow
-//! criterion and the seven-state inflow are stated in the text (README "Why the boundary
-//! closes where it does").
+//! The coupled heave–inflow criterion is shown equal to the quasi-steady one by
+//! `tests/stability.rs`; the seven-state inflow is not built (README "Why the boundary closes
+//! where it does").
 
+use crate::calibrate::{self, Mechanism, Problem};
 use crate::castles_gray;
+use crate::presets;
 use clap::Args as ClapArgs;
 use serde::Serialize;
-use vrs_monitor::params::RvmConstants;
+use vrs_monitor::params::{RvmConfig, RvmConstants};
 use vrs_monitor::rings::k_ring;
+use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
 use vrs_tables_gen::reference::p13;
 
 #[derive(ClapArgs)]
 pub struct Args {
+    /// Nelder–Mead iterations per start of each recalibration (1–10000; `calibrate`'s default).
+    #[arg(long, default_value_t = 250, value_parser = clap::value_parser!(u64).range(1..=10_000))]
+    pub iterations: u64,
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
 }
 
-/// How strong a ring is, Γ / (R V_h) = k_Γ · G.
+/// How strong a ring is, Γ / (R V_h).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Strength {
-    /// (P8): G = ν, the total induced velocity.
-    InducedVelocity,
-    /// G = ν · ν0(η, 0) / ν0(η, μ̄): the induced velocity without the in-plane flow's dilution
-    /// of the baseline (identical to (P8) at μ̄ = 0).
-    AxialInflow,
+    /// (P8) with (M9): k_Γ (ν + p (ν0(η, 0) − ν0(η, μ̄))), the model's own.
+    Model,
     /// Γ / (R V_h) = 2 s: the tip vortex of `spacing_factor` blade passages at the bound
     /// circulation of uniform loading, Γ_b = 2T / (ρ N_b Ω R²), i.e. Γ_b / (R V_h) = 4π
-    /// sqrt(C_T / 2) / N_b (no free constant; fixed by thrust, so constant in μ̄).
+    /// sqrt(C_T / 2) / N_b (no free constant; fixed by thrust, so constant in μ̄ and η).
     BoundCirculation,
 }
 
-/// One variant of the reduced model.
+/// One diagnostic variant of the reduced model.
 #[derive(Clone, Copy, Debug)]
 struct Variant {
     name: &'static str,
     strength: Strength,
-    /// Aft sweep x_m = μ̄ s (m − age_offset); None: no sweep (diagnostic).
-    age_offset: Option<f64>,
-    /// (P13) evaluated at the real μ̄ (false: at μ̄ = 0, diagnostic).
+    /// Aft sweep as (M10) with the constants' a; false: no sweep, x_m = 0.
+    sweep: bool,
+    /// (P13) evaluated at the real μ̄ (false: at μ̄ = 0).
     baseline_mu: bool,
 }
 
-const VARIANTS: [Variant; 7] = [
+const VARIANTS: [Variant; 4] = [
     Variant {
-        name: "today: (P8) strength, free-stream sweep",
-        strength: Strength::InducedVelocity,
-        age_offset: Some(0.0),
+        name: "adopted model (check against table 1)",
+        strength: Strength::Model,
+        sweep: true,
         baseline_mu: true,
     },
-    Variant {
-        name: "diagnostic: no aft sweep (x_m = 0)",
-        strength: Strength::InducedVelocity,
-        age_offset: None,
-        baseline_mu: true,
-    },
-    Variant {
-        name: "diagnostic: (P13) baseline at mu_bar = 0",
-        strength: Strength::InducedVelocity,
-        age_offset: Some(0.0),
-        baseline_mu: false,
-    },
+    Variant { name: "no aft sweep (x_m = 0)", strength: Strength::Model, sweep: false, baseline_mu: true },
+    Variant { name: "(P13) baseline at mu_bar = 0", strength: Strength::Model, sweep: true, baseline_mu: false },
     Variant {
         name: "strength = bound circulation (2 s)",
         strength: Strength::BoundCirculation,
-        age_offset: Some(0.0),
+        sweep: true,
         baseline_mu: true,
     },
-    Variant {
-        name: "strength tied to the axial inflow",
-        strength: Strength::AxialInflow,
-        age_offset: Some(0.0),
-        baseline_mu: true,
-    },
-    Variant {
-        name: "ring centre at mean vorticity age (m - 1/2)",
-        strength: Strength::InducedVelocity,
-        age_offset: Some(0.5),
-        baseline_mu: true,
-    },
-    Variant {
-        name: "axial-inflow strength + mean age",
-        strength: Strength::AxialInflow,
-        age_offset: Some(0.5),
-        baseline_mu: true,
-    },
+];
+
+/// The recalibrated mechanisms of table 1.
+const MECHANISMS: [(&str, Mechanism); 4] = [
+    (
+        "(P8) strength, (M1) sweep: the model before issue 12",
+        Mechanism { fit_axial_strength: false, in_plane_age_offset: 0.0 },
+    ),
+    ("(M9) axial-flight strength, p fitted", Mechanism { fit_axial_strength: true, in_plane_age_offset: 0.0 }),
+    ("(M10) sweep at the mean age, a = 1/2", Mechanism { fit_axial_strength: false, in_plane_age_offset: 0.5 }),
+    ("(M9) + (M10): adopted", Mechanism::ADOPTED),
 ];
 
 /// The Dauphin at 3500 kg, sea level (MODEL.md §8).
@@ -116,23 +105,26 @@ impl Model {
         (self.ct / 2.0).sqrt() * std::f64::consts::TAU / self.blades * f64::from(self.c.spacing_factor)
     }
 
-    /// F(ν) of the variant's (M3): ν − ν0 − k_Γ G Σ k_ring.
+    /// F(ν) of the variant's (M3): ν − ν0 − (Γ / (R V_h)) Σ k_ring.
     fn residual(&self, nu: f64, eta: f64, mu: f64) -> f64 {
         let (c, s) = (-f64::from(self.c.nu_peak) / f64::from(self.c.eta_peak), self.spacing());
+        let age = f64::from(self.c.in_plane_age_offset);
         let sum: f64 = (1..=self.rings)
             .map(|m| {
-                let x = self.v.age_offset.map_or(0.0, |a| mu * s * (m as f64 - a));
+                let x = if self.v.sweep { mu * s * (m as f64 - age) } else { 0.0 };
                 let z = (nu + c * eta) * s * m as f64;
                 f64::from(k_ring(x as f32, z as f32, self.c.core_radius).value)
             })
             .sum();
         let nu0 = p13(eta, if self.v.baseline_mu { mu } else { 0.0 });
-        let (kg, g) = match self.v.strength {
-            Strength::InducedVelocity => (f64::from(self.c.k_gamma), nu),
-            Strength::AxialInflow => (f64::from(self.c.k_gamma), nu * p13(eta, 0.0) / nu0),
-            Strength::BoundCirculation => (1.0, 2.0 * s),
+        let gamma = match self.v.strength {
+            Strength::Model => {
+                let delta = f64::from(self.c.axial_strength) * (p13(eta, 0.0) - nu0);
+                f64::from(self.c.k_gamma) * (nu + delta)
+            }
+            Strength::BoundCirculation => 2.0 * s,
         };
-        nu - nu0 - kg * g * sum
+        nu - nu0 - gamma * sum
     }
 
     /// Every root in (0.05, 6], by a 300-interval scan and bisection to 1e-12.
@@ -213,6 +205,23 @@ enum Closure {
     NoRegion,
 }
 
+/// A row of table 1: a mechanism, recalibrated.
+#[derive(Serialize)]
+struct FittedRow {
+    mechanism: &'static str,
+    constants: RvmConstants,
+    /// μ̄ where the region closes (the boundary search's bisection), N = 2 and N = 3; None:
+    /// no region, or still open at μ̄ = 3.
+    closes_at: [Option<f32>; 2],
+    /// (entry, exit) at μ̄ = 0, N = 2 and N = 3.
+    axial: [Option<(f32, f32)>; 2],
+    /// N = 2 lies inside N = 3 at every calibration sample.
+    nested: bool,
+    /// Castles & Gray RMS of ν − λ1 (N = 2, 3 blades, each run's C_T; λ2 ≤ 2.4): all, λ2 < 1.
+    castles_gray_rms: (f64, f64),
+}
+
+/// A row of table 2: a diagnostic variant at the adopted constants.
 #[derive(Serialize)]
 struct Row {
     mechanism: &'static str,
@@ -224,25 +233,75 @@ struct Row {
     castles_gray_rms: (f64, f64),
 }
 
+#[derive(Serialize)]
+struct Out {
+    recalibrated: Vec<FittedRow>,
+    diagnostics: Vec<Row>,
+}
+
+/// RMS of all errors and of those at λ2 < 1, from (λ2, error) pairs.
+fn rms_pair(e: &[(f64, f64)]) -> (f64, f64) {
+    let rms = |v: Vec<f64>| (v.iter().map(|e| e * e).sum::<f64>() / v.len().max(1) as f64).sqrt();
+    (rms(e.iter().map(|x| x.1).collect()), rms(e.iter().filter(|x| x.0 < 1.0).map(|x| x.1).collect()))
+}
+
+/// Castles & Gray points compared (λ1 from thrust, λ2 ≤ 2.4, as `validate` does).
+fn compared(points: &[castles_gray::Point]) -> Vec<&castles_gray::Point> {
+    points.iter().filter(|p| p.lambda1_thrust.is_some() && p.lambda2 <= 2.4).collect()
+}
+
 fn castles_gray_rms(v: Variant, c: RvmConstants, points: &[castles_gray::Point]) -> (f64, f64) {
-    let (mut all, mut low) = (Vec::new(), Vec::new());
-    for p in points {
-        let Some(l1) = p.lambda1_thrust else { continue };
-        let m = Model { c, rings: 2, blades: 3.0, ct: p.ct, v };
-        let e = m.near(-p.lambda2, 0.0, f64::NAN) - l1;
-        all.push(e);
-        if p.lambda2 < 1.0 {
-            low.push(e);
-        }
-    }
-    let rms = |v: &[f64]| (v.iter().map(|e| e * e).sum::<f64>() / v.len().max(1) as f64).sqrt();
-    (rms(&all), rms(&low))
+    let e: Vec<(f64, f64)> = compared(points)
+        .into_iter()
+        .map(|p| {
+            let m = Model { c, rings: 2, blades: 3.0, ct: p.ct, v };
+            (p.lambda2, m.near(-p.lambda2, 0.0, f64::NAN) - p.lambda1_thrust.unwrap_or(f64::NAN))
+        })
+        .collect();
+    rms_pair(&e)
+}
+
+/// The crate's model with `c` against Castles & Gray (as `validate castles-gray`).
+fn crate_castles_gray_rms(c: RvmConstants, points: &[castles_gray::Point]) -> Result<(f64, f64), String> {
+    let m = RingVortexModel::new(RvmConfig { constants: c, rings: 2, blades: 3 }).map_err(|e| e.to_string())?;
+    let e: Vec<(f64, f64)> = compared(points)
+        .into_iter()
+        .map(|p| {
+            let s =
+                m.solve(FlightPoint { eta: -p.lambda2 as f32, mu_bar: 0.0, ct: p.ct as f32 }, RootChoice::HoverSide);
+            (p.lambda2, f64::from(s.nu) - p.lambda1_thrust.unwrap_or(f64::NAN))
+        })
+        .collect();
+    Ok(rms_pair(&e))
+}
+
+fn fitted_row(
+    name: &'static str,
+    mechanism: Mechanism,
+    points: &[castles_gray::Point],
+    iterations: u64,
+) -> Result<FittedRow, String> {
+    let rotor = presets::rotor("dauphin")?;
+    let make = || Problem { mechanism, ..Problem::new(points, rotor.clone(), 1.0) };
+    let (best, _, _) = calibrate::fit_best(make, iterations)?;
+    let c = mechanism.constants(&best);
+    let r = make().residuals(c)?;
+    Ok(FittedRow {
+        mechanism: name,
+        constants: c,
+        closes_at: [r.n2_closes_at, r.n3_closes_at],
+        axial: [r.n2_at_0, r.n3_at_0],
+        nested: r.nested,
+        castles_gray_rms: crate_castles_gray_rms(c, points)?,
+    })
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
-    let c = RvmConstants::CALIBRATED;
     let (_, points, _) = castles_gray::load(None)?;
-    let rows: Vec<Row> = VARIANTS
+    let recalibrated: Vec<FittedRow> =
+        MECHANISMS.iter().map(|&(name, m)| fitted_row(name, m, &points, a.iterations)).collect::<Result<_, _>>()?;
+    let c = RvmConstants::CALIBRATED;
+    let diagnostics: Vec<Row> = VARIANTS
         .iter()
         .map(|&v| {
             let model = |rings| Model { c, rings, blades: 4.0, ct: DAUPHIN_CT, v };
@@ -256,8 +315,29 @@ pub fn run(a: &Args) -> Result<(), String> {
         })
         .collect();
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?);
+        let out = Out { recalibrated, diagnostics };
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
         return Ok(());
+    }
+    let axial32 = |x: Option<(f32, f32)>| x.map_or("none".to_string(), |(e, x)| format!("{e:.3} … {x:.3}"));
+    let closes32 = |c: Option<f32>| c.map_or("never".to_string(), |m| format!("{m:.3}"));
+    println!("closure study, table 1: each mechanism recalibrated (calibrate's targets, {} iterations per start); Dauphin, C_T {DAUPHIN_CT}", a.iterations);
+    println!(
+        "| mechanism | p (M9) | closes at (N = 2 / N = 3) | axial N = 2 | axial N = 3 | nested | C&G RMS (all / lambda2 < 1) |\n|---|---|---|---|---|---|---|"
+    );
+    for r in &recalibrated {
+        println!(
+            "| {} | {:.3} | {} / {} | {} | {} | {} | {:.3} / {:.3} |",
+            r.mechanism,
+            r.constants.axial_strength,
+            closes32(r.closes_at[0]),
+            closes32(r.closes_at[1]),
+            axial32(r.axial[0]),
+            axial32(r.axial[1]),
+            if r.nested { "yes" } else { "no" },
+            r.castles_gray_rms.0,
+            r.castles_gray_rms.1
+        );
     }
     let closes = |c: Closure| match c {
         Closure::By(m) => format!("{m:.2}"),
@@ -265,11 +345,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         Closure::NoRegion => "no region".to_string(),
     };
     let axial = |x: Option<(f64, f64)>| x.map_or("none".to_string(), |(e, x)| format!("{e:.3} … {x:.3}"));
-    println!("closure study: Dauphin, C_T {DAUPHIN_CT}, calibrated constants, mu_bar step {MU_STEP}");
+    println!();
     println!(
-        "| mechanism | closes by (N = 2 / N = 3) | axial N = 2 | axial N = 3 | C&G RMS (all / lambda2 < 1) |\n|---|---|---|---|---|"
+        "closure study, table 2: diagnostics at the calibrated constants (f64, not refitted), mu_bar step {MU_STEP}"
     );
-    for r in &rows {
+    println!(
+        "| variant | closes by (N = 2 / N = 3) | axial N = 2 | axial N = 3 | C&G RMS (all / lambda2 < 1) |\n|---|---|---|---|---|"
+    );
+    for r in &diagnostics {
         println!(
             "| {} | {} / {} | {} | {} | {:.3} / {:.3} |",
             r.mechanism,

@@ -104,6 +104,8 @@ pub fn reference_config(c: &RvmConstants, rings: u8, blades: u8) -> ReferenceCon
         rings: usize::from(rings),
         blades: usize::from(blades),
         spacing_factor: f64::from(c.spacing_factor),
+        axial_strength: f64::from(c.axial_strength),
+        in_plane_age_offset: f64::from(c.in_plane_age_offset),
     }
 }
 

@@ -113,6 +113,10 @@ struct ModelFile {
     eta_peak: f32,
     core_radius: f32,
     spacing_factor: f32,
+    /// (M9); absent in files written before it existed (then 0, the paper's (P8)).
+    axial_strength: Option<f32>,
+    /// (M10); absent in older files (then 0, the paper's (M1)).
+    in_plane_age_offset: Option<f32>,
     /// Free-form provenance (the calibration's targets and residuals).
     #[allow(dead_code)]
     calibration: Option<toml::Value>,

@@ -13,5 +13,7 @@ pub fn reference(c: RvmConstants, rings: usize, blades: usize) -> ReferenceConfi
         rings,
         blades,
         spacing_factor: f64::from(c.spacing_factor),
+        axial_strength: f64::from(c.axial_strength),
+        in_plane_age_offset: f64::from(c.in_plane_age_offset),
     }
 }

@@ -17,6 +17,10 @@ pub struct ReferenceConfig {
     pub rings: usize,
     pub blades: usize,
     pub spacing_factor: f64,
+    /// p of (M9): Γ = k_Γ R V_h (ν + p (ν0(η, 0) − ν0(η, μ̄))).
+    pub axial_strength: f64,
+    /// a of (M10): x_m = μ̄ s (m − a).
+    pub in_plane_age_offset: f64,
 }
 
 impl ReferenceConfig {
@@ -30,6 +34,8 @@ impl ReferenceConfig {
             rings,
             blades,
             spacing_factor: 1.0,
+            axial_strength: 0.0,
+            in_plane_age_offset: 0.0,
         }
     }
 }
@@ -149,31 +155,40 @@ impl ReferenceConfig {
         self.rings_at(nu, eta, mu, ct).iter().map(|r| r.2).sum()
     }
 
-    /// (x_m, z_m, k_ring) for m = 1..N at ν (M1, P6).
+    /// (x_m, z_m, k_ring) for m = 1..N at ν (M1 with M10, P6).
     pub fn rings_at(&self, nu: f64, eta: f64, mu: f64, ct: f64) -> Vec<(f64, f64, f64)> {
         let s = ring_spacing(ct, self.blades, self.spacing_factor);
         let nu_ver = nu - self.nu_peak / self.eta_peak * eta;
         (1..=self.rings)
             .map(|m| {
-                let (x, z) = (mu * s * m as f64, nu_ver * s * m as f64);
+                let (x, z) = (mu * s * (m as f64 - self.in_plane_age_offset), nu_ver * s * m as f64);
                 (x, z, k_ring(x, z, self.core_radius))
             })
             .collect()
     }
 
-    /// (M3) at (η, μ̄, C_T): all roots of F(ν) = ν (1 − k_Γ S(ν)) − ν0 on the bracket, by a
-    /// [`REFERENCE_SCAN`]-interval scan and false position.
+    /// (M9) δ = p (ν0(η, 0) − ν0(η, μ̄)).
+    pub fn strength_offset(&self, eta: f64, mu: f64) -> f64 {
+        if self.axial_strength == 0.0 {
+            return 0.0;
+        }
+        self.axial_strength * (p13(eta, 0.0) - p13(eta, mu))
+    }
+
+    /// (M3) with (M9) at (η, μ̄, C_T): all roots of F(ν) = ν − ν0 − k_Γ (ν + δ) S(ν) on the
+    /// bracket, by a [`REFERENCE_SCAN`]-interval scan and false position.
     pub fn solve(&self, eta: f64, mu: f64, ct: f64) -> ReferenceSolution {
         let nu0 = p13(eta, mu);
+        let delta = self.strength_offset(eta, mu);
         if self.rings == 0 || self.k_gamma == 0.0 {
             return ReferenceSolution { nu0, roots: vec![nu0], nu: nu0, rings: self.rings_at(nu0, eta, mu, ct) };
         }
         let n = self.rings as f64;
         let k_max = k_ring(0.0, 0.0, self.core_radius) + 1e-9;
         let k_min = -0.2;
-        let lo = nu0 / (1.0 - self.k_gamma * n * k_min);
-        let hi = nu0 / (1.0 - self.k_gamma * n * k_max);
-        let f = |nu: f64| nu * (1.0 - self.k_gamma * self.ring_sum(nu, eta, mu, ct)) - nu0;
+        let at = |k: f64| (nu0 + self.k_gamma * delta * n * k) / (1.0 - self.k_gamma * n * k);
+        let (lo, hi) = (at(k_min), at(k_max));
+        let f = |nu: f64| nu - nu0 - self.k_gamma * (nu + delta) * self.ring_sum(nu, eta, mu, ct);
         let roots = scan_roots(f, lo, hi, REFERENCE_SCAN);
         let nu = *roots.last().unwrap_or(&f64::NAN);
         ReferenceSolution { nu0, rings: self.rings_at(nu, eta, mu, ct), roots, nu }
