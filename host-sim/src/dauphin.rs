@@ -249,6 +249,15 @@ pub fn compute(a: &Args) -> Result<Out, String> {
         path => format!("rvm:{path}"),
     };
     let monitor = monitor_for(&rotor, &spec)?;
+    // The points first: a file that cannot be scored stops the command before anything is
+    // written.
+    let points = match &a.points {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+            Some(score(&monitor, &text, &p.display().to_string())?)
+        }
+        None => None,
+    };
     std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let mut files = Vec::new();
     let inflow_svg = a.out.join("dauphin_inflow.svg");
@@ -289,13 +298,6 @@ pub fn compute(a: &Args) -> Result<Out, String> {
     let closes = |t: &vrs_monitor::boundary::RegionTable| (!t.empty && t.closes).then_some(t.mu_bar_max);
     let fast: Vec<&DescentOut> = descents.iter().filter(|d| d.vx_over_vh > 1.0).collect();
     let region_beyond_1 = |t: &vrs_monitor::boundary::RegionTable| !t.empty && (!t.closes || t.mu_bar_max > 1.0);
-    let points = match &a.points {
-        Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-            Some(score(&monitor, &text, &p.display().to_string())?)
-        }
-        None => None,
-    };
     let out = Out {
         rotor: rotor.name.clone(),
         preset: preset.name.clone(),

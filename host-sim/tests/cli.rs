@@ -718,8 +718,9 @@ fn unusable_data_is_rejected_and_an_empty_file_is_an_error() {
     let garbage = dir.join("garbage.txt");
     std::fs::write(&garbage, "garbage\nfoo\n").unwrap();
     let g = garbage.to_str().unwrap();
+    let dauphin_out = dir.join("dauphin-out");
     for args in [
-        vec!["dauphin", "--points", g, "--json"],
+        vec!["dauphin", "--points", g, "--out", dauphin_out.to_str().unwrap(), "--json"],
         vec!["validate", "castles-gray", "--data", g, "--json"],
         vec!["calibrate", "--data", g, "--iterations", "1", "--out", dir.join("c.toml").to_str().unwrap()],
     ] {
@@ -728,6 +729,7 @@ fn unusable_data_is_rejected_and_an_empty_file_is_an_error() {
         assert!(err.contains("garbage.txt"), "{args:?}: {err}");
     }
     assert!(!dir.join("c.toml").exists(), "a preset was written from no data");
+    assert!(!dauphin_out.exists(), "dauphin wrote its figures before refusing the points file");
     // One λ1 = NaN row (line 3 of the shipped table, behind a blank line: physical line 4).
     let shipped =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/castles_gray_1951_table1.csv")).unwrap();
