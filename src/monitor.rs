@@ -383,8 +383,8 @@ pub trait Inflows: Clone + core::fmt::Debug + Sized {
     fn evaluate(&mut self, point: FlightPoint) -> (InflowSolution, InflowSolution);
 }
 
-/// The RVM with N = 2 and N = 3 rings on the fixed-cost path: one tracked (P13) baseline
-/// ([`momentum::track`]) and one tracked ring step per ring count
+/// The RVM with N = 2 and N = 3 rings on the fixed-cost path: the tracked (P13) baselines at
+/// (η, μ̄) and (η, 0) ([`RingVortexModel::track_baseline`]) and one tracked ring step per ring count
 /// ([`RingVortexModel::track`]) per sample, each continued from the previous sample's root.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]

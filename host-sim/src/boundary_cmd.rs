@@ -108,12 +108,14 @@ fn table_out(rings: u8, t: &RegionTable, compute_ms: f64) -> BoundaryOut {
 }
 
 /// The boundary regions as plot outlines (entry from μ̄ = 0 out, exit back).
+/// A region's closed outline: the entries in μ̄ order, then the exits back.
+pub fn outline(pts: &[PointOut]) -> Vec<(f64, f64)> {
+    let mut v: Vec<(f64, f64)> = pts.iter().map(|p| (f64::from(p.mu_bar), f64::from(p.eta_entry))).collect();
+    v.extend(pts.iter().rev().map(|p| (f64::from(p.mu_bar), f64::from(p.eta_exit))));
+    v
+}
+
 pub fn regions(out: &Out) -> Vec<Region> {
-    let outline = |pts: &[PointOut]| -> Vec<(f64, f64)> {
-        let mut v: Vec<(f64, f64)> = pts.iter().map(|p| (f64::from(p.mu_bar), f64::from(p.eta_entry))).collect();
-        v.extend(pts.iter().rev().map(|p| (f64::from(p.mu_bar), f64::from(p.eta_exit))));
-        v
-    };
     let mut r: Vec<Region> = out
         .boundaries
         .iter()

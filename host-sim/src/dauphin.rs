@@ -7,7 +7,7 @@
 
 use crate::boundary_cmd;
 use crate::lines::{quote, split_fields, Line, PhysicalLines};
-use crate::plot::{line_plot, palette, region_plot_with_markers, Markers, Series, Style};
+use crate::plot::{line_plot, palette, region_plot_with_markers, Markers, Region, Series, Style};
 use crate::presets;
 use crate::profile::{self, Kind};
 use crate::replay::monitor_for;
@@ -284,13 +284,22 @@ pub fn compute(a: &Args) -> Result<Out, String> {
             color: plotters::style::RGBColor(200, 0, 0),
         },
     ];
+    // The boundary before issue 12's forward-flight terms, dashed, beside today's and Johnson's.
+    let before = boundary_cmd::compute("dauphin", "before-issue-12", &[2, 3])?;
+    let mut regions = boundary_cmd::regions(&b);
+    regions.extend(before.boundaries.iter().filter(|t| !t.empty).map(|t| Region {
+        label: format!("RVM, {} rings (before issue 12)", t.rings),
+        outline: boundary_cmd::outline(&t.points),
+        color: palette(usize::from(t.rings)),
+        dashed: true,
+    }));
     let boundary_svg = a.out.join("dauphin_boundary.svg");
     region_plot_with_markers(
         &boundary_svg,
         &format!("Dauphin VRS boundary ({}), test descents at V_x/V_h = 0 … 1.85", preset.name),
         "V_x / V_h",
         "V_z / V_h (climb positive)",
-        &boundary_cmd::regions(&b),
+        &regions,
         &markers,
     )?;
     files.push(boundary_svg.display().to_string());

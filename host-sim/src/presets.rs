@@ -11,6 +11,8 @@ use vrs_monitor::rvm::RingVortexModel;
 pub const G: f32 = 9.80665;
 /// The shipped calibrated preset (written by `host-sim calibrate`).
 pub const CALIBRATED_TOML: &str = include_str!("../presets/calibrated.toml");
+/// The calibrated preset as shipped before issue 12 (for comparison figures).
+pub const BEFORE_ISSUE_12_TOML: &str = include_str!("../presets/before-issue-12.toml");
 
 /// A rotor with the nominal flight condition the boundary is computed for.
 #[derive(Clone, Debug)]
@@ -153,6 +155,7 @@ pub fn model(spec: &str) -> Result<ModelPreset, String> {
     match spec {
         "paper" => Ok(ModelPreset { name: "paper".into(), constants: RvmConstants::PAPER }),
         "calibrated" => parse_model("calibrated", CALIBRATED_TOML),
+        "before-issue-12" => parse_model("before-issue-12", BEFORE_ISSUE_12_TOML),
         path => {
             let text = std::fs::read_to_string(path)
                 .map_err(|e| format!("cannot read model preset {path}: {e} (or use paper, calibrated)"))?;
