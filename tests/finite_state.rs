@@ -318,14 +318,18 @@ fn three_state_hover_without_rings_is_near_blade_element_momentum() {
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
-    /// Never panics; any input gives finite outputs or flagged ones.
+    /// Never panics, and finite inputs give finite outputs: no flag excuses a NaN here (the only
+    /// flag that may come with NaN outputs, `INPUT_NOT_FINITE`, cannot be set by finite
+    /// inputs); a solve that did not converge says so with `NOT_CONVERGED` and still returns
+    /// finite values.
     #[test]
     fn three_state_solve_never_panics(theta in -1.0f32..1.0, mu_z in -0.3f32..0.3, twist in -25.0f32..0.0, taper in 1.0f32..3.0, rings in 0u8..4) {
         let b = castles_gray(twist, taper);
         let m = RingVortexModel::new(RvmConfig::paper(rings, 3)).unwrap();
         let s = b.solve(Some(&m), theta, mu_z);
-        prop_assert!(s.ct.is_finite() || !s.status.is_ok());
-        prop_assert!(s.nu_radial.iter().all(|v| v.is_finite()) || !s.status.is_ok());
+        prop_assert!(!s.status.contains(vrs_monitor::Status::INPUT_NOT_FINITE), "{:?}", s.status);
+        prop_assert!(s.ct.is_finite() && s.nu.is_finite(), "C_T {} ν {} ({:?})", s.ct, s.nu, s.status);
+        prop_assert!(s.nu_radial.iter().all(|v| v.is_finite()), "ν(r) {:?} ({:?})", s.nu_radial, s.status);
     }
 }
 

@@ -76,7 +76,13 @@ proptest! {
         match RingVortexModel::new(cfg) {
             Ok(m) => {
                 let s = m.solve(FlightPoint { eta: -1.5, mu_bar: 0.0, ct: 0.006 }, RootChoice::HoverSide);
-                prop_assert!(s.nu.is_finite() && s.status.is_ok() || s.status.contains(Status::ROOT_NOT_UNIQUE));
+                // A valid configuration at a finite point: ν finite and positive always; the one
+                // flag allowed is ROOT_NOT_UNIQUE (several equilibria near η = −1.5).
+                prop_assert!(s.nu.is_finite() && s.nu > 0.0, "ν {} ({:?})", s.nu, s.status);
+                prop_assert!(
+                    s.status.is_ok() || s.status == Status::ROOT_NOT_UNIQUE,
+                    "unexpected flags {:?}", s.status
+                );
             }
             Err(ParamError::OutOfRange { field, value, min, max }) => {
                 let v = match field {

@@ -2,7 +2,7 @@
 //! dense grid of issue #2: η ∈ [−4, 2], μ̄ ∈ [0, 3], C_T ∈ {0.002, 0.006, 0.012},
 //! N_b ∈ {2, 3, 4, 5, 7}, N = 0..=4, paper constants.
 
-use vrs_monitor::params::RvmConfig;
+use vrs_monitor::params::{RvmConfig, RvmConstants};
 use vrs_monitor::rvm::{self, FlightPoint, RingVortexModel, RootChoice};
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::ReferenceConfig;
@@ -125,19 +125,23 @@ fn three_rings_within_budget() {
     assert!(worst <= BUDGET, "{worst}");
 }
 
-/// N = 4: reported, not bounded (issue #2); the iteration bound still holds.
+/// N = 4 (issue #2 asked only a report) where the reference root is unique: the same table
+/// budget (1e-3 in k_ring) times the ring gain ν k_Γ N ≤ 2.5 · 0.133 · 4 ≈ 1.3 (ν stays below
+/// 2.5 on the grid's unique roots), amplified by 1 / F'(ν) ≲ 3: 4e-3. Measured 1.2e-4; the
+/// iteration bound holds too (checked in `summarise`).
+const BUDGET_4: f64 = 4e-3;
+
 #[test]
-fn four_rings_reported() {
-    summarise(4, &compare(4));
+fn four_rings_within_budget() {
+    let (worst, _) = summarise(4, &compare(4));
+    assert!(worst <= BUDGET_4, "{worst}");
 }
 
-/// ν_η and ν_μ of (M3) (implicit differentiation with the table's slopes) against central
-/// differences (h = 1e-4) of the f64 reference root, N = 2 and 3, at unique roots.
-/// Tolerance 5e-3 absolute: the table's slope error (≈ 1e-2 in the worst cells near ζ = δ;
-/// `tests/tables.rs` bounds it by 2e-2) times the ring gain k_Γ ν Σ ∂z_m/∂η ≲ 0.3, divided by
-/// F' ≳ 0.6; the differences' O(h²) and root-tolerance errors are ≲ 1e-6. Measured: ≈ 2.5e-4.
-#[test]
-fn derivatives_match_reference_differences() {
+/// Worst |Δν_η| and |Δν_μ| (with η and N where they occur) of the crate's implicit slopes of
+/// (M3) against central differences (h = 1e-4) of the f64 reference root, N = 2 and 3, C_T
+/// 0.006, N_b 4, η −4 … 2 step 0.25 × μ̄ ∈ {0, 0.4, 0.8, 1.5}, at points where the reference
+/// root is unique at η ± h and μ̄ ± h.
+fn derivative_errors(c: RvmConstants) -> ((f64, f64, u8), (f64, f64, u8)) {
     let h = 1e-4;
     let mut pts = Vec::new();
     for rings in [2u8, 3] {
@@ -148,16 +152,21 @@ fn derivatives_match_reference_differences() {
         }
     }
     let rows = parallel_map(&pts, |&(rings, eta, mu)| {
-        let m = RingVortexModel::new(RvmConfig::paper(rings, 4)).unwrap();
+        let m = RingVortexModel::new(RvmConfig { constants: c, rings, blades: 4 }).unwrap();
         let s = m.solve(FlightPoint { eta: eta as f32, mu_bar: mu as f32, ct: 0.006 }, RootChoice::HoverSide);
-        let r = ReferenceConfig::paper(rings as usize, 4);
+        let r = reference_model::reference(c, rings as usize, 4);
+        let unique = |e: f64, u: f64| r.solve(e, u, 0.006).roots.len() == 1;
         let nu = |e: f64, u: f64| r.solve(e, u, 0.006).nu;
+        if !(unique(eta + h, mu) && unique(eta - h, mu) && unique(eta, mu + h) && (mu == 0.0 || unique(eta, mu - h))) {
+            return None;
+        }
         let d_eta = (nu(eta + h, mu) - nu(eta - h, mu)) / (2.0 * h);
         let d_mu = if mu > 0.0 { (nu(eta, mu + h) - nu(eta, mu - h)) / (2.0 * h) } else { 0.0 };
-        ((s.nu_eta as f64 - d_eta).abs(), (s.nu_mu as f64 - d_mu).abs())
+        Some(((s.nu_eta as f64 - d_eta).abs(), (s.nu_mu as f64 - d_mu).abs()))
     });
     let (mut we, mut wm) = ((0.0, 0.0, 0), (0.0, 0.0, 0));
-    for (&(rings, eta, _), &(ee, em)) in pts.iter().zip(&rows) {
+    for (&(rings, eta, _), row) in pts.iter().zip(&rows) {
+        let Some((ee, em)) = *row else { continue };
         if ee > we.0 {
             we = (ee, eta, rings);
         }
@@ -165,14 +174,29 @@ fn derivatives_match_reference_differences() {
             wm = (em, eta, rings);
         }
     }
-    report::report(
-        "rvm_reference",
-        &format!(
-            "derivatives, N = 2, 3, C_T 0.006, N_b 4, eta -4..2 step 0.25 x mu_bar {{0, 0.4, 0.8, 1.5}}: worst |d nu_eta| {:.2e} (eta {}, N = {}), worst |d nu_mu| {:.2e} (eta {}, N = {})",
-            we.0, we.1, we.2, wm.0, wm.1, wm.2
-        ),
-    );
-    assert!(we.0 <= 5e-3 && wm.0 <= 5e-3);
+    (we, wm)
+}
+
+/// ν_η and ν_μ of (M3) (implicit differentiation with the table's slopes) against central
+/// differences of the f64 reference root (see [`derivative_errors`]), for the paper's and the
+/// calibrated constants (the latter with the (M9) strength offset and the (M10) sweep, whose
+/// slopes enter ν_η and ν_μ too). Tolerance 5e-3 absolute: the table's slope error (≈ 1e-2 in
+/// the worst cells near ζ = δ; `tests/tables.rs` bounds it by 2e-2) times the ring gain
+/// k_Γ (ν + δ) Σ ∂z_m/∂η ≲ 0.3, divided by F' ≳ 0.6; the differences' O(h²) and root-tolerance
+/// errors are ≲ 1e-6.
+#[test]
+fn derivatives_match_reference_differences() {
+    for (name, c) in [("paper", RvmConstants::PAPER), ("calibrated", RvmConstants::CALIBRATED)] {
+        let (we, wm) = derivative_errors(c);
+        report::report(
+            "rvm_reference",
+            &format!(
+                "derivatives, {name} constants, N = 2, 3, C_T 0.006, N_b 4, eta -4..2 step 0.25 x mu_bar {{0, 0.4, 0.8, 1.5}}: worst |d nu_eta| {:.2e} (eta {}, N = {}), worst |d nu_mu| {:.2e} (eta {}, N = {})",
+                we.0, we.1, we.2, wm.0, wm.1, wm.2
+            ),
+        );
+        assert!(we.0 <= 5e-3 && wm.0 <= 5e-3, "{name}: {we:?} {wm:?}");
+    }
 }
 
 /// The calibrated constants (the monitor's default: smaller core, larger k_Γ) on the grid
@@ -180,7 +204,6 @@ fn derivatives_match_reference_differences() {
 /// × N_b ∈ {3, 4}, N = 2 and 3; same 3e-3 budget where the reference root is unique.
 #[test]
 fn calibrated_constants_within_budget() {
-    use vrs_monitor::params::RvmConstants;
     let c = RvmConstants::CALIBRATED;
     let mut pts = Vec::new();
     for rings in [2u8, 3] {

@@ -1,6 +1,7 @@
 //! `host-sim report` in a real browser: headless Chromium loads index.html and the page
-//! reports how many of its images rendered. Skipped only when no Chromium is installed
-//! (`.ci/run` installs Debian's `chromium`).
+//! reports how many of its images rendered. A machine without Chromium fails the test (so a
+//! CI without it cannot pass silently); it is skipped only when `VRS_SKIP_CHROMIUM=1` says so
+//! (`.ci/run` installs Debian's `chromium`; `CHROMIUM=PATH` names another browser).
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -18,8 +19,14 @@ fn chromium() -> Option<PathBuf> {
 #[test]
 fn report_renders_every_image_in_chromium() {
     let Some(browser) = chromium() else {
-        eprintln!("skipped: no Chromium on this machine (install Debian's `chromium`)");
-        return;
+        if std::env::var("VRS_SKIP_CHROMIUM").is_ok_and(|v| v == "1") {
+            eprintln!("skipped: VRS_SKIP_CHROMIUM=1 and no Chromium on this machine");
+            return;
+        }
+        panic!(
+            "no Chromium on this machine: install Debian's `chromium` (apt-get install -y chromium), \
+             set CHROMIUM=PATH, or skip this test explicitly with VRS_SKIP_CHROMIUM=1"
+        );
     };
     let dir = std::env::temp_dir().join(format!("host-sim-report-{}", std::process::id()));
     let out =
