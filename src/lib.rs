@@ -10,9 +10,10 @@
 //!   ring's normal velocity) and T2 (a unit ring's field), bicubic Hermite, C¹, i16 storage,
 //!   with far-field scaling outside their domain.
 //! - [`momentum`]: momentum theory (P1), (P3)–(P5) and the augmented equation (P13).
-//! - [`rings`]: ring geometry (M1), (P6), (P7) and k_ring with the core (M5).
-//! - [`rvm`]: the self-consistent induced velocity with rings (M3) and its derivatives
-//!   ν_η, ν_μ, for N = 0 ..= [`params::MAX_RINGS`] rings.
+//! - [`rings`]: ring geometry (M1) with the mean-age sweep (M10), (P6), (P7) and k_ring with
+//!   the core (M5).
+//! - [`rvm`]: the self-consistent induced velocity with rings (M3), their strength in forward
+//!   flight (M9), and the derivatives ν_η, ν_μ, for N = 0 ..= [`params::MAX_RINGS`] rings.
 //! - [`solver`]: the bounded, bracketed Newton iteration both solvers use.
 //! - [`params`]: the validated configuration ([`params::RvmConfig`]) and its typed errors.
 //! - [`limits`] and [`Status`]: accepted input ranges and the flags every result carries.

@@ -1,5 +1,5 @@
 //! `host-sim closure-study`: why the reduced model's VRS regions close where they do in μ̄
-//! (issue #12, item 1), on the Dauphin rotor. Two tables:
+//! (issue #12, item 1), on the Dauphin rotor. Three tables:
 //! 1. **Mechanisms, each recalibrated**: the crate's model with or without (M9) (ring strength
 //!    tied to the axial-flight inflow, p fitted) and (M10) (in-plane sweep at the ring's mean
 //!    age), every variant fitted by `host-sim calibrate`'s own problem (Castles & Gray plus
@@ -9,10 +9,12 @@
 //!    table: the adopted model itself (a check against table 1), without the aft sweep, with
 //!    the (P13) baseline frozen at μ̄ = 0, and with the ring strength fixed at the blade's
 //!    bound circulation (no free constant).
+//! 3. **The first-harmonic route**: how much of the rings' effect on the mean thrust of a
+//!    trimmed rotor can come through their azimuthal variation ([`first_harmonic_rows`]).
 //!
 //! The coupled heave–inflow criterion is shown equal to the quasi-steady one by
-//! `tests/stability.rs`; the seven-state inflow is not built (README "Why the boundary closes
-//! where it does").
+//! `tests/stability.rs`; the seven-state inflow itself is not built (README "Why the boundary
+//! closes where it does").
 
 use crate::calibrate::{self, Mechanism, Problem};
 use crate::castles_gray;
@@ -233,10 +235,76 @@ struct Row {
     castles_gray_rms: (f64, f64),
 }
 
+/// A row of table 3: how much the rings' azimuthal variation can reach the mean thrust.
+#[derive(Serialize)]
+struct HarmonicRow {
+    mu_bar: f64,
+    rings: u8,
+    /// η of the row (the middle of the region at this μ̄, or the region's closing point).
+    eta: f64,
+    /// Advance ratio μ = μ̄ sqrt(C_T / 2).
+    mu: f64,
+    /// ∫ r w_2c dr / ∫ r w_0 dr: the rings' cos 2ψ harmonic against their azimuth mean at the
+    /// blade stations (r from the root cut-out 0.15 to the tip).
+    w2c_over_w0: f64,
+    /// μ² · that ratio: the share of the rings' effect on the mean thrust that reaches it
+    /// through the azimuthal variation (the θ1s trim), see the module docs of table 3.
+    thrust_share: f64,
+}
+
 #[derive(Serialize)]
 struct Out {
     recalibrated: Vec<FittedRow>,
     diagnostics: Vec<Row>,
+    first_harmonic: Vec<HarmonicRow>,
+}
+
+/// Table 3 (README "Why the boundary closes where it does"): for a trimmed rotor (zero
+/// first-harmonic flapping) with linear aerodynamics and U_T = r + μ sin ψ, the azimuth-mean
+/// thrust sees the inflow only through its azimuth mean λ0(r) and the longitudinal cyclic θ1s;
+/// the rings (symmetric about the x–z plane) and the skewed-wake gradient λ1c r cos ψ have no
+/// sin ψ part, and the cos ψ parts are trimmed by θ1c, which the mean thrust does not see. What
+/// remains is the rings' cos 2ψ harmonic λ2c(r) in the θ1s trim (μ sin ψ · λ2c cos 2ψ has a
+/// sin ψ part), which changes the thrust by −(σa/2) μ² ∫ r λ2c dr against the rings' own
+/// −(σa/2) ∫ r λ_ring,0 dr: the fraction μ² ∫ r w2c / ∫ r w0 computed here.
+fn first_harmonic_rows(c: RvmConstants) -> Result<Vec<HarmonicRow>, String> {
+    use vrs_monitor::ring_tables::RING_FIELD;
+    const STATIONS: usize = 40;
+    const AZIMUTHS: usize = 72;
+    let mut rows = Vec::new();
+    for rings in [2u8, 3] {
+        let m = RingVortexModel::new(RvmConfig { constants: c, rings, blades: 4 }).map_err(|e| e.to_string())?;
+        let table =
+            vrs_monitor::boundary::RegionTable::compute(&m, presets::rotor("dauphin")?.sigma_a(), DAUPHIN_CT as f32);
+        for mu_bar in [0.3f64, 0.5, 0.7, 0.9] {
+            let Some((entry, exit)) = table.interval(mu_bar as f32) else { continue };
+            let eta = 0.5 * f64::from(entry + exit);
+            let s = m.solve(
+                FlightPoint { eta: eta as f32, mu_bar: mu_bar as f32, ct: DAUPHIN_CT as f32 },
+                RootChoice::HoverSide,
+            );
+            let (mut w0, mut w2) = (0.0f64, 0.0f64);
+            for j in 0..STATIONS {
+                let r = 0.15 + 0.85 * (j as f64 + 0.5) / STATIONS as f64;
+                for k in 0..AZIMUTHS {
+                    let psi = std::f64::consts::TAU * (k as f64 + 0.5) / AZIMUTHS as f64;
+                    let mut w = 0.0f64;
+                    for ring in s.rings.iter().take(usize::from(rings)) {
+                        let (x, z) = (f64::from(ring.x), f64::from(ring.z));
+                        let rho = ((r * psi.cos() - x).powi(2) + (r * psi.sin()).powi(2)).sqrt();
+                        let zeta = (z * z + f64::from(c.core_radius).powi(2)).sqrt();
+                        w += f64::from(RING_FIELD.lookup_value(rho as f32, zeta as f32).value);
+                    }
+                    w0 += r * w;
+                    w2 += r * w * 2.0 * (2.0 * psi).cos();
+                }
+            }
+            let mu = mu_bar * (DAUPHIN_CT / 2.0).sqrt();
+            let ratio = w2 / w0;
+            rows.push(HarmonicRow { mu_bar, rings, eta, mu, w2c_over_w0: ratio, thrust_share: mu * mu * ratio });
+        }
+    }
+    Ok(rows)
 }
 
 /// RMS of all errors and of those at λ2 < 1, from (λ2, error) pairs.
@@ -314,8 +382,9 @@ pub fn run(a: &Args) -> Result<(), String> {
             }
         })
         .collect();
+    let first_harmonic = first_harmonic_rows(c)?;
     if a.json {
-        let out = Out { recalibrated, diagnostics };
+        let out = Out { recalibrated, diagnostics, first_harmonic };
         println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
         return Ok(());
     }
@@ -362,6 +431,17 @@ pub fn run(a: &Args) -> Result<(), String> {
             axial(r.axial[1]),
             r.castles_gray_rms.0,
             r.castles_gray_rms.1
+        );
+    }
+    println!();
+    println!(
+        "closure study, table 3: the rings' azimuthal variation and the mean thrust (trimmed rotor, calibrated constants, middle of each region)"
+    );
+    println!("| mu_bar | N | eta | mu | int r w2c / int r w0 | share of the rings' thrust effect (mu^2 x ratio) |\n|---|---|---|---|---|---|");
+    for r in &first_harmonic {
+        println!(
+            "| {} | {} | {:.3} | {:.4} | {:.3} | {:.1e} |",
+            r.mu_bar, r.rings, r.eta, r.mu, r.w2c_over_w0, r.thrust_share
         );
     }
     Ok(())
