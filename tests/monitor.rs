@@ -1,4 +1,4 @@
-//! The monitor against its own boundary tables, the firmware contract (never panics, never a
+//! The monitor against the f64 reference's heave stability, the firmware contract (never panics, never a
 //! Clear from an unusable input), hysteresis, margins and the rotor-frame helper.
 
 use proptest::prelude::*;
@@ -38,44 +38,82 @@ fn at(mu_bar: f32, eta: f32) -> Inputs {
     }
 }
 
-/// The level of a fresh monitor's first valid sample equals the boundary tables'
-/// classification at every point of a dense (μ̄, η) grid (points within 2e-3 in η of a
-/// boundary are skipped: η is recomputed from V_z / V_h in f32).
+/// The level of a fresh monitor's first valid sample against the f64 reference's heave
+/// stability: on a grid μ̄ 0 … 1.2 step 0.1 × η 0.3 … −2.2 step 0.05 at the Dauphin's nominal
+/// C_T, the reference's 1 + ν_η (central difference, h = 1e-4, of its hover-side root of (M3)
+/// with the calibrated constants) says N = 2 unstable → Warning, else N = 3 unstable → Caution,
+/// else Clear (D > 0 everywhere, `tests/stability.rs`, so the sign of 1 + ν_η is the verdict).
+/// Points where the reference root is not unique, and points next to a reference sign change
+/// (a grid neighbour in η or μ̄ with the other sign: the tables interpolate the boundary
+/// between 12 nodes), are skipped; every other point must agree.
 #[test]
-fn level_agrees_with_the_boundary_tables_on_a_dense_grid() {
+fn level_agrees_with_the_f64_reference_stability() {
+    use vrs_monitor::params::RvmConstants;
     let base = dauphin();
-    let (mut n, mut counts) = (0, [0usize; 3]);
-    for i in 0..=60 {
-        for j in 0..=140 {
-            let (mu, eta) = (0.025 * i as f32, 0.5 - 0.025 * j as f32);
-            let near = [base.warning_boundary(), base.caution_boundary()]
-                .iter()
-                .filter_map(|t| t.interval(mu))
-                .any(|(e, x)| (eta - e).abs() < 2e-3 || (eta - x).abs() < 2e-3);
-            if near {
-                continue;
+    let r = MonitorConfig::DAUPHIN.rotor;
+    let ct = f64::from(r.thrust_coefficient(MASS * G, RHO, OMEGA));
+    let (nm, ne) = (13usize, 51usize);
+    let grid: Vec<(usize, usize)> = (0..nm).flat_map(|i| (0..ne).map(move |j| (i, j))).collect();
+    let mu = |i: usize| 0.1 * i as f64;
+    let eta = |j: usize| 0.3 - 0.05 * j as f64;
+    // Per point and ring count: Some(unstable) where the reference root is unique, else None.
+    let verdicts = |rings: usize| -> Vec<Option<bool>> {
+        let reference = reference_model::reference(RvmConstants::CALIBRATED, rings, usize::from(r.blades));
+        vrs_tables_gen::tables::parallel_map(&grid, |&(i, j)| {
+            let h = 1e-4;
+            let (lo, at, hi) = (
+                reference.solve(eta(j) - h, mu(i), ct),
+                reference.solve(eta(j), mu(i), ct),
+                reference.solve(eta(j) + h, mu(i), ct),
+            );
+            if lo.roots.len() != 1 || at.roots.len() != 1 || hi.roots.len() != 1 {
+                return None;
             }
-            let mut m = base.clone();
-            let out = m.update(0.1, &at(mu, eta));
-            let want = base.classify(mu, eta);
-            assert_eq!(out.level, want, "mu_bar {mu}, eta {eta}");
-            assert_eq!(out.rings_2.inside, want == AlertLevel::Warning);
-            n += 1;
-            counts[match want {
-                AlertLevel::Clear => 0,
-                AlertLevel::Caution => 1,
-                _ => 2,
-            }] += 1;
+            Some(1.0 + (hi.nu - lo.nu) / (2.0 * h) < 0.0)
+        })
+    };
+    let (v2, v3) = (verdicts(2), verdicts(3));
+    let near_change = |v: &[Option<bool>], i: usize, j: usize| {
+        let here = v[i * ne + j];
+        [(i.wrapping_sub(1), j), (i + 1, j), (i, j.wrapping_sub(1)), (i, j + 1)]
+            .iter()
+            .filter(|&&(a, b)| a < nm && b < ne)
+            .any(|&(a, b)| v[a * ne + b] != here)
+    };
+    let (mut checked, mut skipped, mut counts) = (0usize, 0usize, [0usize; 3]);
+    for (k, &(i, j)) in grid.iter().enumerate() {
+        let (Some(u2), Some(u3)) = (v2[k], v3[k]) else {
+            skipped += 1;
+            continue;
+        };
+        if near_change(&v2, i, j) || near_change(&v3, i, j) {
+            skipped += 1;
+            continue;
         }
+        let want = if u2 {
+            AlertLevel::Warning
+        } else if u3 {
+            AlertLevel::Caution
+        } else {
+            AlertLevel::Clear
+        };
+        let out = base.clone().update(0.1, &at(mu(i) as f32, eta(j) as f32));
+        assert_eq!(out.level, want, "mu_bar {}, eta {}: reference N=2 unstable {u2}, N=3 {u3}", mu(i), eta(j));
+        checked += 1;
+        counts[match want {
+            AlertLevel::Clear => 0,
+            AlertLevel::Caution => 1,
+            _ => 2,
+        }] += 1;
     }
     report::report(
         "monitor",
         &format!(
-            "level vs boundary table: {n} grid points agree (clear {}, caution {}, warning {})",
+            "level vs f64 reference stability: {checked} grid points agree (clear {}, caution {}, warning {}), {skipped} skipped (non-unique or next to a sign change)",
             counts[0], counts[1], counts[2]
         ),
     );
-    assert!(counts[1] > 0 && counts[2] > 0);
+    assert!(counts[1] >= 20 && counts[2] >= 20, "too few Caution/Warning points checked: {counts:?}");
 }
 
 /// Hover and slow descents (η ≥ −0.15, μ̄ = 0) are Clear; e.g. a Dauphin descending at
