@@ -1,4 +1,4 @@
-//! The alert logic (README "Alert rules"): from each sample's raw level to the level shown,
+//! The alert logic (docs/monitor.md "Alert rules"): from each sample's raw level to the level shown,
 //! with time hysteresis per threshold in the manner of PX4's land detector. A pure state
 //! machine: it is fed the time step and the raw level, never reads a clock, and costs the same
 //! for every sample.

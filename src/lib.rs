@@ -64,3 +64,8 @@ pub mod status;
 pub mod table;
 
 pub use status::Status;
+
+/// The README's Rust examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

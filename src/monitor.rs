@@ -312,7 +312,7 @@ impl RingCriteria {
         status: Status::INPUT_NOT_FINITE,
     };
 
-    /// The Caution criteria made to contain the Warning region `inner` (README "Alert rules":
+    /// The Caution criteria made to contain the Warning region `inner` (docs/monitor.md "Alert rules":
     /// Warning ⊆ Caution by construction). The tables already nest at the Caution table's
     /// nodes ([`RegionTable::enclose`]); between them a point inside `inner` counts as inside
     /// here too; the descent margin is the smaller of the two, the exit speed the larger.
@@ -353,7 +353,7 @@ pub struct Outputs {
     /// Criteria with N = 2 (Warning boundary).
     pub rings_2: RingCriteria,
     /// Criteria with N = 3 (Caution boundary), which contain the Warning region: `inside` also
-    /// where `rings_2.inside` is (README "Warning ⊆ Caution"); for a comparison model, the same
+    /// where `rings_2.inside` is (docs/monitor.md "Warning ⊆ Caution"); for a comparison model, the same
     /// model as `rings_2` with an empty region of its own.
     pub rings_3: RingCriteria,
     /// Filtered dV_z/dt, m/s² (negative: descent rate increasing).
@@ -492,7 +492,7 @@ const _: () =
 
 impl Monitor {
     /// Validates `config` (each error names the field and its range) and builds the N = 2 and
-    /// N = 3 boundary tables at the nominal C_T (about 10^4 inflow solves; see README for the
+    /// N = 3 boundary tables at the nominal C_T (about 10^4 inflow solves; see docs/timing-and-memory.md for the
     /// measured cost).
     pub fn new(config: MonitorConfig) -> Result<Monitor, ConfigError> {
         Monitor::build(config)

@@ -49,7 +49,7 @@ impl RvmConstants {
 
     /// The calibrated constants, the monitor's default: fitted by `host-sim calibrate` to the
     /// Castles & Gray data (N = 2) and to Johnson's 2005 zero-damping region on the Dauphin
-    /// rotor (see README "Calibration"; the same values as `host-sim/presets/calibrated.toml`).
+    /// rotor (see docs/model-and-calibration.md "Calibration"; the same values as `host-sim/presets/calibrated.toml`).
     pub const CALIBRATED: RvmConstants = RvmConstants {
         k_gamma: 0.20305,
         nu_peak: 2.97540,

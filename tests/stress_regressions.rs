@@ -1,5 +1,5 @@
 //! Issue #11: each defect the independent stress test reported, as a named test with its
-//! reproducer. The alert-logic rules the tests check are those of the README's monitor section
+//! reproducer. The alert-logic rules the tests check are those of docs/monitor.md ("Alert rules")
 //! (per-threshold hysteresis, persistence counted from the first sample of the new state in
 //! whole microseconds, unusable samples transparent within the hold, holds bounded).
 

@@ -44,7 +44,7 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Fitted parameters and their search ranges (physical limits, see README "Calibration").
+/// Fitted parameters and their search ranges (physical limits, see docs/model-and-calibration.md "Calibration").
 pub const NAMES: [&str; 6] = ["k_gamma", "nu_peak", "eta_peak", "core_radius", "spacing_factor", "axial_strength"];
 pub const LOWER: [f64; 6] = [0.02, 1.5, -2.2, 0.05, 0.5, 0.0];
 pub const UPPER: [f64; 6] = [0.35, 4.0, -0.8, 0.4, 4.0, 1.0];

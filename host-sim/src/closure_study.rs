@@ -13,7 +13,7 @@
 //!    trimmed rotor can come through their azimuthal variation ([`first_harmonic_rows`]).
 //!
 //! The coupled heave–inflow criterion is shown equal to the quasi-steady one by
-//! `tests/stability.rs`; the seven-state inflow itself is not built (README "Why the boundary
+//! `tests/stability.rs`; the seven-state inflow itself is not built (docs/model-and-calibration.md "Why the boundary
 //! closes where it does").
 
 use crate::calibrate::{self, Mechanism, Problem};
@@ -259,7 +259,7 @@ struct Out {
     first_harmonic: Vec<HarmonicRow>,
 }
 
-/// Table 3 (README "Why the boundary closes where it does"): for a trimmed rotor (zero
+/// Table 3 (docs/model-and-calibration.md "Why the boundary closes where it does"): for a trimmed rotor (zero
 /// first-harmonic flapping) with linear aerodynamics and U_T = r + μ sin ψ, the azimuth-mean
 /// thrust sees the inflow only through its azimuth mean λ0(r) and the longitudinal cyclic θ1s;
 /// the rings (symmetric about the x–z plane) and the skewed-wake gradient λ1c r cos ψ have no

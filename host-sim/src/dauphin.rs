@@ -3,7 +3,7 @@
 //! test descents replayed through the monitor, the check of the published observation "no VRS
 //! beyond V_x/V_h = 1", and, with `--points`, scoring of the user's own digitised flight-test
 //! points. The flight-test points of the paper's Fig. 9 are not published as numbers; none
-//! are shipped or invented here — supply them with `--points` (see README).
+//! are shipped or invented here — supply them with `--points` (see docs/validation.md).
 
 use crate::boundary_cmd;
 use crate::lines::{quote, split_fields, Line, PhysicalLines};

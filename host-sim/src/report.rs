@@ -19,9 +19,9 @@ pub const FIGURES: [(&str, &str); 7] = [
     ("dauphin_boundary.svg", "Dauphin: the N = 2 (Warning) and N = 3 (Caution) heave-stability boundaries of the calibrated RVM, Johnson's 2005 zero-damping region, and where the six synthetic test descents first show Caution and Warning."),
     ("dauphin_inflow.svg", "Dauphin: mean induced velocity of the calibrated RVM (N = 2) at the six flight-test speeds V_x/V_h, with momentum theory dashed."),
     ("validation.svg", "Castles & Gray (1951) wind-tunnel points against every model (axial descent, 3 blades)."),
-    ("boundary.svg", "VRS boundary of the paper's constants: empty in the reduced model (see README, Calibration); Johnson's region for reference."),
+    ("boundary.svg", "VRS boundary of the paper's constants: empty in the reduced model (see docs/model-and-calibration.md, Calibration); Johnson's region for reference."),
     ("curve/curve.svg", "Induced velocity ν(η) for 0–4 rings (calibrated constants), momentum theory and (P13)."),
-    ("sensitivity/sensitivity_twist.svg", "The paper's full model (blade elements, rings, augmented three-state inflow; paper constants) on the Castles & Gray rotor at C_T 0.004: mean ν(η) for twist 0 to −22.5° (see README for the peak and autorotation changes against the test and the paper)."),
+    ("sensitivity/sensitivity_twist.svg", "The paper's full model (blade elements, rings, augmented three-state inflow; paper constants) on the Castles & Gray rotor at C_T 0.004: mean ν(η) for twist 0 to −22.5° (see docs/blade-element.md for the peak and autorotation changes against the test and the paper)."),
 ];
 
 pub fn run(a: &Args) -> Result<(), String> {

@@ -412,7 +412,7 @@ fn simulate_reproduces_the_papers_qualitative_results() {
     assert!(by("rvm-calibrated-pull-0.2s") > -1.0, "early pull arrests the descent");
     // The paper's late pull (past η = −1) no longer fails with the issue-12 calibration: the
     // runaway from η = −0.6 is slower (η = −0.79 at 3.2 s) and the pull arrests it (final η
-    // +0.02; README "Why the boundary closes where it does"). What still holds: the later pull
+    // +0.02; docs/model-and-calibration.md "Why the boundary closes where it does"). What still holds: the later pull
     // leaves the rotor lower than the early one.
     assert!(by("rvm-calibrated-pull-3.2s") < by("rvm-calibrated-pull-0.2s"), "a later pull recovers less");
     std::fs::remove_dir_all(&dir).ok();
