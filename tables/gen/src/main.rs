@@ -3,35 +3,28 @@
 //!
 //! Usage: `vrs-tables-gen [--check] [--file PATH]` (PATH defaults to the workspace's file).
 
+use clap::Parser;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use vrs_tables_gen::emit::{render, OUTPUT_PATH};
 use vrs_tables_gen::tables::{GeneratedTable, TableId};
 
+/// Writes the generated ring tables (tables/generated/ring_tables.rs), or checks them.
+#[derive(Parser)]
+#[command(version, about)]
+struct Args {
+    /// Regenerate in memory and exit 1 if the file differs (CI's freshness check).
+    #[arg(long)]
+    check: bool,
+    /// The table file (default: the workspace's tables/generated/ring_tables.rs).
+    #[arg(long)]
+    file: Option<PathBuf>,
+}
+
 fn main() -> ExitCode {
-    let mut check = false;
-    let mut file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").join(OUTPUT_PATH);
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        match a.as_str() {
-            "--check" => check = true,
-            "--file" => match args.next() {
-                Some(p) => file = PathBuf::from(p),
-                None => {
-                    eprintln!("error: --file needs a path");
-                    return ExitCode::from(2);
-                }
-            },
-            "-h" | "--help" => {
-                println!("vrs-tables-gen [--check] [--file PATH]\n  writes {OUTPUT_PATH}; --check compares instead and exits 1 on a difference");
-                return ExitCode::SUCCESS;
-            }
-            other => {
-                eprintln!("error: unknown argument `{other}` (accepted: --check, --file PATH, --help)");
-                return ExitCode::from(2);
-            }
-        }
-    }
+    let args = Args::parse();
+    let check = args.check;
+    let file = args.file.unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").join(OUTPUT_PATH));
     let tables: Vec<GeneratedTable> = TableId::ALL.iter().map(|&id| GeneratedTable::generate(id)).collect();
     for t in &tables {
         let r = &t.report;

@@ -225,20 +225,8 @@ fn measure(id: TableId, exact_nodes: &HermiteTable, quantised: &HermiteTable) ->
     }
 }
 
-/// Maps `f` over `items` on all cores (std threads; order kept).
-pub fn parallel_map<T: Sync, R: Send + Default + Clone>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let mut out = vec![R::default(); items.len()];
-    let threads = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
-    let chunk = items.len().div_ceil(threads).max(1);
-    std::thread::scope(|scope| {
-        for (slot, part) in out.chunks_mut(chunk).zip(items.chunks(chunk)) {
-            let f = &f;
-            scope.spawn(move || {
-                for (o, it) in slot.iter_mut().zip(part) {
-                    *o = f(it);
-                }
-            });
-        }
-    });
-    out
+/// Maps `f` over `items` on all cores (rayon's work-stealing pool; order kept).
+pub fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+    use rayon::prelude::*;
+    items.par_iter().map(f).collect()
 }
