@@ -118,7 +118,7 @@ impl Rotor {
 
     /// Hover induced velocity V_h = sqrt(T / (2 ρ A)), m/s (MODEL.md §1).
     pub fn hover_induced_velocity_m_s(&self, thrust_n: f32, density_kg_m3: f32) -> f32 {
-        crate::math::sqrt(thrust_n / (2.0 * density_kg_m3 * self.disk_area_m2()))
+        crate::support::math::sqrt(thrust_n / (2.0 * density_kg_m3 * self.disk_area_m2()))
     }
 
     /// C_T = T / (ρ A (Ω R)²) (MODEL.md §1).

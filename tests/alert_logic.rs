@@ -1,11 +1,11 @@
-//! The alert logic ([`vrs_monitor::alert`]) against its documented rules, on random sequences
+//! The alert logic ([`vrs_monitor::monitor::alert`]) against its documented rules, on random sequences
 //! of raw levels (alternations, runs, isolated and long unusable stretches) and time steps
 //! (valid, zero, NaN, infinite). The reference below restates the rules sample by sample:
 //! it finds each run's first sample by scanning back through the history, and sums the time
 //! in integer microseconds, so it shares no state machine with the code under test.
 
 use proptest::prelude::*;
-use vrs_monitor::alert::{AlertLevel, AlertLogic, Hysteresis};
+use vrs_monitor::monitor::alert::{AlertLevel, AlertLogic, Hysteresis};
 
 /// Whole microseconds of a valid dt (rule 2).
 fn micros(s: f32) -> i64 {

@@ -2,9 +2,9 @@
 //! forms.
 
 use vrs_monitor::bemt::{Airfoil, Blade, Inflow, INFLOW_ITERATIONS, STATIONS};
-use vrs_monitor::params::RvmConfig;
+use vrs_monitor::inflow::params::RvmConfig;
+use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::rotor::Rotor;
-use vrs_monitor::rvm::RingVortexModel;
 
 mod report;
 

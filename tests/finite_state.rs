@@ -3,11 +3,11 @@
 //! with it.
 
 use proptest::prelude::*;
+use vrs_monitor::bemt::finite_state::{self, MassFlowParameters, L, L_INV, M};
 use vrs_monitor::bemt::{Airfoil, Blade, Inflow, STATE_ITERATIONS, STATIONS};
-use vrs_monitor::finite_state::{self, MassFlowParameters, L, L_INV, M};
-use vrs_monitor::params::RvmConfig;
+use vrs_monitor::inflow::params::RvmConfig;
+use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::rotor::Rotor;
-use vrs_monitor::rvm::RingVortexModel;
 
 mod report;
 
@@ -351,7 +351,7 @@ fn azimuthal_mean_field_averages_to_k_ring() {
                     2.0 * r * vrs_monitor::bemt::azimuthal_mean_field(r, x, zeta) / n as f32
                 })
                 .sum();
-            let k = vrs_monitor::rings::k_ring(x, z, core).value;
+            let k = vrs_monitor::inflow::rings::k_ring(x, z, core).value;
             worst = worst.max((mean - k).abs());
             assert!((mean - k).abs() < 1e-3, "x {x} z {z}: {mean} vs k_ring {k}");
         }
@@ -415,7 +415,7 @@ fn inclined_trim_converges_on_a_grid() {
 /// computed here in f64, to 1e-6 (f32 rounding of ρ).
 #[test]
 fn azimuth_table_is_the_midpoint_cosines() {
-    use vrs_monitor::ring_tables::RING_FIELD;
+    use vrs_monitor::tables::generated::RING_FIELD;
     for (r, zeta) in [(0.3f32, 0.3f32), (0.7, 0.15), (0.9, 0.5)] {
         let want: f64 = (0..12)
             .map(|k| {

@@ -2,10 +2,11 @@
 //! a flag for every unusable or out-of-range input, and never a silent NaN.
 
 use proptest::prelude::*;
-use vrs_monitor::limits;
-use vrs_monitor::momentum::{self, MassFlow};
-use vrs_monitor::params::{Field, ParamError, RvmConfig, RvmConstants};
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::inflow::momentum::{self, MassFlow};
+use vrs_monitor::inflow::params::{Field, ParamError, RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
+use vrs_monitor::support::limits;
 use vrs_monitor::Status;
 
 fn any_f32() -> impl Strategy<Value = f32> {
@@ -107,7 +108,7 @@ proptest! {
     #[test]
     fn comparison_models_never_panic(eta in any_f32(), mu in any_f32(), ct in any_f32(), which in 0u8..6, k in 0.5f32..2.0) {
         use vrs_monitor::inflow::InflowModel;
-        use vrs_monitor::models::ComparisonModel;
+        use vrs_monitor::inflow::models::ComparisonModel;
         let m = match which {
             0 => ComparisonModel::MomentumTheory,
             1 => ComparisonModel::Augmented,
@@ -131,7 +132,7 @@ proptest! {
 /// Comparison-model parameters are validated with the field named.
 #[test]
 fn comparison_model_parameters_are_checked() {
-    use vrs_monitor::models::ComparisonModel;
+    use vrs_monitor::inflow::models::ComparisonModel;
     let e = ComparisonModel::Johnson2005 { kappa: 1.0, f: f32::NAN }.validate().unwrap_err();
     assert_eq!(e.to_string(), "f = NaN is outside the accepted range [0, 2]");
     let e = ComparisonModel::Leishman { kappa: 9.0 }.validate().unwrap_err();

@@ -3,7 +3,7 @@
 //! relative with the `fast-math` feature (micromath's 5 % seed after two Newton steps:
 //! (0.05²/2)²/2 ≈ 8e-7, plus rounding).
 
-use vrs_monitor::math::sqrt;
+use vrs_monitor::support::math::sqrt;
 
 #[test]
 fn sqrt_accuracy() {

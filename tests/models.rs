@@ -1,11 +1,11 @@
 //! The comparison models (MODEL.md §7) against their own defining conditions and closed forms.
 
-use vrs_monitor::boundary::crossing;
+use vrs_monitor::inflow::johnson2005::zero_damping_points;
+use vrs_monitor::inflow::models::{Johnson1980, Johnson2005, Leishman, Young, J05_V_ZD, J05_V_ZE};
+use vrs_monitor::inflow::momentum;
 use vrs_monitor::inflow::InflowModel;
-use vrs_monitor::johnson2005::zero_damping_points;
-use vrs_monitor::models::{Johnson1980, Johnson2005, Leishman, Young, J05_V_ZD, J05_V_ZE};
-use vrs_monitor::momentum;
-use vrs_monitor::rvm::{FlightPoint, RootChoice};
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
+use vrs_monitor::stability::boundary::crossing;
 
 fn nu(m: &impl InflowModel, eta: f32, mu: f32) -> (f32, f32) {
     let s = m.solve(FlightPoint { eta, mu_bar: mu, ct: 0.006 }, RootChoice::HoverSide);

@@ -1,6 +1,6 @@
 //! Momentum theory and (P13) in f32 against closed forms and the f64 reference.
 
-use vrs_monitor::momentum::{self, MassFlow, MAX_ITERATIONS};
+use vrs_monitor::inflow::momentum::{self, MassFlow, MAX_ITERATIONS};
 use vrs_monitor::Status;
 use vrs_tables_gen::reference;
 

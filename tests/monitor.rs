@@ -3,8 +3,8 @@
 
 use proptest::prelude::*;
 use std::sync::OnceLock;
-use vrs_monitor::frames::rotor_airspeed;
-use vrs_monitor::models::ComparisonModel;
+use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::monitor::frames::rotor_airspeed;
 use vrs_monitor::monitor::{
     AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, MonitorModel, RvmMonitor, Thrust, G,
 };
@@ -48,7 +48,7 @@ fn at(mu_bar: f32, eta: f32) -> Inputs {
 /// between 12 nodes), are skipped; every other point must agree.
 #[test]
 fn level_agrees_with_the_f64_reference_stability() {
-    use vrs_monitor::params::RvmConstants;
+    use vrs_monitor::inflow::params::RvmConstants;
     let base = dauphin();
     let r = MonitorConfig::DAUPHIN.rotor;
     let ct = f64::from(r.thrust_coefficient(MASS * G, RHO, OMEGA));
@@ -280,7 +280,7 @@ fn configuration_errors_name_the_field() {
         "rotor: solidity = 0.9 is outside the accepted range [0.01, 0.3]"
     );
     let mut c = MonitorConfig::DAUPHIN;
-    let mut k = vrs_monitor::params::RvmConstants::CALIBRATED;
+    let mut k = vrs_monitor::inflow::params::RvmConstants::CALIBRATED;
     k.k_gamma = 2.0;
     c.model = MonitorModel::Rvm(k);
     assert_eq!(Monitor::new(c).unwrap_err().to_string(), "model: k_gamma = 2 is outside the accepted range [0, 1]");
@@ -403,7 +403,7 @@ fn rvm_only_monitor_matches_and_refuses_comparison_models() {
 /// tables' share, ≤ 2.4e-4 by `tests/rvm_reference.rs`, plus the tracker's 1e-4 · ν stop).
 #[test]
 fn tracking_recovers_from_a_thrust_step() {
-    use vrs_monitor::params::RvmConstants;
+    use vrs_monitor::inflow::params::RvmConstants;
     use vrs_monitor::Status;
     let mut m = dauphin();
     let input = |n: f32| Inputs {

@@ -5,11 +5,12 @@
 //! no tables) within the table budget.
 
 use proptest::prelude::*;
-use vrs_monitor::boundary::BOUNDARY_NODES;
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{ConfigError, Inputs, Monitor, MonitorConfig, MonitorModel, Thrust, G};
-use vrs_monitor::params::{RvmConfig, RvmConstants};
 use vrs_monitor::rotor::Rotor;
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::stability::boundary::BOUNDARY_NODES;
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::p13;
 
@@ -55,7 +56,7 @@ fn case() -> impl Strategy<Value = Case> {
                         k_gamma: k,
                         nu_peak,
                         eta_peak,
-                        core_radius: core.max(vrs_monitor::params::range::CORE_RADIUS.0),
+                        core_radius: core.max(vrs_monitor::inflow::params::range::CORE_RADIUS.0),
                         spacing_factor: spacing,
                         axial_strength,
                         in_plane_age_offset,

@@ -2,8 +2,9 @@
 //! dense grid of issue #2: η ∈ [−4, 2], μ̄ ∈ [0, 3], C_T ∈ {0.002, 0.006, 0.012},
 //! N_b ∈ {2, 3, 4, 5, 7}, N = 0..=4, paper constants.
 
-use vrs_monitor::params::{RvmConfig, RvmConstants};
-use vrs_monitor::rvm::{self, FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::{self, RingVortexModel};
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::ReferenceConfig;
 use vrs_tables_gen::tables::parallel_map;

@@ -1,12 +1,15 @@
 //! Heave stability (M7) and the VRS boundary (MODEL.md §4) against independent references.
 
-use vrs_monitor::boundary::{crossing, RegionTable};
-use vrs_monitor::inflow::{InflowModel, MomentumModel};
-use vrs_monitor::johnson2005;
-use vrs_monitor::momentum::MassFlow;
-use vrs_monitor::params::{RvmConfig, RvmConstants, MAX_RINGS};
+use vrs_monitor::inflow::johnson2005;
+use vrs_monitor::inflow::models::MomentumModel;
+use vrs_monitor::inflow::momentum::MassFlow;
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::InflowModel;
+use vrs_monitor::inflow::MAX_RINGS;
+use vrs_monitor::inflow::{FlightPoint, InflowSolution, Iterations, Ring, RootChoice};
 use vrs_monitor::rotor::Rotor;
-use vrs_monitor::rvm::{FlightPoint, InflowSolution, Iterations, Ring, RingVortexModel, RootChoice};
+use vrs_monitor::stability::boundary::{crossing, RegionTable};
 use vrs_monitor::stability::{heave_factors, heave_stability};
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::{self, ReferenceConfig};

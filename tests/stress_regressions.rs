@@ -4,14 +4,15 @@
 //! whole microseconds, unusable samples transparent within the hold, holds bounded).
 
 use std::sync::OnceLock;
-use vrs_monitor::boundary::BOUNDARY_NODES;
-use vrs_monitor::models::ComparisonModel;
+use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{
     AlertLevel, ConfigError, Hysteresis, InputFlags, Inputs, Monitor, MonitorConfig, MonitorModel, Thrust, G,
 };
-use vrs_monitor::params::{RvmConfig, RvmConstants};
 use vrs_monitor::rotor::Rotor;
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::stability::boundary::BOUNDARY_NODES;
 use vrs_monitor::Status;
 
 mod reference_model;
@@ -319,7 +320,7 @@ fn a_model_unstable_at_hover_is_refused() {
 #[test]
 fn an_open_region_reports_no_exit_speed() {
     // A table that does not close within the search (as Leishman's did: it ignores μ̄).
-    use vrs_monitor::boundary::{RegionTable, MU_BAR_SCAN_MAX};
+    use vrs_monitor::stability::boundary::{RegionTable, MU_BAR_SCAN_MAX};
     let t = RegionTable {
         mu_bar_max: MU_BAR_SCAN_MAX,
         closes: false,

@@ -1,9 +1,9 @@
 //! The generated tables against the f64 generator: golden values, self-check CRC, the
 //! interpolation error budget (≤ 1e-3, MODEL.md §3.1), slopes, and the far-field behaviour.
 
-use vrs_monitor::ring_tables::{K_RING, K_RING_GOLDEN, RING_FIELD, RING_FIELD_GOLDEN};
-use vrs_monitor::rings::k_ring;
-use vrs_monitor::table::HermiteTable;
+use vrs_monitor::inflow::rings::k_ring;
+use vrs_monitor::tables::generated::{K_RING, K_RING_GOLDEN, RING_FIELD, RING_FIELD_GOLDEN};
+use vrs_monitor::tables::lookup::HermiteTable;
 use vrs_tables_gen::disk_mean::{k_ring_bare, MODEL_MD_K_RING_VALUES, PAPER_CORE_RADIUS};
 use vrs_tables_gen::reference;
 use vrs_tables_gen::ring_field::ring_axial_velocity;

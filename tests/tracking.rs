@@ -2,10 +2,11 @@
 //! `RingVortexModel::track`) against the f64 reference (`vrs_tables_gen::reference`), and the
 //! exact exit speed of a boundary table against a brute-force march.
 
-use vrs_monitor::boundary::RegionTable;
-use vrs_monitor::momentum::{self, MassFlow};
-use vrs_monitor::params::{RvmConfig, RvmConstants};
-use vrs_monitor::rvm::{FlightPoint, InflowSolution, RingVortexModel};
+use vrs_monitor::inflow::momentum::{self, MassFlow};
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, InflowSolution};
+use vrs_monitor::stability::boundary::RegionTable;
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::{self, ReferenceConfig};
 

@@ -9,11 +9,12 @@
 mod canned;
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use vrs_monitor::models::ComparisonModel;
+use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rings::k_ring;
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{Monitor, MonitorConfig, MonitorModel};
-use vrs_monitor::params::{RvmConfig, RvmConstants};
-use vrs_monitor::rings::k_ring;
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
 
 /// Complete elliptic integrals K, E by AGM in f32 (5 steps: f32 precision for m ≤ 0.999).
 fn ellip_f32(m: f32) -> (f32, f32) {

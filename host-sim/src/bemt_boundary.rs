@@ -17,10 +17,10 @@ use crate::presets;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use vrs_monitor::bemt::{Airfoil, Blade, Cyclic, Inflow};
-use vrs_monitor::boundary::RegionTable;
-use vrs_monitor::johnson2005::zero_damping_points;
-use vrs_monitor::params::RvmConfig;
-use vrs_monitor::rvm::RingVortexModel;
+use vrs_monitor::inflow::johnson2005::zero_damping_points;
+use vrs_monitor::inflow::params::RvmConfig;
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::stability::boundary::RegionTable;
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {

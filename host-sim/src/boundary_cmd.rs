@@ -7,8 +7,8 @@ use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
-use vrs_monitor::boundary::{RegionTable, BOUNDARY_NODES};
-use vrs_monitor::johnson2005;
+use vrs_monitor::inflow::johnson2005;
+use vrs_monitor::stability::boundary::{RegionTable, BOUNDARY_NODES};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {

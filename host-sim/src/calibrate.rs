@@ -14,10 +14,11 @@ use argmin::solver::neldermead::NelderMead;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::PathBuf;
-use vrs_monitor::boundary::RegionTable;
-use vrs_monitor::johnson2005::zero_damping_points;
-use vrs_monitor::params::{RvmConfig, RvmConstants};
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::inflow::johnson2005::zero_damping_points;
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
+use vrs_monitor::stability::boundary::RegionTable;
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {

@@ -8,7 +8,7 @@ use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::process::Command;
-use vrs_monitor::models::ComparisonModel;
+use vrs_monitor::inflow::models::ComparisonModel;
 use vrs_monitor::monitor::{Monitor, MonitorConfig, MonitorModel};
 
 /// Updates in the long run.
@@ -39,7 +39,7 @@ pub fn bench_loop(a: &LoopArgs) -> Result<(), String> {
     let model = if a.momentum {
         MonitorModel::Comparison(ComparisonModel::MomentumTheory)
     } else {
-        MonitorModel::Rvm(vrs_monitor::params::RvmConstants::CALIBRATED)
+        MonitorModel::Rvm(vrs_monitor::inflow::params::RvmConstants::CALIBRATED)
     };
     let mut m = Monitor::new(MonitorConfig { model, ..MonitorConfig::DAUPHIN }).map_err(|e| e.to_string())?;
     let (_, dt, inputs) = canned::sample(a.class * canned::PER_CLASS + canned::PER_CLASS / 2);

@@ -21,9 +21,10 @@ use crate::castles_gray;
 use crate::presets;
 use clap::Args as ClapArgs;
 use serde::Serialize;
-use vrs_monitor::params::{RvmConfig, RvmConstants};
-use vrs_monitor::rings::k_ring;
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rings::k_ring;
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_tables_gen::reference::p13;
 
 #[derive(ClapArgs)]
@@ -268,14 +269,17 @@ struct Out {
 /// sin ψ part), which changes the thrust by −(σa/2) μ² ∫ r λ2c dr against the rings' own
 /// −(σa/2) ∫ r λ_ring,0 dr: the fraction μ² ∫ r w2c / ∫ r w0 computed here.
 fn first_harmonic_rows(c: RvmConstants) -> Result<Vec<HarmonicRow>, String> {
-    use vrs_monitor::ring_tables::RING_FIELD;
+    use vrs_monitor::tables::generated::RING_FIELD;
     const STATIONS: usize = 40;
     const AZIMUTHS: usize = 72;
     let mut rows = Vec::new();
     for rings in [2u8, 3] {
         let m = RingVortexModel::new(RvmConfig { constants: c, rings, blades: 4 }).map_err(|e| e.to_string())?;
-        let table =
-            vrs_monitor::boundary::RegionTable::compute(&m, presets::rotor("dauphin")?.sigma_a(), DAUPHIN_CT as f32);
+        let table = vrs_monitor::stability::boundary::RegionTable::compute(
+            &m,
+            presets::rotor("dauphin")?.sigma_a(),
+            DAUPHIN_CT as f32,
+        );
         for mu_bar in [0.3f64, 0.5, 0.7, 0.9] {
             let Some((entry, exit)) = table.interval(mu_bar as f32) else { continue };
             let eta = 0.5 * f64::from(entry + exit);

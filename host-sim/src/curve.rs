@@ -5,8 +5,8 @@ use crate::plot::{line_plot, palette, Series, Style};
 use crate::presets;
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
-use vrs_monitor::momentum::{self, MassFlow};
-use vrs_monitor::rvm::{FlightPoint, RootChoice};
+use vrs_monitor::inflow::momentum::{self, MassFlow};
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {

@@ -14,10 +14,10 @@ use crate::replay::monitor_for;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use vrs_monitor::inflow::models::{AnyModel, ComparisonModel};
 use vrs_monitor::inflow::InflowModel;
-use vrs_monitor::models::{AnyModel, ComparisonModel};
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, Thrust};
-use vrs_monitor::rvm::{FlightPoint, RootChoice};
 
 /// V_x/V_h of the Dauphin induced-velocity tests (paper, Fig. 8).
 pub const TEST_SPEEDS: [f64; 6] = [0.0, 0.23, 0.69, 0.92, 1.16, 1.85];
@@ -304,9 +304,10 @@ pub fn compute(a: &Args) -> Result<Out, String> {
     )?;
     files.push(boundary_svg.display().to_string());
     let (w, c) = (monitor.warning_boundary(), monitor.caution_boundary());
-    let closes = |t: &vrs_monitor::boundary::RegionTable| (!t.empty && t.closes).then_some(t.mu_bar_max);
+    let closes = |t: &vrs_monitor::stability::boundary::RegionTable| (!t.empty && t.closes).then_some(t.mu_bar_max);
     let fast: Vec<&DescentOut> = descents.iter().filter(|d| d.vx_over_vh > 1.0).collect();
-    let region_beyond_1 = |t: &vrs_monitor::boundary::RegionTable| !t.empty && (!t.closes || t.mu_bar_max > 1.0);
+    let region_beyond_1 =
+        |t: &vrs_monitor::stability::boundary::RegionTable| !t.empty && (!t.closes || t.mu_bar_max > 1.0);
     let out = Out {
         rotor: rotor.name.clone(),
         preset: preset.name.clone(),

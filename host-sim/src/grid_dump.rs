@@ -8,9 +8,10 @@ use crate::canned;
 use clap::Args as ClapArgs;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{Monitor, MonitorConfig};
-use vrs_monitor::params::{RvmConfig, RvmConstants};
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {

@@ -5,9 +5,9 @@ use crate::flags::in_range;
 use crate::presets::{self, ModelPreset};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
-use vrs_monitor::momentum::{self, MassFlow};
-use vrs_monitor::params::RvmConstants;
-use vrs_monitor::rvm::{FlightPoint, InflowSolution, RootChoice};
+use vrs_monitor::inflow::momentum::{self, MassFlow};
+use vrs_monitor::inflow::params::RvmConstants;
+use vrs_monitor::inflow::{FlightPoint, InflowSolution, RootChoice};
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::{self, ReferenceConfig};
 

@@ -3,8 +3,8 @@
 
 use clap::Args as ClapArgs;
 use serde::Serialize;
-use vrs_monitor::params::RvmConstants;
-use vrs_monitor::rings::k_ring;
+use vrs_monitor::inflow::params::RvmConstants;
+use vrs_monitor::inflow::rings::k_ring;
 use vrs_tables_gen::reference;
 
 #[derive(ClapArgs, Debug)]
@@ -39,7 +39,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     if !(a.x.is_finite() && a.z.is_finite()) {
         return Err(format!("--x and --z must be finite numbers (got x = {}, z = {})", a.x, a.z));
     }
-    let range = vrs_monitor::params::range::CORE_RADIUS;
+    let range = vrs_monitor::inflow::params::range::CORE_RADIUS;
     if !(a.core >= range.0 && a.core <= range.1) {
         return Err(format!("--core = {} is outside the accepted range [{}, {}]", a.core, range.0, range.1));
     }

@@ -3,7 +3,7 @@
 //! `johnson1980`.
 
 use crate::presets;
-use vrs_monitor::models::{AnyModel, ComparisonModel};
+use vrs_monitor::inflow::models::{AnyModel, ComparisonModel};
 use vrs_monitor::monitor::MonitorModel;
 
 /// All names accepted by `--models all`.

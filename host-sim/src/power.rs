@@ -16,7 +16,7 @@ use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::PathBuf;
 use vrs_monitor::inflow::InflowModel;
-use vrs_monitor::rvm::{FlightPoint, RootChoice};
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 
 /// Induced-power factor κ of (M8) (a typical value; an assumption).
 pub const KAPPA: f64 = 1.15;
@@ -72,11 +72,11 @@ pub fn cq(ct: f64, eta_plus_nu: f64, sigma: f64) -> f64 {
 pub fn run(a: &Args) -> Result<(), String> {
     let rotor = presets::rotor(&a.rotor)?;
     let ct = a.ct.unwrap_or_else(|| rotor.ct());
-    if !(vrs_monitor::limits::CT_MIN..=vrs_monitor::limits::CT_MAX).contains(&ct) {
+    if !(vrs_monitor::support::limits::CT_MIN..=vrs_monitor::support::limits::CT_MAX).contains(&ct) {
         return Err(format!(
             "--ct = {ct} is outside the accepted range [{}, {}]",
-            vrs_monitor::limits::CT_MIN,
-            vrs_monitor::limits::CT_MAX
+            vrs_monitor::support::limits::CT_MIN,
+            vrs_monitor::support::limits::CT_MAX
         ));
     }
     let sigma = f64::from(rotor.rotor.solidity);

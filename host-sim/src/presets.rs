@@ -3,9 +3,9 @@
 
 use serde::Deserialize;
 use std::path::Path;
-use vrs_monitor::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::rotor::Rotor;
-use vrs_monitor::rvm::RingVortexModel;
 
 /// Standard gravity, m/s².
 pub const G: f32 = 9.80665;

@@ -12,9 +12,9 @@ use clap::Args as ClapArgs;
 use rand::{Rng, SeedableRng};
 use serde::Serialize;
 use std::path::PathBuf;
+use vrs_monitor::inflow::models::AnyModel;
 use vrs_monitor::inflow::InflowModel;
-use vrs_monitor::models::AnyModel;
-use vrs_monitor::rvm::{FlightPoint, RootChoice};
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_tables_gen::reference::bracketed_root;
 
 #[derive(ClapArgs, Debug)]

@@ -127,7 +127,11 @@ fn variants(study: Study, inflow: Inflow) -> Vec<(String, Blade)> {
 }
 
 /// The curve of one blade: (η, ν, C_Q) on the grid, most state steps, unconverged count.
-fn curve(blade: &Blade, model: &vrs_monitor::rvm::RingVortexModel, ct: f32) -> (Vec<(f64, f64, f64)>, u16, usize) {
+fn curve(
+    blade: &Blade,
+    model: &vrs_monitor::inflow::rvm::RingVortexModel,
+    ct: f32,
+) -> (Vec<(f64, f64, f64)>, u16, usize) {
     let lh = (ct / 2.0).sqrt();
     let n = (-ETA_END / ETA_STEP).round() as usize;
     let (mut most, mut bad) = (0u16, 0usize);

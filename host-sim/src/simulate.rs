@@ -12,10 +12,10 @@ use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
 use std::cell::Cell;
 use std::path::PathBuf;
+use vrs_monitor::inflow::models::AnyModel;
 use vrs_monitor::inflow::InflowModel;
-use vrs_monitor::models::AnyModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, MonitorConfig, Thrust};
-use vrs_monitor::rvm::{FlightPoint, RootChoice};
 
 /// Integration step, s. 0.01 s is not converged near the fold of the RVM's inflow curve (the
 /// calibrated runaway settles 1.4e-4 in η away from the 0.005 s and 0.0025 s results, which

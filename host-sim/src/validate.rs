@@ -15,9 +15,9 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use vrs_monitor::bemt::Inflow;
+use vrs_monitor::inflow::models::AnyModel;
 use vrs_monitor::inflow::InflowModel;
-use vrs_monitor::models::AnyModel;
-use vrs_monitor::rvm::{FlightPoint, RootChoice};
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Dataset {

@@ -165,9 +165,9 @@ fn rotor_and_preset_files_report_field_and_range() {
 fn calibrated_preset_matches_the_crate_constant() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/presets/calibrated.toml")).unwrap();
     let t: toml::Table = text.parse().unwrap();
-    let c = vrs_monitor::params::RvmConstants::CALIBRATED;
+    let c = vrs_monitor::inflow::params::RvmConstants::CALIBRATED;
     // The monitor's constants load from the file through the crate's serde feature.
-    let loaded: vrs_monitor::params::RvmConstants = toml::from_str(&text).unwrap();
+    let loaded: vrs_monitor::inflow::params::RvmConstants = toml::from_str(&text).unwrap();
     assert_eq!(loaded, c);
     for (key, v) in [
         ("k_gamma", c.k_gamma),

@@ -19,7 +19,7 @@
 //   zeta: [0.05, 0.12] / 14, [0.12, 0.4] / 12, [0.4, 1.5] / 8, [1.5, 5] / 6
 //   worst |interpolated − exact| over 137200 check points: 6.42e-4 at (1.2542, 0.0500); 6.77e-4 before quantisation
 
-use crate::table::{Axis, HermiteTable, Segment};
+use crate::tables::lookup::{Axis, HermiteTable, Segment};
 
 /// Node data of K_RING; see the header for the grid and the measured error.
 pub static K_RING: HermiteTable = HermiteTable {

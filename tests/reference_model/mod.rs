@@ -1,6 +1,6 @@
 //! Shared by the integration tests: the f64 reference RVM with the crate's constants.
 
-use vrs_monitor::params::RvmConstants;
+use vrs_monitor::inflow::params::RvmConstants;
 use vrs_tables_gen::reference::ReferenceConfig;
 
 /// The f64 reference with constants `c`, `rings` rings and `blades` blades.

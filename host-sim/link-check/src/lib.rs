@@ -3,14 +3,15 @@
 //! optimisation, the object references `vrs_monitor_panic_path_is_reachable`.
 #![no_std]
 
-use vrs_monitor::boundary::RegionTable;
-use vrs_monitor::momentum::{self, MassFlow};
+use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::inflow::momentum::{self, MassFlow};
+use vrs_monitor::inflow::params::RvmConfig;
+use vrs_monitor::inflow::rings::k_ring;
+use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::InflowModel;
-use vrs_monitor::models::ComparisonModel;
+use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{Inputs, Monitor, MonitorConfig, MonitorModel, Outputs, RvmMonitor, Thrust};
-use vrs_monitor::params::RvmConfig;
-use vrs_monitor::rings::k_ring;
-use vrs_monitor::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use vrs_monitor::stability::boundary::RegionTable;
 
 extern "C" {
     fn vrs_monitor_panic_path_is_reachable() -> !;
@@ -55,7 +56,13 @@ pub extern "C" fn vrs_check_monitor(vx: f32, vz: f32, thrust: f32, rho: f32, ome
     match Monitor::new(MonitorConfig::DAUPHIN) {
         Ok(mut m) => {
             let mut level = 0;
-            let inputs = Inputs { vx_m_s: vx, vz_m_s: vz, thrust: Thrust::Newtons(thrust), density_kg_m3: rho, rotor_speed_rad_s: omega };
+            let inputs = Inputs {
+                vx_m_s: vx,
+                vz_m_s: vz,
+                thrust: Thrust::Newtons(thrust),
+                density_kg_m3: rho,
+                rotor_speed_rad_s: omega,
+            };
             for _ in 0..steps.min(4) {
                 level = m.update(dt, &inputs).level as u8;
             }
@@ -70,7 +77,13 @@ pub extern "C" fn vrs_check_monitor(vx: f32, vz: f32, thrust: f32, rho: f32, ome
 pub extern "C" fn vrs_check_rvm_monitor(vx: f32, vz: f32, thrust: f32, rho: f32, omega: f32, dt: f32) -> u8 {
     match RvmMonitor::new_rvm(MonitorConfig::DAUPHIN) {
         Ok(mut m) => {
-            let inputs = Inputs { vx_m_s: vx, vz_m_s: vz, thrust: Thrust::Newtons(thrust), density_kg_m3: rho, rotor_speed_rad_s: omega };
+            let inputs = Inputs {
+                vx_m_s: vx,
+                vz_m_s: vz,
+                thrust: Thrust::Newtons(thrust),
+                density_kg_m3: rho,
+                rotor_speed_rad_s: omega,
+            };
             m.update(dt, &inputs).level as u8
         }
         Err(_) => 255,
@@ -79,7 +92,15 @@ pub extern "C" fn vrs_check_rvm_monitor(vx: f32, vz: f32, thrust: f32, rho: f32,
 
 /// A monitor on a comparison model chosen at run time (so every model's code is reachable).
 #[no_mangle]
-pub extern "C" fn vrs_check_monitor_comparison(which: u8, vx: f32, vz: f32, thrust: f32, rho: f32, omega: f32, dt: f32) -> u8 {
+pub extern "C" fn vrs_check_monitor_comparison(
+    which: u8,
+    vx: f32,
+    vz: f32,
+    thrust: f32,
+    rho: f32,
+    omega: f32,
+    dt: f32,
+) -> u8 {
     let model = match which % 6 {
         0 => ComparisonModel::MomentumTheory,
         1 => ComparisonModel::Augmented,
@@ -90,7 +111,13 @@ pub extern "C" fn vrs_check_monitor_comparison(which: u8, vx: f32, vz: f32, thru
     };
     match Monitor::new(MonitorConfig { model: MonitorModel::Comparison(model), ..MonitorConfig::DAUPHIN }) {
         Ok(mut m) => {
-            let inputs = Inputs { vx_m_s: vx, vz_m_s: vz, thrust: Thrust::Newtons(thrust), density_kg_m3: rho, rotor_speed_rad_s: omega };
+            let inputs = Inputs {
+                vx_m_s: vx,
+                vz_m_s: vz,
+                thrust: Thrust::Newtons(thrust),
+                density_kg_m3: rho,
+                rotor_speed_rad_s: omega,
+            };
             m.update(dt, &inputs).level as u8
         }
         Err(_) => 255,

@@ -77,7 +77,7 @@ pub fn render(tables: &[GeneratedTable]) -> String {
         }
     }
     writeln!(o).unwrap();
-    writeln!(o, "use crate::table::{{Axis, HermiteTable, Segment}};").unwrap();
+    writeln!(o, "use crate::tables::lookup::{{Axis, HermiteTable, Segment}};").unwrap();
     for t in tables {
         let id = t.id.ident();
         writeln!(o).unwrap();

@@ -10,7 +10,7 @@
 //! f(p) = t⁻³ f(p / t) with t = max(a / a_max, b / b_max), and reports that it left the domain.
 //! Below b_min (never, for a validated core) the lookup clamps b and reports it.
 
-use crate::limits::clamp;
+use crate::support::limits::clamp;
 
 /// One uniform piece of an axis.
 #[derive(Clone, Copy, Debug, PartialEq)]

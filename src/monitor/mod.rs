@@ -1,3 +1,11 @@
+//! # The monitor: what firmware calls
+//!
+//! Configuration validated once ([`MonitorConfig`] → [`Monitor`] or [`RvmMonitor`], typed
+//! [`ConfigError`]s), then [`Monitor::update`] per sample: inputs checked into flags, the inflow
+//! tracked at a fixed cost, both boundary tables looked up, the alert logic ([`alert`]) fed the
+//! time step, and the verdict returned beside the criteria it rests on. [`frames`] turns
+//! navigation data into the rotor-frame airspeed the monitor takes.
+//!
 //! The onboard VRS monitor (MODEL.md §4): configured and validated once, then
 //! [`Monitor::update`] classifies each sample against the N = 2 ("Warning") and N = 3
 //! ("Caution") heave-stability boundaries, with time hysteresis, margins and the intermediate
@@ -6,14 +14,18 @@
 //! sample by a fixed number of Newton steps ([`RvmInflows`]), and the verdict comes from the
 //! boundary tables alone.
 
-use crate::alert::AlertLogic;
-pub use crate::alert::{AlertLevel, Hysteresis};
-use crate::boundary::RegionTable;
+pub mod alert;
+pub mod frames;
+
+use crate::inflow::models::ComparisonModel;
+use crate::inflow::params::{ParamError, RvmConfig, RvmConstants};
+use crate::inflow::rvm::RingVortexModel;
 use crate::inflow::InflowModel;
-use crate::models::ComparisonModel;
-use crate::params::{ParamError, RvmConfig, RvmConstants};
+use crate::inflow::{FlightPoint, InflowSolution, RootChoice};
+use crate::monitor::alert::AlertLogic;
+pub use crate::monitor::alert::{AlertLevel, Hysteresis};
 use crate::rotor::{Rotor, RotorError};
-use crate::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
+use crate::stability::boundary::RegionTable;
 use crate::stability::heave_stability;
 use crate::Status;
 
@@ -137,7 +149,7 @@ fn check_clear_of_hover(t: &RegionTable) -> Result<(), ConfigError> {
     if t.empty {
         return Ok(());
     }
-    let step = t.mu_bar_max / (crate::boundary::BOUNDARY_NODES - 1) as f32;
+    let step = t.mu_bar_max / (crate::stability::boundary::BOUNDARY_NODES - 1) as f32;
     for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
         if eta_entry > HOVER_CLEARANCE_ETA {
             return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar: step * i as f32 });
@@ -162,7 +174,7 @@ pub enum Thrust {
     },
 }
 
-/// One sample of the monitor's inputs (SI; rotor frame, see [`crate::frames`]).
+/// One sample of the monitor's inputs (SI; rotor frame, see [`crate::monitor::frames`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -225,7 +237,7 @@ impl InputFlags {
     /// Rotor speed outside 0.3 ..= 2 × nominal.
     pub const ROTOR_SPEED_OUT_OF_RANGE: InputFlags = InputFlags(1 << 9);
     /// dt is NaN, ≤ 0 or > 10 s: the sample is still classified and the alert timers advance
-    /// by the last valid dt (before any valid dt there is no clock; see [`crate::alert`]).
+    /// by the last valid dt (before any valid dt there is no clock; see [`crate::monitor::alert`]).
     pub const DT_INVALID: InputFlags = InputFlags(1 << 10);
     /// η, μ̄ or C_T was outside the model's range and was clamped (the level is still valid).
     pub const MODEL_INPUT_CLAMPED: InputFlags = InputFlags(1 << 11);
@@ -521,7 +533,12 @@ impl<I: Inflows> Monitor<I> {
         check("accel_filter_s", config.accel_filter_s, 0.05, 10.0)?;
         let r = &config.rotor;
         let ct = r.thrust_coefficient(config.nominal_mass_kg * G, config.nominal_density_kg_m3, r.rotor_speed_rad_s);
-        check("nominal C_T (from mass, density, rotor)", ct, crate::limits::CT_MIN, crate::limits::CT_MAX)?;
+        check(
+            "nominal C_T (from mass, density, rotor)",
+            ct,
+            crate::support::limits::CT_MIN,
+            crate::support::limits::CT_MAX,
+        )?;
         let sigma_a = r.solidity * r.lift_slope_per_rad;
         let (inflows, boundary_2, boundary_3) = I::build(&config.model, r.blades, sigma_a, ct)?;
         check_clear_of_hover(&boundary_2)?;
@@ -610,7 +627,7 @@ impl<I: Inflows> Monitor<I> {
     }
 
     /// Processes one sample taken `dt_s` seconds after the previous one. Never panics. The
-    /// level shown follows the alert rules of [`crate::alert`] (per-threshold hysteresis;
+    /// level shown follows the alert rules of [`crate::monitor::alert`] (per-threshold hysteresis;
     /// an unusable sample holds a Caution or Warning for at most `invalid_hold_s` and never
     /// yields `Clear`; `Invalid` before the first usable sample).
     pub fn update(&mut self, dt_s: f32, inputs: &Inputs) -> Outputs {

@@ -27,7 +27,7 @@ pub fn rotor_airspeed(velocity_ned_m_s: [f32; 3], wind_ned_m_s: [f32; 3], q_body
         velocity_ned_m_s[2] - wind_ned_m_s[2],
     ];
     let [w, x, y, z] = q_body_to_ned;
-    let n = crate::math::sqrt(w * w + x * x + y * y + z * z);
+    let n = crate::support::math::sqrt(w * w + x * x + y * y + z * z);
     let (w, x, y, z) = if n > 0.0 { (w / n, x / n, y / n, z / n) } else { (1.0, 0.0, 0.0, 0.0) };
     // Body components = Rᵀ · NED, R the body-to-NED direction-cosine matrix of q.
     let r = [
@@ -37,5 +37,5 @@ pub fn rotor_airspeed(velocity_ned_m_s: [f32; 3], wind_ned_m_s: [f32; 3], q_body
     ];
     let body = |j: usize| r[0][j] * a[0] + r[1][j] * a[1] + r[2][j] * a[2];
     let (u, v, wb) = (body(0), body(1), body(2));
-    RotorAirspeed { vx_m_s: crate::math::sqrt(u * u + v * v), vz_m_s: -wb }
+    RotorAirspeed { vx_m_s: crate::support::math::sqrt(u * u + v * v), vz_m_s: -wb }
 }

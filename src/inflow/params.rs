@@ -1,10 +1,9 @@
 //! Validated model parameters (MODEL.md §3): the four RVM constants, the ring count and
 //! spacing, the blade count; typed errors that name the field and its accepted range.
 
-use crate::ring_tables::K_RING;
+use crate::tables::generated::K_RING;
 
-/// Most rings the model carries (the capacity of every ring array).
-pub const MAX_RINGS: usize = 4;
+use crate::inflow::MAX_RINGS;
 
 /// The constants of the ring vortex model: the four of the paper and the ring spacing.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -19,13 +19,13 @@ pub fn zero_damping_points(mu_bar: f32) -> Option<(f32, f32)> {
         return None;
     }
     let (mid, half) = (0.5 * (V_ZN + V_ZX), 0.5 * (V_ZN - V_ZX));
-    Some((mid + half * fifth_root(w), mid - half * w * crate::math::sqrt(w)))
+    Some((mid + half * fifth_root(w), mid - half * w * crate::support::math::sqrt(w)))
 }
 
 /// w^(1/5) for w ∈ (0, 1] by Newton's method from w^(1/4) (f32 only: `libm::powf` computes in
 /// double precision internally). 8 steps reach f32 precision for w ≥ 1e-12.
 fn fifth_root(w: f32) -> f32 {
-    let mut y = crate::math::sqrt(crate::math::sqrt(w));
+    let mut y = crate::support::math::sqrt(crate::support::math::sqrt(w));
     for _ in 0..8 {
         let y2 = y * y;
         let y4 = y2 * y2;

@@ -1,13 +1,13 @@
 //! Ring geometry and the ring increment factor (MODEL.md §3): spacing (M1), convection
 //! (P6)/(P7), and k_ring(x, z) from table T1 with the core (M5).
 
-use crate::ring_tables::K_RING;
-use crate::table::Sample;
+use crate::tables::generated::K_RING;
+use crate::tables::lookup::Sample;
 
 /// (M1) Axial distance between rings per unit convection speed, in rotor radii:
 /// s = sqrt(C_T / 2) · 2π / N_b, times `spacing_factor` (1 = one ring per blade passage).
 pub fn ring_spacing(ct: f32, blades: u8, spacing_factor: f32) -> f32 {
-    crate::math::sqrt(0.5 * ct) * core::f32::consts::TAU / f32::from(blades) * spacing_factor
+    crate::support::math::sqrt(0.5 * ct) * core::f32::consts::TAU / f32::from(blades) * spacing_factor
 }
 
 /// (P6) Vertical convection speed of the rings / V_h: ν_ver,con = ν − (ν_peak / η_peak) η,
@@ -19,7 +19,7 @@ pub fn vertical_convection(nu: f32, eta: f32, conv_slope: f32) -> f32 {
 /// (M1) with (M10): position of ring m (1 = youngest) in rotor radii,
 /// x_m = μ̄ s (m − a) swept aft in the disk plane, z_m = ν_ver,con s m positive below the disk —
 /// the components of the (P7) convection ν_con = sqrt(ν_ver,con² + μ̄²). `age_offset` a is
-/// [`crate::params::RvmConstants::in_plane_age_offset`]: 0 is (M1) as the paper writes it, ½
+/// [`crate::inflow::params::RvmConstants::in_plane_age_offset`]: 0 is (M1) as the paper writes it, ½
 /// puts the ring at the mean age of the vorticity it stands for (M10).
 pub fn ring_position(m: usize, spacing: f32, mu_bar: f32, nu_ver_con: f32, age_offset: f32) -> (f32, f32) {
     let age = m as f32;
@@ -29,7 +29,7 @@ pub fn ring_position(m: usize, spacing: f32, mu_bar: f32, nu_ver_con: f32, age_o
 /// (M2) with core (M5): k_ring(x, z) for core radius δ/R = `core`, and its slopes ∂/∂x, ∂/∂z.
 /// Even in x and z; uses ζ = sqrt(z² + δ²) in table T1, so ∂k/∂z = (∂k/∂ζ) z / ζ.
 pub fn k_ring(x: f32, z: f32, core: f32) -> Sample {
-    let zeta = crate::math::sqrt(z * z + core * core);
+    let zeta = crate::support::math::sqrt(z * z + core * core);
     let s = K_RING.lookup(libm::fabsf(x), zeta);
     let sign_x = if x < 0.0 { -1.0 } else { 1.0 };
     let dz = if zeta > 0.0 { s.d_b * z / zeta } else { 0.0 };

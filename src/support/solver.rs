@@ -1,6 +1,6 @@
 //! The bounded, bracketed Newton iteration shared by the (P13) and (M3) solvers.
 
-use crate::limits::clamp;
+use crate::support::limits::clamp;
 
 /// A root found by [`bracketed_newton`].
 #[derive(Clone, Copy, Debug, PartialEq)]

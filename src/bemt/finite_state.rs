@@ -18,7 +18,7 @@
 //!     state's equation is then (P13) exactly — the reduced model's augmented momentum theory.
 //!   - (A6) for the higher states with the values of (A7)–(A8): λ̄/λ_h = η + ν_m, where (A7)
 //!     λ̄ = −μ_z + λ̄_m has μ_z positive in descent, and ν_m = λ̄_m / λ_h is the (A8) root
-//!     ν_m sqrt(μ̄² + (η + ν_m)²) = 1 on its helicopter branch ([`crate::momentum::solve`] with
+//!     ν_m sqrt(μ̄² + (η + ν_m)²) = 1 on its helicopter branch ([`crate::inflow::momentum::solve`] with
 //!     (P1)); V/λ_h = (a² + μ̄² + (η + 2ν_m)(η + ν_m)) / sqrt(a² + μ̄² + (η + ν_m)²). On that
 //!     branch η + ν_m = 1/ν_m > 0, so V stays positive at every η.
 //!
@@ -33,7 +33,7 @@
 //! In hover V = 2 V_T; V_T carries the augmentation, so the first state (the mean) behaves as
 //! (P13) and stays finite through the vortex-ring state.
 
-use crate::momentum::{self, MassFlow, AUGMENTATION};
+use crate::inflow::momentum::{self, MassFlow, AUGMENTATION};
 use crate::Status;
 
 /// Number of inflow states.
@@ -95,14 +95,14 @@ impl MassFlowParameters {
     pub fn at(eta: f32, mu_bar: f32) -> MassFlowParameters {
         let p13 = momentum::solve(MassFlow::Augmented, eta, mu_bar);
         let m = momentum::solve(MassFlow::Plain, eta, mu_bar);
-        let (eta, mu) = (crate::limits::eta(eta).0, crate::limits::mu_bar(mu_bar).0);
+        let (eta, mu) = (crate::support::limits::eta(eta).0, crate::support::limits::mu_bar(mu_bar).0);
         let a = eta / (AUGMENTATION * (1.0 + mu * mu));
         let q = a * a + mu * mu;
         // Floors: the roots vanish only at η = 0 = μ̄ with ν = 0, which neither equation allows.
         let lam_0 = eta + p13.nu;
-        let v_t = crate::math::sqrt(q + lam_0 * lam_0).max(1e-6);
+        let v_t = crate::support::math::sqrt(q + lam_0 * lam_0).max(1e-6);
         let lam = eta + m.nu;
-        let root = crate::math::sqrt(q + lam * lam).max(1e-6);
+        let root = crate::support::math::sqrt(q + lam * lam).max(1e-6);
         MassFlowParameters {
             v_t,
             v: (q + (lam + m.nu) * lam) / root,

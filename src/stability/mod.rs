@@ -1,7 +1,18 @@
+//! # Stability: from the inflow to the VRS boundary (MODEL.md §4)
+//!
+//! The heave derivative at fixed collective (M7) and its eigenvalue Z_w for any inflow model's
+//! solution, and ([`boundary`]) the VRS region of a ring count: where Z_w > 0 in the (μ̄, η)
+//! plane, found by a bounded search and stored as a fixed-size table the monitor looks up.
+//! Contract: D of (M7) is positive wherever the models are defined, so the sign of
+//! 1 + ν_η = d(η + ν)/dη is the verdict; the coupled heave–inflow eigenvalue crosses at the same
+//! place (`tests/stability.rs`).
+//!
 //! Quasi-steady heave stability (MODEL.md §4): the heave derivative (M7) and eigenvalue Z_w for
 //! any inflow model that gives ν, ν_η and ν_μ.
 
-use crate::rvm::InflowSolution;
+pub mod boundary;
+
+use crate::inflow::InflowSolution;
 
 /// The heave derivative and its factors at one flight condition.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,7 +32,7 @@ pub struct HeaveStability {
 /// The non-dimensional factors of (M7): (1 + ν_η, D), with σa = solidity × lift slope.
 pub fn heave_factors(sigma_a: f32, ct: f32, s: &InflowSolution) -> (f32, f32) {
     let e = s.nu - s.eta * s.nu_eta - s.mu_bar * s.nu_mu;
-    (1.0 + s.nu_eta, 1.0 + sigma_a * e / (8.0 * crate::math::sqrt(2.0 * ct)))
+    (1.0 + s.nu_eta, 1.0 + sigma_a * e / (8.0 * crate::support::math::sqrt(2.0 * ct)))
 }
 
 /// (M7): ∂T/∂V_z = −ρ A Ω R (σ a / 4) (1 + ν_η) / D and Z_w = (∂T/∂V_z) / m, for density ρ

@@ -2,8 +2,9 @@
 //! bracketed Newton solver for (P1) and for the augmented equation (P13), with the
 //! derivatives ν_η = ∂ν/∂η and ν_μ = ∂ν/∂μ̄ of the root.
 
-use crate::limits;
-use crate::solver::bracketed_newton;
+use crate::inflow::InflowSolution;
+use crate::support::limits;
+use crate::support::solver::bracketed_newton;
 use crate::Status;
 
 /// Constant of the augmented mass-flow term of (P13).
@@ -16,7 +17,7 @@ pub const TOLERANCE: f32 = 1.0e-6;
 /// (P3), helicopter branch, all η: ν = (−η + sqrt(η² + 4)) / 2 (written without cancellation
 /// in climb).
 pub fn helicopter_branch(eta: f32) -> f32 {
-    let r = crate::math::sqrt(eta * eta + 4.0);
+    let r = crate::support::math::sqrt(eta * eta + 4.0);
     if eta > 0.0 {
         2.0 / (eta + r)
     } else {
@@ -26,12 +27,12 @@ pub fn helicopter_branch(eta: f32) -> f32 {
 
 /// (P4), the middle (vortex-ring) root for η ≤ −2: ν = (−η + sqrt(η² − 4)) / 2.
 pub fn vortex_ring_branch(eta: f32) -> Option<f32> {
-    (eta <= -2.0).then(|| 0.5 * (crate::math::sqrt(eta * eta - 4.0) - eta))
+    (eta <= -2.0).then(|| 0.5 * (crate::support::math::sqrt(eta * eta - 4.0) - eta))
 }
 
 /// (P5), windmill branch for η ≤ −2: ν = (−η − sqrt(η² − 4)) / 2 = 2 / (−η + sqrt(η² − 4)).
 pub fn windmill_branch(eta: f32) -> Option<f32> {
-    (eta <= -2.0).then(|| 2.0 / (crate::math::sqrt(eta * eta - 4.0) - eta))
+    (eta <= -2.0).then(|| 2.0 / (crate::support::math::sqrt(eta * eta - 4.0) - eta))
 }
 
 /// Which mass-flow equation [`solve`] uses.
@@ -84,7 +85,7 @@ struct MassFlowEquation {
 }
 
 impl MassFlowEquation {
-    /// The equation at (η, μ̄) checked against [`crate::limits`] with the input flags; None for
+    /// The equation at (η, μ̄) checked against [`crate::support::limits`] with the input flags; None for
     /// unusable inputs.
     fn checked(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> Option<(MassFlowEquation, Status)> {
         let (eta, s_eta) = limits::eta(eta);
@@ -102,7 +103,7 @@ impl MassFlowEquation {
         let c = a * a + mu * mu;
         let mut hi = helicopter_branch(eta);
         if c > 0.0 {
-            let cap = 1.0 / crate::math::sqrt(c);
+            let cap = 1.0 / crate::support::math::sqrt(c);
             if cap < hi {
                 hi = cap;
             }
@@ -131,7 +132,7 @@ impl MassFlowEquation {
     }
 }
 
-/// Solves (P1) or (P13) for ν at (η, μ̄) (inputs checked against [`crate::limits`]).
+/// Solves (P1) or (P13) for ν at (η, μ̄) (inputs checked against [`crate::support::limits`]).
 ///
 /// h(ν) = ν² ((ν + η)² + c) − 1 with c = a² + μ̄², a = η / (2.72 (1 + μ̄²)) (a = 0 for (P1)).
 /// The root lies in (0, min(ν_hel, 1/sqrt(c))], ν_hel from (P3); Newton starts at that upper
@@ -150,8 +151,8 @@ pub const TRACK_STEPS: u8 = 2;
 
 /// (P1) or (P13) at (η, μ̄) continued from `prev`, the root at a nearby earlier point (NaN:
 /// none; then from the upper bound, as [`solve`]), by exactly [`TRACK_STEPS`] safeguarded
-/// Newton steps ([`crate::solver::safeguarded_step`]) — the monitor's fixed-cost path. Flags
-/// [`Status::TRACKING`] while the last step exceeds [`crate::rvm::TRACK_TOLERANCE`] · ν.
+/// Newton steps ([`crate::support::solver::safeguarded_step`]) — the monitor's fixed-cost path. Flags
+/// [`Status::TRACKING`] while the last step exceeds [`crate::inflow::TRACK_TOLERANCE`] · ν.
 pub fn track(mass_flow: MassFlow, eta: f32, mu_bar: f32, prev: f32) -> MomentumSolution {
     let Some((eq, status)) = MassFlowEquation::checked(mass_flow, eta, mu_bar) else {
         return MomentumSolution::UNUSABLE;
@@ -160,11 +161,11 @@ pub fn track(mass_flow: MassFlow, eta: f32, mu_bar: f32, prev: f32) -> MomentumS
     let mut step = 0.0;
     for _ in 0..TRACK_STEPS {
         let (h, dh) = eq.h(x);
-        let next = crate::solver::safeguarded_step(x, h, dh, 0.0, eq.hi);
+        let next = crate::support::solver::safeguarded_step(x, h, dh, 0.0, eq.hi);
         step = libm::fabsf(next - x);
         x = next;
     }
-    let settled = step <= crate::rvm::TRACK_TOLERANCE * x;
+    let settled = step <= crate::inflow::TRACK_TOLERANCE * x;
     eq.solution(x, TRACK_STEPS, status.with_if(Status::TRACKING, !settled))
 }
 
@@ -186,7 +187,7 @@ pub fn solve_windmill(eta: f32, mu_bar: f32) -> MomentumSolution {
         (nu * nu * (w * w + c) - 1.0, 2.0 * nu * (w * w + c) + 2.0 * nu * nu * w)
     };
     if e < 0.0 && disc >= 0.0 {
-        let nu1 = 0.25 * (-3.0 * e - crate::math::sqrt(disc));
+        let nu1 = 0.25 * (-3.0 * e - crate::support::math::sqrt(disc));
         if nu1 > 0.0 && h(nu1).0 >= 0.0 {
             let root = bracketed_newton(h, 0.5 * nu1, 0.0, nu1, MAX_ITERATIONS, TOLERANCE);
             let nu = root.x;
@@ -202,4 +203,23 @@ pub fn solve_windmill(eta: f32, mu_bar: f32) -> MomentumSolution {
         }
     }
     solve(MassFlow::Plain, eta, mu_bar)
+}
+
+impl InflowSolution {
+    /// A momentum-theory result (P1 or P13) in the same form, with no rings.
+    pub fn from_momentum(m: MomentumSolution, eta: f32, mu_bar: f32) -> InflowSolution {
+        if m.status.is_unusable() {
+            return InflowSolution::unusable(0);
+        }
+        let mut s = InflowSolution::without_rings(
+            limits::eta(eta).0,
+            limits::mu_bar(mu_bar).0,
+            m.nu,
+            m.nu_eta,
+            m.nu_mu,
+            m.status,
+        );
+        s.iterations.momentum = m.iterations;
+        s
+    }
 }

@@ -9,22 +9,20 @@
 //! points; more than one sign change sets [`Status::ROOT_NOT_UNIQUE`] and [`RootChoice`]
 //! picks the root (two roots closer than the bracket / [`SCAN_INTERVALS`] are not resolved).
 
-use crate::limits;
-use crate::momentum::{self, MassFlow, MomentumSolution};
-use crate::params::{ParamError, RvmConfig, MAX_RINGS};
-use crate::ring_tables::K_RING;
-use crate::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
-use crate::solver::bracketed_newton;
+use crate::inflow::momentum::{self, MassFlow, MomentumSolution};
+use crate::inflow::params::{ParamError, RvmConfig};
+use crate::inflow::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
+use crate::inflow::MAX_RINGS;
+use crate::inflow::{FlightPoint, InflowModel, InflowSolution, Iterations, Ring, RootChoice, TRACK_TOLERANCE};
+use crate::support::limits;
+use crate::support::solver::bracketed_newton;
+use crate::tables::generated::K_RING;
 use crate::Status;
 
 /// Iteration bound of the ring Newton solver (proven not reached on a dense grid by the tests).
 pub const MAX_ITERATIONS: u8 = 16;
 /// Relative step size at which the ring solver stops.
 pub const TOLERANCE: f32 = 1.0e-6;
-/// Relative step below which a tracking solver ([`RingVortexModel::track`],
-/// [`momentum::track`]) counts as settled: half the worst interpolation error of table T1
-/// (2.1e-4), so a settled tracked ν is as good as the table allows.
-pub const TRACK_TOLERANCE: f32 = 1.0e-4;
 /// Largest residual |F(ν)| / ν0 of (M3) accepted from the full solver: a returned ν with a
 /// larger one is flagged [`Status::NOT_CONVERGED`]. A converged Newton step leaves
 /// |F| ≤ F' · 1e-6 ν; f32 rounding in F = ν (1 − k_Γ S) − ν0 adds a few 1e-7 ν; 1e-5 leaves a
@@ -37,142 +35,6 @@ pub const SCAN_INTERVALS: usize = 16;
 const K_BOUND_MARGIN: f32 = 0.01;
 /// Safety factor on the node maximum of |∂k/∂ζ| in the uniqueness test.
 const SLOPE_BOUND_FACTOR: f32 = 1.25;
-
-/// An operating point: η = V_z / V_h (climb positive), μ̄ = V_x / V_h, C_T.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct FlightPoint {
-    /// η = V_z / V_h, positive in climb.
-    pub eta: f32,
-    /// μ̄ = V_x / V_h (only |μ̄| matters).
-    pub mu_bar: f32,
-    /// Thrust coefficient T / (ρ A (Ω R)²); sets the ring spacing (M1).
-    pub ct: f32,
-}
-
-/// Which root of (M3) to return where there are several.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum RootChoice {
-    /// The largest root: the branch continuous with hover (stateless use).
-    HoverSide,
-    /// The root nearest this ν (a monitor with state passes its previous root, to stay on
-    /// the branch it is on). A non-finite ν — no previous root yet — means `HoverSide`.
-    Near(f32),
-}
-
-/// One ring of the solution.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Ring {
-    /// In-plane offset of the ring centre, x / R (swept aft).
-    pub x: f32,
-    /// Axial offset, z / R, positive below the disk.
-    pub z: f32,
-    /// k_ring(x, z) of (M2).
-    pub k_ring: f32,
-}
-
-/// Work done by the solvers.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Iterations {
-    /// Newton steps of the (P13) solver.
-    pub momentum: u8,
-    /// Newton steps of the ring equation (M3).
-    pub rings: u8,
-    /// Whether the uniqueness scan ran (uniqueness not proven by the slope bound).
-    pub scanned: bool,
-}
-
-/// The result of one evaluation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct InflowSolution {
-    /// η used (after clamping).
-    pub eta: f32,
-    /// |μ̄| used (after clamping).
-    pub mu_bar: f32,
-    /// ν = V_i / V_h, total mean induced velocity (M3).
-    pub nu: f32,
-    /// ν0 from (P13), the baseline without rings.
-    pub nu0: f32,
-    /// Γ / (R V_h) of every ring, (P8) with (M9): k_Γ (ν + δ); 0 without rings.
-    pub strength: f32,
-    /// η + ν, total normalised flow through the disk (positive down).
-    pub eta_plus_nu: f32,
-    /// ∂ν/∂η at fixed μ̄ and C_T.
-    pub nu_eta: f32,
-    /// ∂ν/∂μ̄ at fixed η and C_T.
-    pub nu_mu: f32,
-    /// The rings, youngest first; entries past `ring_count` are zero.
-    pub rings: [Ring; MAX_RINGS],
-    /// Number of rings N.
-    pub ring_count: u8,
-    /// Solver work.
-    pub iterations: Iterations,
-    /// Flags.
-    pub status: Status,
-}
-
-impl InflowSolution {
-    /// A momentum-theory result (P1 or P13) in the same form, with no rings.
-    pub fn from_momentum(m: MomentumSolution, eta: f32, mu_bar: f32) -> InflowSolution {
-        if m.status.is_unusable() {
-            return InflowSolution::unusable(0);
-        }
-        let mut s = InflowSolution::without_rings(
-            limits::eta(eta).0,
-            limits::mu_bar(mu_bar).0,
-            m.nu,
-            m.nu_eta,
-            m.nu_mu,
-            m.status,
-        );
-        s.iterations.momentum = m.iterations;
-        s
-    }
-
-    /// A solution of a model without rings: η and μ̄ as used, ν and its derivatives, flags.
-    pub fn without_rings(eta: f32, mu_bar: f32, nu: f32, nu_eta: f32, nu_mu: f32, status: Status) -> InflowSolution {
-        InflowSolution {
-            eta,
-            mu_bar,
-            nu,
-            nu0: nu,
-            strength: 0.0,
-            eta_plus_nu: eta + nu,
-            nu_eta,
-            nu_mu,
-            rings: [Ring::default(); MAX_RINGS],
-            ring_count: 0,
-            iterations: Iterations::default(),
-            status,
-        }
-    }
-
-    /// The result for unusable (non-finite) inputs: NaN values flagged `INPUT_NOT_FINITE`.
-    pub fn unusable_input() -> InflowSolution {
-        InflowSolution::unusable(0)
-    }
-
-    fn unusable(ring_count: u8) -> InflowSolution {
-        InflowSolution {
-            eta: f32::NAN,
-            mu_bar: f32::NAN,
-            nu: f32::NAN,
-            nu0: f32::NAN,
-            strength: f32::NAN,
-            eta_plus_nu: f32::NAN,
-            nu_eta: f32::NAN,
-            nu_mu: f32::NAN,
-            rings: [Ring::default(); MAX_RINGS],
-            ring_count,
-            iterations: Iterations::default(),
-            status: Status::INPUT_NOT_FINITE,
-        }
-    }
-}
 
 /// (M9) δ = p (ν0(η, 0) − ν0(η, μ̄)), the part of the ring strength Γ / (k_Γ R V_h) = ν + δ
 /// that the in-plane flow does not dilute, with ∂δ/∂η and ∂δ/∂μ̄. Zero for p = 0 ((P8)).
@@ -393,7 +255,7 @@ impl RingVortexModel {
         let (lo, hi) = self.bracket(nu0, offset.delta);
         let x = limits::clamp(if prev_nu.is_finite() { prev_nu } else { nu0 }, lo, hi);
         let (f, f_nu, s) = self.residual::<true>(x, nu0, offset.delta, eta, mu, spacing);
-        let nu = crate::solver::safeguarded_step(x, f, f_nu, lo, hi);
+        let nu = crate::support::solver::safeguarded_step(x, f, f_nu, lo, hi);
         let settled = libm::fabsf(nu - x) <= TRACK_TOLERANCE * nu;
         let iterations = Iterations { momentum: base.iterations, rings: 1, scanned: false };
         self.with_slopes(nu, x, f_nu, &s, base, offset, iterations, status.with_if(Status::TRACKING, !settled))
@@ -516,7 +378,7 @@ impl RingVortexModel {
             } else {
                 (libm::fabsf(za).min(libm::fabsf(zb)), libm::fabsf(za).max(libm::fabsf(zb)))
             };
-            let zeta = |z: f32| crate::math::sqrt(z * z + core * core);
+            let zeta = |z: f32| crate::support::math::sqrt(z * z + core * core);
             let (k_lo, k_hi, kz) = match K_RING.node_bounds(mu * d, zeta(abs_lo), zeta(abs_hi)) {
                 Some((f0, f1, fb)) => {
                     (f0 - K_BOUND_MARGIN, f1 + K_BOUND_MARGIN, fb * SLOPE_BOUND_FACTOR + K_BOUND_MARGIN)
@@ -579,5 +441,11 @@ impl RingVortexModel {
             prev_f = f;
         }
         (best.0, best.1, roots, rising)
+    }
+}
+
+impl InflowModel for RingVortexModel {
+    fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution {
+        RingVortexModel::solve(self, point, choice)
     }
 }

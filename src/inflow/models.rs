@@ -5,12 +5,13 @@
 //! used as published (Leishman and Young ignore μ̄); outside it, momentum theory (P1) —
 //! the helicopter branch above the range, the windmill branch below it.
 
-use crate::inflow::{InflowModel, MomentumModel};
-use crate::johnson2005::{zero_damping_points, V_XM, V_ZN, V_ZX};
-use crate::limits;
-use crate::momentum::{self, MassFlow, MomentumSolution};
-use crate::params::{check, range, Field, ParamError};
-use crate::rvm::{FlightPoint, InflowSolution, RingVortexModel, RootChoice};
+use crate::inflow::johnson2005::{zero_damping_points, V_XM, V_ZN, V_ZX};
+use crate::inflow::momentum::{self, MassFlow, MomentumSolution};
+use crate::inflow::params::{check, range, Field, ParamError};
+use crate::inflow::rvm::RingVortexModel;
+use crate::inflow::InflowModel;
+use crate::inflow::{FlightPoint, InflowSolution, RootChoice};
+use crate::support::limits;
 use crate::Status;
 
 /// Checks (η, μ̄, C_T) as every model does; None when unusable.
@@ -193,7 +194,7 @@ impl Johnson2005 {
         }
         let q = mu / V_XM;
         let q2 = q * q;
-        let g = crate::math::sqrt((1.0 - q2 * q2 * q2).max(0.0));
+        let g = crate::support::math::sqrt((1.0 - q2 * q2 * q2).max(0.0));
         let amp_n = g * (J05_FLOW_N - (V_ZN + Johnson2005::baseline(V_ZN, 0.0).0));
         let amp_x = g * (J05_FLOW_X - (V_ZX + Johnson2005::baseline(V_ZX, 0.0).0));
         let slope_n = -(1.0 + Johnson2005::baseline(n, mu).1);
@@ -307,5 +308,27 @@ impl InflowModel for AnyModel {
             AnyModel::Rvm(m) => m.solve(p, c),
             AnyModel::Comparison(m) => m.solve(p, c),
         }
+    }
+}
+
+/// Momentum theory (P1) or the augmented equation (P13) as an [`InflowModel`] (no rings).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct MomentumModel(pub MassFlow);
+
+impl InflowModel for MomentumModel {
+    fn solve(&self, point: FlightPoint, _choice: RootChoice) -> InflowSolution {
+        // C_T does not enter momentum theory; it is still checked like every input.
+        let (_, s_ct) = crate::support::limits::ct(point.ct);
+        let m = if s_ct.is_unusable() {
+            MomentumSolution::UNUSABLE
+        } else {
+            momentum::solve(self.0, point.eta, point.mu_bar)
+        };
+        let mut s = InflowSolution::from_momentum(m, point.eta, point.mu_bar);
+        if !s.status.is_unusable() {
+            s.status |= s_ct;
+        }
+        s
     }
 }

@@ -17,7 +17,7 @@
 //!    the point where it closes.
 
 use crate::inflow::InflowModel;
-use crate::rvm::{FlightPoint, RootChoice};
+use crate::inflow::{FlightPoint, RootChoice};
 use crate::stability::heave_factors;
 
 /// Nodes in μ̄ of each boundary table.

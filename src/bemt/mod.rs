@@ -1,10 +1,17 @@
+//! # The blade-element rotor (the paper's full model, MODEL.md §3 and Appendix A/B)
+//!
+//! Beside the reduced model the monitor runs: blade elements with the rings' field at every
+//! station and the augmented three-state inflow ([`finite_state`]), for studies on the ground
+//! (validation of the collective, twist and taper, the full model's boundary). Not used by the
+//! monitor; `no_std`, `f32`, bounded like the rest.
+//!
 //! Blade-element rotor with the rings' field at every element (MODEL.md §3, the paper's
 //! Appendix B), axial and (low-advance-ratio) inclined flight. The inflow at
 //! radius r is a baseline plus the rings' induced velocity there, from table T2 (MODEL.md
 //! §3.1): ν(r) = ν_b(r) + k_Γ ν Σ_m w(r, ζ_m)·R/Γ, whose disk mean is the uniform model's
 //! k_ring sum, with ν the (M3) root whose baseline is the disk mean of ν_b. The baseline is
 //! [`Inflow::Uniform`], the (P13) value at every station, or [`Inflow::ThreeState`], the
-//! augmented three-state inflow of Appendix A ([`crate::finite_state`]) driven by the blade's
+//! augmented three-state inflow of Appendix A ([`crate::bemt::finite_state`]) driven by the blade's
 //! own loading. Blade elements at [`STATIONS`] stations (midpoints of equal annuli between the
 //! root cut-out and the tip), linear twist and taper, a 2-D airfoil with a stall limit and a
 //! drag polar, Prandtl-style tip loss (no lift outboard of B·R), small inflow angles. Coning is
@@ -26,14 +33,17 @@
 //! warm-started from the previous trial. The rings' strength and convection use the (M3) root
 //! with the states' disk mean as its baseline, continued from step to step.
 
-use crate::finite_state::{self, MassFlowParameters, STATES};
-use crate::limits;
-use crate::momentum::MomentumSolution;
-use crate::params::MAX_RINGS;
-use crate::ring_tables::RING_FIELD;
-use crate::rings::{ring_position, ring_spacing, vertical_convection};
+pub mod finite_state;
+
+use crate::bemt::finite_state::{MassFlowParameters, STATES};
+use crate::inflow::momentum::MomentumSolution;
+use crate::inflow::rings::{ring_position, ring_spacing, vertical_convection};
+use crate::inflow::rvm::RingVortexModel;
+use crate::inflow::MAX_RINGS;
+use crate::inflow::{FlightPoint, RootChoice};
 use crate::rotor::Rotor;
-use crate::rvm::{FlightPoint, RingVortexModel, RootChoice};
+use crate::support::limits;
+use crate::tables::generated::RING_FIELD;
 use crate::Status;
 
 /// Radial stations of the blade.
@@ -272,7 +282,7 @@ impl Blade {
         let (mut state_iterations, mut last_steps) = (0u16, 0u16);
         let flow = Flow::new(self, theta0, cyclic, mu_z, mu);
         let mut eval = |ct: f32| {
-            let lh = crate::math::sqrt(0.5 * ct);
+            let lh = crate::support::math::sqrt(0.5 * ct);
             let (eta, mu_bar) = (mu_z / lh, mu / lh);
             let (nu, nu_radial, status) = match self.inflow {
                 Inflow::Uniform => self.inflow(model, eta, mu_bar, ct),
@@ -306,7 +316,7 @@ impl Blade {
         let (g, cq, nu, nu_radial, status) = eval(ct);
         let converged = last_steps < STATE_ITERATIONS as u16;
         let states = if self.inflow == Inflow::ThreeState { states } else { [0.0; STATES] };
-        let lh = crate::math::sqrt(0.5 * ct);
+        let lh = crate::support::math::sqrt(0.5 * ct);
         let (dct, _, _, theta_1s) = self.element_loads(&flow, &nu_radial.map(|v| v * lh));
         let tau = finite_state::pressure_coefficients(&r, &dct);
         BemtSolution {
@@ -335,7 +345,7 @@ impl Blade {
         mu_bar: f32,
         ct: f32,
     ) -> (f32, [f32; STATIONS], Status) {
-        let base = crate::momentum::solve(crate::momentum::MassFlow::Augmented, eta, mu_bar);
+        let base = crate::inflow::momentum::solve(crate::inflow::momentum::MassFlow::Augmented, eta, mu_bar);
         let point = FlightPoint { eta, mu_bar, ct };
         self.with_rings(model, point, &base, &base, &[base.nu; STATIONS], RootChoice::HoverSide)
     }
@@ -358,7 +368,7 @@ impl Blade {
             return (base.nu, *baseline, base.status);
         };
         let mut radial = *baseline;
-        let axial = crate::momentum::solve(crate::momentum::MassFlow::Augmented, point.eta, 0.0);
+        let axial = crate::inflow::momentum::solve(crate::inflow::momentum::MassFlow::Augmented, point.eta, 0.0);
         let s = m.solve_with_baseline(point, choice, base, &m.strength_offset(p13, &axial));
         let c = m.config().constants;
         let spacing = ring_spacing(point.ct, m.config().blades, c.spacing_factor);
@@ -371,7 +381,7 @@ impl Blade {
                     break;
                 }
                 let (x, z) = ring_position(k, spacing, s.mu_bar, nu_ver, c.in_plane_age_offset);
-                sum += azimuthal_mean_field(r, x, crate::math::sqrt(z * z + c.core_radius * c.core_radius));
+                sum += azimuthal_mean_field(r, x, crate::support::math::sqrt(z * z + c.core_radius * c.core_radius));
             }
             *out += s.strength * sum;
         }
@@ -388,7 +398,7 @@ impl Blade {
         ct: f32,
         states: &mut [f32; STATES],
     ) -> (f32, [f32; STATIONS], Status, u16) {
-        let lh = crate::math::sqrt(0.5 * ct);
+        let lh = crate::support::math::sqrt(0.5 * ct);
         let (eta, mu_bar) = (flow.mu_z / lh, flow.mu / lh);
         let mf = MassFlowParameters::at(eta, mu_bar);
         let mut relaxation = 1.0 / (1.0 + finite_state::L[0][0] * 0.75 * flow.lift_slope_sum / (mf.v_t * lh));
@@ -402,7 +412,7 @@ impl Blade {
         // The rings' (M3) root is continued from one fixed-point step to the next (the map
         // stays continuous where (M3) has several roots).
         let mut prev_nu = f32::NAN;
-        let p13 = crate::momentum::solve(crate::momentum::MassFlow::Augmented, eta, mu_bar);
+        let p13 = crate::inflow::momentum::solve(crate::inflow::momentum::MassFlow::Augmented, eta, mu_bar);
         let mut evaluate = |x: &[f32; STATES]| {
             let mut baseline = [0.0; STATIONS];
             let mut mean = 0.0;
@@ -516,7 +526,7 @@ pub fn azimuthal_mean_field(r: f32, x: f32, zeta: f32) -> f32 {
     let mut sum = 0.0;
     for c in COS_PSI {
         let rho2 = r * r - 2.0 * r * x * c + x * x;
-        sum += RING_FIELD.lookup_value(crate::math::sqrt(rho2.max(0.0)), zeta).value;
+        sum += RING_FIELD.lookup_value(crate::support::math::sqrt(rho2.max(0.0)), zeta).value;
     }
     sum / AZIMUTHS as f32
 }

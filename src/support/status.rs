@@ -13,10 +13,10 @@ impl Status {
     /// An input was NaN or infinite. The outputs are NaN: there is no meaningful value.
     pub const INPUT_NOT_FINITE: Status = Status(1 << 0);
     /// An input was outside its accepted range and was clamped to it (ranges in
-    /// [`crate::limits`]); the outputs are those of the clamped point.
+    /// [`crate::support::limits`]); the outputs are those of the clamped point.
     pub const INPUT_CLAMPED: Status = Status(1 << 1);
     /// The ring equation (M3) has more than one root here (the turbulent-wake hysteresis);
-    /// the root returned is the one chosen by [`crate::rvm::RootChoice`].
+    /// the root returned is the one chosen by [`crate::inflow::RootChoice`].
     pub const ROOT_NOT_UNIQUE: Status = Status(1 << 2);
     /// A ring lay outside the tabulated domain; the far-field (|p|⁻³) scaling was used.
     pub const TABLE_DOMAIN_LEFT: Status = Status(1 << 3);
@@ -25,12 +25,12 @@ impl Status {
     /// returned). The blade-element rotor also sets it when its three-state fixed point did not
     /// settle or the C_T bisection ended on a jump of the element thrust (`bemt`).
     pub const NOT_CONVERGED: Status = Status(1 << 4);
-    /// A tracking solver (one fixed-cost step per update, [`crate::rvm::RingVortexModel::track`])
-    /// has not settled: its last step exceeded [`crate::rvm::TRACK_TOLERANCE`] · ν. The value
+    /// A tracking solver (one fixed-cost step per update, [`crate::inflow::rvm::RingVortexModel::track`])
+    /// has not settled: its last step exceeded [`crate::inflow::TRACK_TOLERANCE`] · ν. The value
     /// is the latest iterate, inside the root's bracket; it settles within a few updates.
     pub const TRACKING: Status = Status(1 << 5);
     /// The point is inside a boundary region that is still open at the end of its table
-    /// ([`crate::boundary::MU_BAR_SCAN_MAX`]): no forward speed within the table leaves it.
+    /// ([`crate::stability::boundary::MU_BAR_SCAN_MAX`]): no forward speed within the table leaves it.
     pub const REGION_OPEN: Status = Status(1 << 6);
 
     /// All flags, with their names (for display and logs).
