@@ -4,11 +4,8 @@
 //! and a fixed Gauss–Legendre rule on the 1-D disk-mean integral) — the cost of doing the
 //! steps without tables. `cargo bench -p host-sim`.
 
-#[path = "../firmware/src/canned.rs"]
-#[allow(dead_code)]
-mod canned;
-
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use vrs_canned as canned;
 use vrs_monitor::inflow::models::ComparisonModel;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rings::k_ring;

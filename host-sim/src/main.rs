@@ -1,34 +1,19 @@
 //! host-sim: the std harness of vrs-monitor. Evaluates the no_std model, compares it with the
 //! f64 reference, and writes curves and plots. `host-sim --help` lists the commands.
 
-mod bemt_boundary;
-mod boundary_cmd;
-mod calibrate;
-mod callgrind;
-/// The canned profile the firmware replays (shared source).
-#[path = "../firmware/src/canned.rs"]
-mod canned;
-mod castles_gray;
-mod closure_study;
-mod curve;
-mod dauphin;
 mod flags;
-mod grid_dump;
-mod inflow;
-mod kring;
 mod lines;
 mod model_spec;
 mod plot;
-mod power;
 mod presets;
-mod profile;
-mod replay;
-mod report;
-mod scatter;
-mod sensitivity;
-mod simulate;
-mod target_bench;
-mod validate;
+mod science;
+mod tooling;
+
+use science::{
+    bemt_boundary, boundary_cmd, calibrate, closure_study, curve, dauphin, inflow, kring, power, profile, replay,
+    report, scatter, sensitivity, simulate, validate,
+};
+use tooling::{callgrind, grid_dump, target_bench};
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;

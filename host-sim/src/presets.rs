@@ -5,10 +5,9 @@ use serde::Deserialize;
 use std::path::Path;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rvm::RingVortexModel;
+use vrs_monitor::monitor::G;
 use vrs_monitor::rotor::Rotor;
 
-/// Standard gravity, m/s².
-pub const G: f32 = 9.80665;
 /// The shipped calibrated preset (written by `host-sim calibrate`).
 pub const CALIBRATED_TOML: &str = include_str!("../presets/calibrated.toml");
 /// The calibrated preset as shipped before issue 12 (for comparison figures).

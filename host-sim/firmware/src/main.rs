@@ -12,7 +12,7 @@
 #![no_std]
 #![no_main]
 
-mod canned;
+use vrs_canned as canned;
 
 use core::sync::atomic::{AtomicU32, Ordering};
 use cortex_m::peripheral::{syst::SystClkSource, SYST};

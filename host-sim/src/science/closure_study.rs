@@ -16,9 +16,9 @@
 //! `tests/stability.rs`; the seven-state inflow itself is not built (docs/model-and-calibration.md "Why the boundary
 //! closes where it does").
 
-use crate::calibrate::{self, Mechanism, Problem};
-use crate::castles_gray;
 use crate::presets;
+use crate::science::calibrate::{self, Mechanism, Problem};
+use crate::science::castles_gray;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};

@@ -5,12 +5,12 @@
 //! points. The flight-test points of the paper's Fig. 9 are not published as numbers; none
 //! are shipped or invented here — supply them with `--points` (see docs/validation.md).
 
-use crate::boundary_cmd;
 use crate::lines::{quote, split_fields, Line, PhysicalLines};
 use crate::plot::{line_plot, palette, region_plot_with_markers, Markers, Region, Series, Style};
 use crate::presets;
-use crate::profile::{self, Kind};
-use crate::replay::monitor_for;
+use crate::science::boundary_cmd;
+use crate::science::profile::{self, Kind};
+use crate::science::replay::monitor_for;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::{Path, PathBuf};

@@ -7,7 +7,7 @@
 
 use crate::model_spec::ModelSpec;
 use crate::plot::{line_plot, palette, Series, Style};
-use crate::presets::{self, RotorPreset, G};
+use crate::presets::{self, RotorPreset};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
 use std::cell::Cell;
@@ -15,6 +15,7 @@ use std::path::PathBuf;
 use vrs_monitor::inflow::models::AnyModel;
 use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
+use vrs_monitor::monitor::G;
 use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, MonitorConfig, Thrust};
 
 /// Integration step, s. 0.01 s is not converged near the fold of the RVM's inflow curve (the

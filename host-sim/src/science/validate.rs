@@ -7,9 +7,9 @@
 //! used as printed (Run 14 rows 3–4 included), and a hover row printed with dashes keeps
 //! λ2 = 0 but has no λ1 to compare.
 
-use crate::castles_gray::{self, Point};
 use crate::model_spec::ModelSpec;
 use crate::plot::{line_plot, palette, Series, Style};
+use crate::science::castles_gray::{self, Point};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
 use std::collections::BTreeMap;

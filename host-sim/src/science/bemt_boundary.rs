@@ -84,7 +84,7 @@ pub struct Out {
 /// The blade of a rotor preset.
 pub fn blade(rotor: &str) -> Result<Blade, String> {
     match rotor {
-        "castles-gray" => Ok(crate::validate::castles_gray_blade(Inflow::ThreeState)),
+        "castles-gray" => Ok(crate::science::validate::castles_gray_blade(Inflow::ThreeState)),
         "dauphin" => Ok(Blade {
             rotor: presets::rotor("dauphin")?.rotor,
             taper_ratio: 1.0,

@@ -6,7 +6,7 @@ use serde::Deserialize;
 use std::path::Path;
 
 /// The shipped table (NACA TN 2474, Table I).
-pub const SHIPPED_CSV: &str = include_str!("../data/castles_gray_1951_table1.csv");
+pub const SHIPPED_CSV: &str = include_str!("../../data/castles_gray_1951_table1.csv");
 /// Its name for reports.
 pub const SHIPPED_NAME: &str = "host-sim/data/castles_gray_1951_table1.csv";
 

@@ -3,12 +3,12 @@
 //! outputs, replays the same canned profile on the host and compares them update by update,
 //! and reports instructions per input class, stack, flash and RAM against the budgets.
 
-use crate::canned;
 use clap::Args as ClapArgs;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use vrs_canned as canned;
 use vrs_monitor::monitor::{MonitorConfig, RvmMonitor};
 
 #[derive(ClapArgs, Debug)]

@@ -7,8 +7,8 @@
 //!   default the paper's) on the Castles & Gray rotor at C_T 0.004, N = 2 and N = 3, η 0.5 …
 //!   −2.4: the reduced model made to reproduce the full one.
 
-use crate::castles_gray;
 use crate::presets::{self, RotorPreset};
+use crate::science::castles_gray;
 use argmin::core::{CostFunction, Error, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use clap::Args as ClapArgs;
@@ -420,7 +420,7 @@ impl BemtProblem {
     /// Trims the blade-element model along the grid (about 120 trims).
     pub fn new(constants: RvmConstants) -> Result<BemtProblem, String> {
         let eta: Vec<f32> = (0..=58).map(|i| 0.5 - 0.05 * i as f32).collect();
-        let blade = crate::validate::castles_gray_blade(vrs_monitor::bemt::Inflow::ThreeState);
+        let blade = crate::science::validate::castles_gray_blade(vrs_monitor::bemt::Inflow::ThreeState);
         let lh = (BEMT_CT / 2.0).sqrt();
         let curve = |rings| -> Result<Vec<f32>, String> {
             let m =

@@ -8,10 +8,10 @@
 //! so the reference is unknown and only the trend is compared: every curve and every run is
 //! shifted to zero at its own hover value.
 
-use crate::castles_gray;
 use crate::model_spec::ModelSpec;
 use crate::plot::{line_plot, palette, Series, Style};
 use crate::presets;
+use crate::science::castles_gray;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::PathBuf;

@@ -4,10 +4,10 @@
 //! canned profile — as JSON; with `--compare FILE`, the largest differences against another
 //! dump (e.g. one written by a `--features fast-math` build).
 
-use crate::canned;
 use clap::Args as ClapArgs;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+use vrs_canned as canned;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};

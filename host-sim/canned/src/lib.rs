@@ -1,6 +1,9 @@
-//! The canned descent profile replayed on the target and on the host (this file is included by
-//! both, so the inputs are identical): seven input classes of `PER_CLASS` updates each, 50 Hz.
-//! Dauphin at 3500 kg, sea level, 36.65 rad/s.
+//! The canned descent profile replayed on the target (host-sim/firmware) and on the host
+//! (`host-sim target-bench`, `grid-dump`, `callgrind`, the benchmarks): one crate, so the inputs
+//! are identical everywhere. Seven input classes of `PER_CLASS` updates each, 50 Hz; Dauphin at
+//! 3500 kg, sea level, 36.65 rad/s.
+#![no_std]
+#![forbid(unsafe_code)]
 
 use vrs_monitor::monitor::{Inputs, Thrust};
 

@@ -3,11 +3,11 @@
 //! the difference between a run of 1 + `COUNT` updates and a run of 1 update, divided by
 //! `COUNT`, so configuration and process start-up cancel out. `bench-loop` is the workload.
 
-use crate::canned;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::process::Command;
+use vrs_canned as canned;
 use vrs_monitor::inflow::models::ComparisonModel;
 use vrs_monitor::monitor::{Monitor, MonitorConfig, MonitorModel};
 

@@ -12,7 +12,7 @@
 
 use crate::plot::{line_plot, palette, Series, Style};
 use crate::presets;
-use crate::validate::castles_gray_blade;
+use crate::science::validate::castles_gray_blade;
 use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;

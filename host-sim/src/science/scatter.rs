@@ -4,10 +4,10 @@
 //! band, per λ2 bin); and the thrust fluctuation at fixed collective that the ring-count
 //! variation implies, ΔT/T = (T_max − T_min) / (2 T_{N=2}) over N = 0..4, against descent rate.
 
-use crate::castles_gray;
 use crate::model_spec::ModelSpec;
 use crate::plot::{line_plot, Series, Style};
 use crate::presets;
+use crate::science::castles_gray;
 use clap::Args as ClapArgs;
 use rand::{Rng, SeedableRng};
 use serde::Serialize;
