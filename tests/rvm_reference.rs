@@ -21,10 +21,11 @@ const BUDGET: f64 = 3e-3;
 /// A grid point: (η, μ̄, C_T, N_b).
 type Point = (f64, f64, f64, u8);
 
-fn grid() -> Vec<Point> {
+/// The grid with every `stride`-th node in η and μ̄ (1: η step 0.1, μ̄ step 0.25).
+fn grid(stride: usize) -> Vec<Point> {
     let mut v = Vec::new();
-    for i in 0..=60 {
-        for j in 0..=12 {
+    for i in (0..=60).step_by(stride) {
+        for j in (0..=12).step_by(stride) {
             for &ct in &CTS {
                 for &nb in &BLADES {
                     v.push((-4.0 + 0.1 * i as f64, 0.25 * j as f64, ct, nb));
@@ -45,8 +46,8 @@ struct Row {
     scanned: bool,
 }
 
-fn compare(rings: u8) -> Vec<(Point, Row)> {
-    let pts = grid();
+fn compare(rings: u8, stride: usize) -> Vec<(Point, Row)> {
+    let pts = grid(stride);
     let rows = parallel_map(&pts, |&(eta, mu, ct, nb)| {
         let model = RingVortexModel::new(RvmConfig::paper(rings, nb)).expect("paper config is valid");
         let (e32, m32, c32) = (eta as f32, mu as f32, ct as f32);
@@ -77,7 +78,7 @@ fn summarise(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
     report::report(
         "rvm_reference",
         &format!(
-        "N = {rings}: grid eta -4..2 step 0.1 x mu_bar 0..3 step 0.25 x C_T {CTS:?} x N_b {BLADES:?} = {} points; \
+        "N = {rings}: grid eta -4..2 x mu_bar 0..3 (steps 0.1 / 0.25 times the stride) x C_T {CTS:?} x N_b {BLADES:?} = {} points; \
          unique roots {}; worst |dnu| where unique {:.2e} at eta {:.1}, mu_bar {:.2}, C_T {}, N_b {}; \
          worst overall {:.2e} at eta {:.1}, mu_bar {:.2}, C_T {}, N_b {} (reference roots unique: {}); \
          non-unique (reference) {non_unique}, flagged by the crate {flagged}, scans {scanned}; most Newton steps {max_iter} (bound {})",
@@ -103,38 +104,40 @@ fn summarise(rings: u8, rows: &[(Point, Row)]) -> (f64, usize) {
 
 #[test]
 fn no_rings_is_p13() {
-    let rows = compare(0);
+    let rows = compare(0, 1);
     let (worst, _) = summarise(0, &rows);
     assert!(worst <= 1e-5, "{worst}");
 }
 
 #[test]
 fn one_ring_within_budget() {
-    let (worst, _) = summarise(1, &compare(1));
+    let (worst, _) = summarise(1, &compare(1, 1));
     assert!(worst <= BUDGET, "{worst}");
 }
 
 #[test]
 fn two_rings_within_budget() {
-    let (worst, _) = summarise(2, &compare(2));
+    let (worst, _) = summarise(2, &compare(2, 1));
     assert!(worst <= BUDGET, "{worst}");
 }
 
 #[test]
 fn three_rings_within_budget() {
-    let (worst, _) = summarise(3, &compare(3));
+    let (worst, _) = summarise(3, &compare(3, 1));
     assert!(worst <= BUDGET, "{worst}");
 }
 
-/// N = 4 (issue #2 asked only a report) where the reference root is unique: the same table
-/// budget (1e-3 in k_ring) times the ring gain ν k_Γ N ≤ 2.5 · 0.133 · 4 ≈ 1.3 (ν stays below
-/// 2.5 on the grid's unique roots), amplified by 1 / F'(ν) ≲ 3: 4e-3. Measured 1.2e-4; the
-/// iteration bound holds too (checked in `summarise`).
+/// N = 4 (issue #2 asked only a report; the monitor uses N = 2 and 3) where the reference root
+/// is unique, on every second node in η and μ̄ (η step 0.2, μ̄ step 0.5: 3 255 points, a
+/// quarter of the full grid, to keep CI's time): the same table budget (1e-3 in k_ring) times
+/// the ring gain ν k_Γ N ≤ 2.5 · 0.133 · 4 ≈ 1.3 (ν stays below 2.5 on the grid's unique
+/// roots), amplified by 1 / F'(ν) ≲ 3: 4e-3. Measured 1.2e-4 on the full grid; the iteration
+/// bound holds too (checked in `summarise`).
 const BUDGET_4: f64 = 4e-3;
 
 #[test]
 fn four_rings_within_budget() {
-    let (worst, _) = summarise(4, &compare(4));
+    let (worst, _) = summarise(4, &compare(4, 2));
     assert!(worst <= BUDGET_4, "{worst}");
 }
 
