@@ -5,11 +5,10 @@
 //! (validation of the collective, twist and taper, the full model's boundary). Not used by the
 //! monitor; `no_std`, `f32`, bounded like the rest.
 //!
-//! Blade-element rotor with the rings' field at every element (MODEL.md §3, the paper's
-//! Appendix B), axial and (low-advance-ratio) inclined flight. The inflow at
-//! radius r is a baseline plus the rings' induced velocity there, from table T2 (MODEL.md
-//! §3.1): ν(r) = ν_b(r) + k_Γ ν Σ_m w(r, ζ_m)·R/Γ, whose disk mean is the uniform model's
-//! k_ring sum, with ν the (M3) root whose baseline is the disk mean of ν_b. The baseline is
+//! Axial and (low-advance-ratio) inclined flight. The inflow at radius r is a baseline plus the
+//! rings' induced velocity there, from table T2 (MODEL.md §3.1): ν(r) = ν_b(r) + (Γ/(R V_h))
+//! Σ_m w(r, ζ_m)·R/Γ, Γ of (P8) with (M9), whose disk mean is the uniform model's k_ring sum,
+//! with ν the (M3) root whose baseline is the disk mean of ν_b. The baseline is
 //! [`Inflow::Uniform`], the (P13) value at every station, or [`Inflow::ThreeState`], the
 //! augmented three-state inflow of Appendix A ([`crate::bemt::finite_state`]) driven by the blade's
 //! own loading. Blade elements at [`STATIONS`] stations (midpoints of equal annuli between the
@@ -17,7 +16,7 @@
 //! drag polar, Prandtl-style tip loss (no lift outboard of B·R), small inflow angles. Coning is
 //! not modelled: it tilts the element forces by cos β0 ≈ 1 (β0 ≲ 0.1 rad). Inclined flight
 //! ([`Blade::solve_inclined`], [`Blade::trim_inclined`]) is the low-advance-ratio form: the
-//! rings swept aft by (M1) with their field averaged over the azimuth at each station
+//! rings swept aft by (M1) with (M10), their field averaged over the azimuth at each station
 //! ([`azimuthal_mean_field`]), μ̄ in (P13), (M3) and the mass-flow parameters, azimuth-averaged
 //! loads with the cyclic trimmed to zero first-harmonic flapping ([`Cyclic::Trimmed`]). The
 //! paper's seven-state form (first-harmonic inflow states, so a longitudinal inflow gradient)
@@ -38,7 +37,7 @@ pub mod finite_state;
 use crate::bemt::finite_state::{MassFlowParameters, STATES};
 use crate::inflow::momentum::MomentumSolution;
 use crate::inflow::rings::{ring_position, ring_spacing, vertical_convection};
-use crate::inflow::rvm::RingVortexModel;
+use crate::inflow::rvm::{RingVortexModel, StrengthOffset};
 use crate::inflow::MAX_RINGS;
 use crate::inflow::{FlightPoint, RootChoice};
 use crate::rotor::Rotor;
@@ -347,20 +346,21 @@ impl Blade {
     ) -> (f32, [f32; STATIONS], Status) {
         let base = crate::inflow::momentum::solve(crate::inflow::momentum::MassFlow::Augmented, eta, mu_bar);
         let point = FlightPoint { eta, mu_bar, ct };
-        self.with_rings(model, point, &base, &base, &[base.nu; STATIONS], RootChoice::HoverSide)
+        let offset = strength_offset(model, &base, eta);
+        self.with_rings(model, point, &base, &offset, &[base.nu; STATIONS], RootChoice::HoverSide)
     }
 
     /// Adds the rings to the baseline ν_b(r) (`baseline`, mean `base.nu`): the (M3) root ν with
     /// that baseline, and ν(r) = ν_b(r) + Γ/(R V_h) Σ_m w̄(r; x_m, ζ_m), w̄ the unit ring's
     /// field averaged over the azimuth at radius r for a ring displaced by x_m (exact on the
-    /// axis, x_m = 0), Γ of (P8) with (M9) (`p13` is the (P13) solution at the point, for the
-    /// strength offset). Without a model, the baseline.
+    /// axis, x_m = 0), Γ of (P8) with (M9) (`offset`, from [`strength_offset`]). Without a
+    /// model, the baseline.
     fn with_rings(
         &self,
         model: Option<&RingVortexModel>,
         point: FlightPoint,
         base: &MomentumSolution,
-        p13: &MomentumSolution,
+        offset: &StrengthOffset,
         baseline: &[f32; STATIONS],
         choice: RootChoice,
     ) -> (f32, [f32; STATIONS], Status) {
@@ -368,8 +368,7 @@ impl Blade {
             return (base.nu, *baseline, base.status);
         };
         let mut radial = *baseline;
-        let axial = crate::inflow::momentum::solve(crate::inflow::momentum::MassFlow::Augmented, point.eta, 0.0);
-        let s = m.solve_with_baseline(point, choice, base, &m.strength_offset(p13, &axial));
+        let s = m.solve_with_baseline(point, choice, base, offset);
         let c = m.config().constants;
         let spacing = ring_spacing(point.ct, m.config().blades, c.spacing_factor);
         let nu_ver = vertical_convection(s.nu, s.eta, c.conv_slope());
@@ -412,7 +411,9 @@ impl Blade {
         // The rings' (M3) root is continued from one fixed-point step to the next (the map
         // stays continuous where (M3) has several roots).
         let mut prev_nu = f32::NAN;
+        // (M9)'s offset depends on (η, μ̄) only: once per trial C_T, not per fixed-point step.
         let p13 = crate::inflow::momentum::solve(crate::inflow::momentum::MassFlow::Augmented, eta, mu_bar);
+        let offset = strength_offset(model, &p13, eta);
         let mut evaluate = |x: &[f32; STATES]| {
             let mut baseline = [0.0; STATIONS];
             let mut mean = 0.0;
@@ -425,7 +426,7 @@ impl Blade {
             let area = 1.0 - self.root_cutout * self.root_cutout;
             let base = MomentumSolution { nu: mean / area, nu_eta: 0.0, nu_mu: 0.0, iterations: 0, status: mf.status };
             let choice = RootChoice::Near(prev_nu);
-            let out = self.with_rings(model, FlightPoint { eta, mu_bar, ct }, &base, &p13, &baseline, choice);
+            let out = self.with_rings(model, FlightPoint { eta, mu_bar, ct }, &base, &offset, &baseline, choice);
             prev_nu = out.0;
             out
         };
@@ -529,4 +530,13 @@ pub fn azimuthal_mean_field(r: f32, x: f32, zeta: f32) -> f32 {
         sum += RING_FIELD.lookup_value(crate::support::math::sqrt(rho2.max(0.0)), zeta).value;
     }
     sum / AZIMUTHS as f32
+}
+
+/// (M9)'s strength offset of `model` at η, from `p13`, the (P13) solution at (η, μ̄), and a
+/// (P13) solve at (η, 0); zero without a model.
+fn strength_offset(model: Option<&RingVortexModel>, p13: &MomentumSolution, eta: f32) -> StrengthOffset {
+    model.map_or(StrengthOffset::default(), |m| {
+        let axial = crate::inflow::momentum::solve(crate::inflow::momentum::MassFlow::Augmented, eta, 0.0);
+        m.strength_offset(p13, &axial)
+    })
 }

@@ -1,9 +1,11 @@
 //! The ring vortex model with uniform inflow (MODEL.md §3): the self-consistent induced
-//! velocity (M3) ν = ν0(η, μ̄) + k_Γ ν Σ k_ring(x_m, z_m), ν0 from (P13), solved by a bounded,
-//! bracketed Newton iteration, with ν_η = ∂ν/∂η and ν_μ = ∂ν/∂μ̄ of the root.
+//! velocity (M3) ν = ν0(η, μ̄) + k_Γ (ν + δ) Σ k_ring(x_m, z_m), ν0 from (P13), δ the strength
+//! offset of (M9) (0 with the paper's constants), solved by a bounded, bracketed Newton
+//! iteration, with ν_η = ∂ν/∂η and ν_μ = ∂ν/∂μ̄ of the root.
 //!
-//! Root bracket: every k_ring lies in [k_min, k_max], so ν ∈ [ν0/(1 − k_Γ N k_min),
-//! ν0/(1 − k_Γ N k_max)] and F(ν) = ν (1 − k_Γ S(ν)) − ν0 changes sign across it. The root is
+//! Root bracket: every k_ring lies in [k_min, k_max] and ν = (ν0 + k_Γ δ S)/(1 − k_Γ S) rises
+//! with S = Σ k_ring, so ν lies between its values at S = N k_min and S = N k_max and
+//! F(ν) = ν − ν0 − k_Γ (ν + δ) S(ν) changes sign across that bracket. The root is
 //! unique when F' > 0 on the whole bracket; a cheap sufficient test (slope bounds of the
 //! table) proves that at most points. Where it fails, F is sampled at [`SCAN_INTERVALS`] + 1
 //! points; more than one sign change sets [`Status::ROOT_NOT_UNIQUE`] and [`RootChoice`]
@@ -25,7 +27,7 @@ pub const MAX_ITERATIONS: u8 = 16;
 pub const TOLERANCE: f32 = 1.0e-6;
 /// Largest residual |F(ν)| / ν0 of (M3) accepted from the full solver: a returned ν with a
 /// larger one is flagged [`Status::NOT_CONVERGED`]. A converged Newton step leaves
-/// |F| ≤ F' · 1e-6 ν; f32 rounding in F = ν (1 − k_Γ S) − ν0 adds a few 1e-7 ν; 1e-5 leaves a
+/// |F| ≤ F' · 1e-6 ν; f32 rounding in F = ν − ν0 − k_Γ (ν + δ) S adds a few 1e-7 ν; 1e-5 leaves a
 /// factor of ten above both.
 pub const RESIDUAL_TOLERANCE: f32 = 1.0e-5;
 /// Sub-intervals of the uniqueness scan.

@@ -1,18 +1,14 @@
-//! # The monitor: what firmware calls
+//! # The monitor: what firmware calls (MODEL.md §4)
 //!
-//! Configuration validated once ([`MonitorConfig`] → [`Monitor`] or [`RvmMonitor`], typed
-//! [`ConfigError`]s), then [`Monitor::update`] per sample: inputs checked into flags, the inflow
-//! tracked at a fixed cost, both boundary tables looked up, the alert logic ([`alert`]) fed the
-//! time step, and the verdict returned beside the criteria it rests on. [`frames`] turns
-//! navigation data into the rotor-frame airspeed the monitor takes.
-//!
-//! The onboard VRS monitor (MODEL.md §4): configured and validated once, then
-//! [`Monitor::update`] classifies each sample against the N = 2 ("Warning") and N = 3
-//! ("Caution") heave-stability boundaries, with time hysteresis, margins and the intermediate
-//! criteria. `update` never panics, never allocates, never reports `Clear` for an unusable
+//! Configured and validated once ([`MonitorConfig`] → [`Monitor`] or [`RvmMonitor`], typed
+//! [`ConfigError`]s), then [`Monitor::update`] classifies each sample against the N = 2
+//! ("Warning") and N = 3 ("Caution") heave-stability boundaries and feeds the alert logic
+//! ([`alert`]) the time step; the verdict comes back beside the criteria it rests on (margins,
+//! Z_w, ν). `update` never panics, never allocates, never reports `Clear` for an unusable
 //! input, and costs the same for every valid sample: the inflow roots are tracked from sample to
 //! sample by a fixed number of Newton steps ([`RvmInflows`]), and the verdict comes from the
-//! boundary tables alone.
+//! boundary tables alone. [`frames`] turns navigation data into the rotor-frame airspeed the
+//! monitor takes.
 
 pub mod alert;
 pub mod frames;

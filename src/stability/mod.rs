@@ -6,9 +6,6 @@
 //! Contract: D of (M7) is positive wherever the models are defined, so the sign of
 //! 1 + ν_η = d(η + ν)/dη is the verdict; the coupled heave–inflow eigenvalue crosses at the same
 //! place (`tests/stability.rs`).
-//!
-//! Quasi-steady heave stability (MODEL.md §4): the heave derivative (M7) and eigenvalue Z_w for
-//! any inflow model that gives ν, ν_η and ν_μ.
 
 pub mod boundary;
 
