@@ -18,9 +18,21 @@
 //!   firmware calls ([`Monitor`], [`RvmMonitor`], re-exported here with their types).
 //! - [`bemt`]: the paper's full blade-element model, beside the rest (ground studies only).
 //!
+//! ## Public API
+//! - Firmware: the façade re-exported here ([`Monitor`], [`RvmMonitor`], [`MonitorConfig`],
+//!   [`Inputs`], [`Outputs`], [`AlertLevel`], [`Status`]) and [`monitor`]'s types.
+//! - Ground tools (host-sim, the studies): [`inflow`] (the one model choice
+//!   [`inflow::models::Model`] and every model), [`stability`], [`rotor`], [`bemt`], [`tables`]
+//!   (checked against the generator by the tests) and [`support`]'s limits, flags and square
+//!   root. The solver is internal.
+//!
 //! ## Contracts
-//! - **Configuration** is validated once ([`inflow::rvm::RingVortexModel::new`]) and fails with a
-//!   [`inflow::params::ParamError`] naming the field and its accepted range.
+//! - **Configuration** is validated once ([`MonitorConfig::validate`],
+//!   [`inflow::models::Model::configure`], [`inflow::rvm::RingVortexModel::new`]) and fails with
+//!   a typed error naming the field and its accepted range.
+//! - **Checked once**: a flight point is range-checked once into an [`inflow::CheckedPoint`]
+//!   ([`inflow::FlightPoint::check`]); the models take it and do not check again, and the
+//!   rotor's per-sample constants ([`rotor::Disk`]) are computed at configuration.
 //! - **Evaluation** ([`inflow::rvm::RingVortexModel::solve`], [`inflow::momentum::solve`]) takes any `f32`
 //!   (NaN, ±inf, subnormal, negative) and returns a value: non-finite inputs give NaN outputs
 //!   flagged [`Status::INPUT_NOT_FINITE`]; out-of-range inputs are clamped and flagged

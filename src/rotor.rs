@@ -1,5 +1,6 @@
-//! Rotor description (MODEL.md §4, §8): the data the thrust relation (M6) and the heave
-//! derivative (M7) need, validated once.
+//! Rotor description (MODEL.md §4, §5, §8): the data the thrust relation (M6) and the heave
+//! derivative (M7) need, validated once; the blade-element closed forms for thrust at a given
+//! collective (M6) and for torque (M8).
 
 /// A rotor (SI units; angles in radians).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -116,14 +117,68 @@ impl Rotor {
         core::f32::consts::PI * self.radius_m * self.radius_m
     }
 
+    /// The constants every sample's conversions use, computed once.
+    pub fn disk(&self) -> Disk {
+        Disk { area_m2: self.disk_area_m2(), radius_m: self.radius_m, sigma_a: self.solidity * self.lift_slope_per_rad }
+    }
+
     /// Hover induced velocity V_h = sqrt(T / (2 ρ A)), m/s (MODEL.md §1).
     pub fn hover_induced_velocity_m_s(&self, thrust_n: f32, density_kg_m3: f32) -> f32 {
-        crate::support::math::sqrt(thrust_n / (2.0 * density_kg_m3 * self.disk_area_m2()))
+        self.disk().hover_induced_velocity_m_s(thrust_n, density_kg_m3)
     }
 
     /// C_T = T / (ρ A (Ω R)²) (MODEL.md §1).
     pub fn thrust_coefficient(&self, thrust_n: f32, density_kg_m3: f32, rotor_speed_rad_s: f32) -> f32 {
-        let tip = rotor_speed_rad_s * self.radius_m;
-        thrust_n / (density_kg_m3 * self.disk_area_m2() * tip * tip)
+        self.disk().thrust_coefficient(thrust_n, density_kg_m3, rotor_speed_rad_s)
+    }
+}
+
+impl Rotor {
+    /// (M6) C_T = (σ a / 2) [θ_0 (1/3 + μ²/2) + θ_tw (1/4 + μ²/4) − λ/2] at root collective
+    /// θ_0 (rad), advance ratio μ = V_x / (Ω R) and inflow ratio λ = (V_z + V_i) / (Ω R)
+    /// (V_z positive up, V_i positive down through the disk).
+    pub fn thrust_coefficient_at_collective(&self, theta0_rad: f32, mu: f32, lambda: f32) -> f32 {
+        let sigma_a = self.solidity * self.lift_slope_per_rad;
+        let mu2 = mu * mu;
+        0.5 * sigma_a * (theta0_rad * (1.0 / 3.0 + 0.5 * mu2) + self.twist_rad * (0.25 + 0.25 * mu2) - 0.5 * lambda)
+    }
+
+    /// (M8) C_Q = C_P = κ C_T (η + ν) sqrt(C_T / 2) + σ C_d0 (1 + 4.65 μ²) / 8: induced power
+    /// (factor κ) at the total flow η + ν, plus profile power (drag coefficient C_d0) at advance
+    /// ratio μ.
+    pub fn torque_coefficient(&self, ct: f32, eta_plus_nu: f32, mu: f32, kappa: f32, cd0: f32) -> f32 {
+        kappa * ct * eta_plus_nu * crate::support::math::sqrt(0.5 * ct)
+            + self.solidity * cd0 * (1.0 + 4.65 * mu * mu) / 8.0
+    }
+}
+
+/// A rotor's constants for the per-sample conversions ([`Rotor::disk`]): computed at
+/// configuration, not at every sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Disk {
+    /// A = π R², m².
+    pub area_m2: f32,
+    /// R, m.
+    pub radius_m: f32,
+    /// σa = solidity × lift-curve slope, per rad.
+    pub sigma_a: f32,
+}
+
+impl Disk {
+    /// Hover induced velocity V_h = sqrt(T / (2 ρ A)), m/s (MODEL.md §1).
+    pub fn hover_induced_velocity_m_s(&self, thrust_n: f32, density_kg_m3: f32) -> f32 {
+        crate::support::math::sqrt(thrust_n / (2.0 * density_kg_m3 * self.area_m2))
+    }
+
+    /// Tip speed Ω R, m/s.
+    pub fn tip_speed_m_s(&self, rotor_speed_rad_s: f32) -> f32 {
+        rotor_speed_rad_s * self.radius_m
+    }
+
+    /// C_T = T / (ρ A (Ω R)²) (MODEL.md §1).
+    pub fn thrust_coefficient(&self, thrust_n: f32, density_kg_m3: f32, rotor_speed_rad_s: f32) -> f32 {
+        let tip = self.tip_speed_m_s(rotor_speed_rad_s);
+        thrust_n / (density_kg_m3 * self.area_m2 * tip * tip)
     }
 }

@@ -108,16 +108,16 @@ proptest! {
     #[test]
     fn comparison_models_never_panic(eta in any_f32(), mu in any_f32(), ct in any_f32(), which in 0u8..6, k in 0.5f32..2.0) {
         use vrs_monitor::inflow::InflowModel;
-        use vrs_monitor::inflow::models::ComparisonModel;
-        let m = match which {
-            0 => ComparisonModel::MomentumTheory,
-            1 => ComparisonModel::Augmented,
-            2 => ComparisonModel::Johnson2005 { kappa: k, f: k - 0.5 },
-            3 => ComparisonModel::Leishman { kappa: k },
-            4 => ComparisonModel::Young,
-            _ => ComparisonModel::Johnson1980,
+        use vrs_monitor::inflow::models::{Johnson2005, Leishman, Model};
+        let m: Model = match which {
+            0 => Model::MomentumTheory,
+            1 => Model::Augmented,
+            2 => Model::Johnson2005(Johnson2005 { kappa: k, f: k - 0.5 }),
+            3 => Model::Leishman(Leishman { kappa: k }),
+            4 => Model::Young,
+            _ => Model::Johnson1980,
         };
-        prop_assert!(m.validate().is_ok());
+        let m = m.configure(0, 4).expect("parameters in range");
         let s = m.solve(FlightPoint { eta, mu_bar: mu, ct }, RootChoice::HoverSide);
         let finite = eta.is_finite() && mu.is_finite() && ct.is_finite();
         prop_assert_eq!(s.status.is_unusable(), !finite);
@@ -132,10 +132,12 @@ proptest! {
 /// Comparison-model parameters are validated with the field named.
 #[test]
 fn comparison_model_parameters_are_checked() {
-    use vrs_monitor::inflow::models::ComparisonModel;
-    let e = ComparisonModel::Johnson2005 { kappa: 1.0, f: f32::NAN }.validate().unwrap_err();
+    use vrs_monitor::inflow::models::{Johnson2005, Leishman, Model};
+    let m: Model = Model::Johnson2005(Johnson2005 { kappa: 1.0, f: f32::NAN });
+    let e = m.validate().unwrap_err();
     assert_eq!(e.to_string(), "f = NaN is outside the accepted range [0, 2]");
-    let e = ComparisonModel::Leishman { kappa: 9.0 }.validate().unwrap_err();
+    let m: Model = Model::Leishman(Leishman { kappa: 9.0 });
+    let e = m.configure(2, 4).unwrap_err();
     assert_eq!(e.to_string(), "kappa = 9 is outside the accepted range [0.5, 2]");
 }
 
@@ -167,14 +169,21 @@ proptest! {
     ) {
         let constants = if calibrated { RvmConstants::CALIBRATED } else { RvmConstants::PAPER };
         let model = RingVortexModel::new(RvmConfig { constants, rings, blades: 4 }).unwrap();
-        let point = FlightPoint { eta, mu_bar: mu, ct };
-        let (base, _, offset) = model.track_baseline(point, prev0, prev_axial);
-        prop_assert!(!base.nu.is_nan() || base.status.is_unusable(), "silent NaN in (P13) tracking");
-        prop_assert!(!offset.delta.is_nan() || base.status.is_unusable(), "silent NaN in the (M9) offset");
-        let s = model.track(point, prev, &base, &offset);
-        if s.status.is_unusable() {
-            prop_assert!(s.nu.is_nan());
-        } else {
+        // The point is checked once; only a non-finite value is refused, with its flag.
+        let point = match (FlightPoint { eta, mu_bar: mu, ct }).check() {
+            Ok(p) => p,
+            Err(status) => {
+                prop_assert!(!(eta.is_finite() && mu.is_finite() && ct.is_finite()));
+                prop_assert!(status.is_unusable(), "{status:?}");
+                return Ok(());
+            }
+        };
+        let (base, _, offset) = model.track_baseline(&point, prev0, prev_axial);
+        prop_assert!(!base.nu.is_nan(), "silent NaN in (P13) tracking");
+        prop_assert!(!offset.delta.is_nan(), "silent NaN in the (M9) offset");
+        let s = model.track(&point, prev, &base, &offset);
+        prop_assert!(!s.status.is_unusable(), "a checked point gave no value: {s:?}");
+        {
             prop_assert!(s.nu.is_finite() && s.nu > 0.0, "{s:?}");
             prop_assert!(s.nu_eta.is_finite() && s.nu_mu.is_finite(), "{s:?}");
             prop_assert_eq!(in_range(eta, mu, ct), !s.status.contains(Status::INPUT_CLAMPED));

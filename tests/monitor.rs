@@ -3,10 +3,10 @@
 
 use proptest::prelude::*;
 use std::sync::OnceLock;
-use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::inflow::models::{Johnson2005, Model};
 use vrs_monitor::monitor::frames::rotor_airspeed;
 use vrs_monitor::monitor::{
-    AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, MonitorModel, RvmMonitor, Thrust, G,
+    AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, RvmMonitor, Thrust, G,
 };
 
 mod reference_model;
@@ -138,23 +138,23 @@ fn margins_are_consistent_with_the_boundary() {
     let base = dauphin();
     let vh = v_h();
     let out = base.clone().update(0.1, &at(0.0, 0.0));
-    let (e3, _) = base.caution_boundary().interval(0.0).unwrap();
-    let (e2, _) = base.warning_boundary().interval(0.0).unwrap();
+    let (e3, _) = base.boundaries().caution.interval(0.0).unwrap();
+    let (e2, _) = base.boundaries().warning.interval(0.0).unwrap();
     // f32: V_h and η differ from the test's by a few ulps.
-    assert!((out.rings_3.descent_margin_m_s.unwrap() - (0.0 - e3) * vh).abs() < 1e-3);
-    assert!((out.rings_2.descent_margin_m_s.unwrap() - (0.0 - e2) * vh).abs() < 1e-3);
-    assert_eq!(out.rings_3.forward_speed_to_exit_m_s, Some(0.0));
+    assert!((out.criteria.caution.descent_margin_m_s.unwrap() - (0.0 - e3) * vh).abs() < 1e-3);
+    assert!((out.criteria.warning.descent_margin_m_s.unwrap() - (0.0 - e2) * vh).abs() < 1e-3);
+    assert_eq!(out.criteria.caution.forward_speed_to_exit_m_s, Some(0.0));
     let (mu, eta) = (0.1, -0.9);
     let out = base.clone().update(0.1, &at(mu, eta));
     assert_eq!(out.level, AlertLevel::Warning);
-    assert_eq!(out.rings_2.descent_margin_m_s, Some(0.0));
-    let dv = out.rings_2.forward_speed_to_exit_m_s.expect("the region closes");
+    assert_eq!(out.criteria.warning.descent_margin_m_s, Some(0.0));
+    let dv = out.criteria.warning.forward_speed_to_exit_m_s.expect("the region closes");
     assert!(dv > 0.0);
     let mu_out = mu + dv / vh;
-    assert!(!base.warning_boundary().contains(mu_out + 1e-3, eta));
-    assert!(base.warning_boundary().contains(mu_out - 1e-2, eta));
+    assert!(!base.boundaries().warning.contains(mu_out + 1e-3, eta));
+    assert!(base.boundaries().warning.contains(mu_out - 1e-2, eta));
     // Below the region (faster than its exit) more descent does not enter it.
-    assert_eq!(base.clone().update(0.1, &at(0.0, -2.5)).rings_2.descent_margin_m_s, None);
+    assert_eq!(base.clone().update(0.1, &at(0.0, -2.5)).criteria.warning.descent_margin_m_s, None);
 }
 
 /// Time to Warning from the filtered vertical acceleration: a steady 0.3 m/s² increase of
@@ -282,7 +282,7 @@ fn configuration_errors_name_the_field() {
     let mut c = MonitorConfig::DAUPHIN;
     let mut k = vrs_monitor::inflow::params::RvmConstants::CALIBRATED;
     k.k_gamma = 2.0;
-    c.model = MonitorModel::Rvm(k);
+    c.model = Model::Rvm(k);
     assert_eq!(Monitor::new(c).unwrap_err().to_string(), "model: k_gamma = 2 is outside the accepted range [0, 1]");
 }
 
@@ -354,7 +354,7 @@ proptest! {
                 prop_assert_ne!(out.level, AlertLevel::Clear);
                 prop_assert_eq!(out.raw_level, AlertLevel::Invalid);
             } else {
-                prop_assert!(out.eta.is_finite() && out.mu_bar.is_finite() && out.rings_2.nu.is_finite() && out.rings_3.z_w_per_s.is_finite());
+                prop_assert!(out.eta.is_finite() && out.mu_bar.is_finite() && out.criteria.warning.nu.is_finite() && out.criteria.caution.z_w_per_s.is_finite());
             }
         }
     }
@@ -365,10 +365,10 @@ proptest! {
 #[test]
 fn monitor_with_johnson_2005() {
     let mut c = MonitorConfig::DAUPHIN;
-    c.model = MonitorModel::Comparison(ComparisonModel::Johnson2005 { kappa: 1.0, f: 1.0 });
+    c.model = Model::Johnson2005(Johnson2005 { kappa: 1.0, f: 1.0 });
     let m = Monitor::new(c).unwrap();
-    assert!(m.caution_boundary().empty);
-    let (e, x) = m.warning_boundary().interval(0.0).unwrap();
+    assert!(m.boundaries().caution.empty);
+    let (e, x) = m.boundaries().warning.interval(0.0).unwrap();
     assert!((e + 0.45).abs() < 2e-3 && (x + 1.5).abs() < 2e-3, "({e}, {x})");
     for (eta, want) in [
         (0.0, AlertLevel::Clear),
@@ -392,7 +392,7 @@ fn rvm_only_monitor_matches_and_refuses_comparison_models() {
         let (a, b) = (any.update(0.05, &i), rvm.update(0.05, &i));
         assert_eq!(format!("{a:?}"), format!("{b:?}"), "sample {k}");
     }
-    let c = MonitorConfig { model: MonitorModel::Comparison(ComparisonModel::Young), ..MonitorConfig::DAUPHIN };
+    let c = MonitorConfig { model: Model::Young, ..MonitorConfig::DAUPHIN };
     assert_eq!(RvmMonitor::new_rvm(c).unwrap_err(), ConfigError::ModelNotSupported);
     assert!(ConfigError::ModelNotSupported.to_string().contains("RVM only"));
 }
@@ -417,11 +417,12 @@ fn tracking_recovers_from_a_thrust_step() {
     for _ in 0..30 {
         last = m.update(0.02, &input(1.0));
     }
-    assert!(!last.rings_2.status.contains(Status::TRACKING), "not settled before the step");
+    assert!(!last.criteria.warning.status.contains(Status::TRACKING), "not settled before the step");
     let mut settled_after = None;
     for k in 1..=20 {
         last = m.update(0.02, &input(1.5));
-        let tracking = last.rings_2.status.contains(Status::TRACKING) || last.rings_3.status.contains(Status::TRACKING);
+        let tracking = last.criteria.warning.status.contains(Status::TRACKING)
+            || last.criteria.caution.status.contains(Status::TRACKING);
         if k == 1 {
             assert!(tracking, "the first sample after the step must be flagged");
         }
@@ -431,7 +432,7 @@ fn tracking_recovers_from_a_thrust_step() {
     }
     let n = settled_after.expect("settles");
     assert!(n <= 8, "settled after {n} samples");
-    for (rings, got) in [(2usize, last.rings_2.nu), (3, last.rings_3.nu)] {
+    for (rings, got) in [(2usize, last.criteria.warning.nu), (3, last.criteria.caution.nu)] {
         let r = reference_model::reference(RvmConstants::CALIBRATED, rings, 4).solve(
             f64::from(last.eta),
             f64::from(last.mu_bar),

@@ -5,10 +5,11 @@
 //! no tables) within the table budget.
 
 use proptest::prelude::*;
+use vrs_monitor::inflow::models::Model;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::monitor::{ConfigError, Inputs, Monitor, MonitorConfig, MonitorModel, Thrust, G};
+use vrs_monitor::monitor::{ConfigError, Inputs, Monitor, MonitorConfig, Thrust, G};
 use vrs_monitor::rotor::Rotor;
 use vrs_monitor::stability::boundary::BOUNDARY_NODES;
 use vrs_monitor::Status;
@@ -74,7 +75,7 @@ fn config(c: &Case) -> MonitorConfig {
     let mass = c.ct * c.density * r.disk_area_m2() * tip * tip / G;
     MonitorConfig {
         rotor: c.rotor,
-        model: MonitorModel::Rvm(c.constants),
+        model: Model::Rvm(c.constants),
         nominal_mass_kg: mass,
         nominal_density_kg_m3: c.density,
         ..MonitorConfig::DAUPHIN
@@ -127,7 +128,7 @@ fn warning_lies_inside_caution() {
             ) => return Ok(false),
             Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
         };
-        let (w, k) = (m.warning_boundary(), m.caution_boundary());
+        let (w, k) = (m.boundaries().warning, m.boundaries().caution);
         if !w.empty {
             with_region.fetch_add(1, Relaxed);
         }
@@ -152,7 +153,7 @@ fn warning_lies_inside_caution() {
                     rotor_speed_rad_s: cfg.rotor.rotor_speed_rad_s,
                 };
                 let o = m.clone().update(0.02, &input);
-                prop_assert!(!o.rings_2.inside || o.rings_3.inside, "mu_bar {mu}, eta {eta}: {o:?}");
+                prop_assert!(!o.criteria.warning.inside || o.criteria.caution.inside, "mu_bar {mu}, eta {eta}: {o:?}");
             }
         }
         Ok(true)

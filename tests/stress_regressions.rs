@@ -4,12 +4,12 @@
 //! whole microseconds, unusable samples transparent within the hold, holds bounded).
 
 use std::sync::OnceLock;
-use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::inflow::models::{Leishman, Model};
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{
-    AlertLevel, ConfigError, Hysteresis, InputFlags, Inputs, Monitor, MonitorConfig, MonitorModel, Thrust, G,
+    AlertLevel, ConfigError, Hysteresis, InputFlags, Inputs, Monitor, MonitorConfig, Thrust, G,
 };
 use vrs_monitor::rotor::Rotor;
 use vrs_monitor::stability::boundary::BOUNDARY_NODES;
@@ -54,7 +54,7 @@ fn eta(e: f32) -> Inputs {
 fn alternating_warning_and_caution_escalates_to_caution() {
     let mut m = dauphin();
     let vh = MonitorConfig::DAUPHIN.rotor.hover_induced_velocity_m_s(3500.0 * G, 1.225);
-    let (entry, _) = m.warning_boundary().interval(0.0).expect("a Warning region at V_x = 0");
+    let (entry, _) = m.boundaries().warning.interval(0.0).expect("a Warning region at V_x = 0");
     let (warning_vz, caution_vz) = (entry * vh - 0.12, entry * vh + 0.12);
     assert_eq!(m.update(0.02, &vz(0.0, 0.0)).level, AlertLevel::Clear);
     let mut first_caution = None;
@@ -226,7 +226,7 @@ fn warning_is_inside_caution_for_the_reproducer() {
     };
     let config = MonitorConfig {
         rotor,
-        model: MonitorModel::Rvm(constants),
+        model: Model::Rvm(constants),
         nominal_mass_kg: 1.1652809,
         nominal_density_kg_m3: 1.028039,
         ..MonitorConfig::DAUPHIN
@@ -240,9 +240,9 @@ fn warning_is_inside_caution_for_the_reproducer() {
         rotor_speed_rad_s: 7.6284504,
     };
     let o = m.clone().update(0.02, &i(0.0, -0.78508765));
-    assert!(o.raw_level != AlertLevel::Warning || o.rings_3.inside, "raw Warning outside Caution: {o:?}");
+    assert!(o.raw_level != AlertLevel::Warning || o.criteria.caution.inside, "raw Warning outside Caution: {o:?}");
     // At every node of the Caution table its interval holds the Warning interval.
-    let (w, c) = (m.warning_boundary(), m.caution_boundary());
+    let (w, c) = (m.boundaries().warning, m.boundaries().caution);
     for k in 0..BOUNDARY_NODES {
         let mu = c.mu_bar_max * k as f32 / (BOUNDARY_NODES - 1) as f32;
         if let Some((e2, x2)) = w.interval(mu) {
@@ -258,7 +258,7 @@ fn warning_is_inside_caution_for_the_reproducer() {
             for j in 1..10 {
                 let eta = x2 + (e2 - x2) * j as f32 / 10.0;
                 let o = m.clone().update(0.02, &i(mu * vh, eta * vh));
-                assert!(!o.rings_2.inside || o.rings_3.inside, "mu_bar {mu}, eta {eta}");
+                assert!(!o.criteria.warning.inside || o.criteria.caution.inside, "mu_bar {mu}, eta {eta}");
             }
         }
     }
@@ -307,10 +307,7 @@ fn near_returns_a_root_or_says_it_did_not_converge() {
 /// so 1 + ν_η < 0 for −0.05 < η < 0 at every μ̄): the monitor refuses it by name.
 #[test]
 fn a_model_unstable_at_hover_is_refused() {
-    let c = MonitorConfig {
-        model: MonitorModel::Comparison(ComparisonModel::Leishman { kappa: 1.0 }),
-        ..MonitorConfig::DAUPHIN
-    };
+    let c = MonitorConfig { model: Model::Leishman(Leishman { kappa: 1.0 }), ..MonitorConfig::DAUPHIN };
     let e = Monitor::new(c).unwrap_err();
     assert!(matches!(e, ConfigError::UnstableNearHover { .. }), "{e:?}");
     assert!(e.to_string().contains("hover"), "{e}");

@@ -35,9 +35,9 @@ fn settle(m: &RingVortexModel, p: FlightPoint, steps: usize) -> (InflowSolution,
     let mut settled = None;
     let mut s = None;
     for k in 1..=steps {
-        let (base, ax, offset) = m.track_baseline(p, nu0, axial);
+        let (base, ax, offset) = m.track_baseline(&p.check().expect("finite point"), nu0, axial);
         (nu0, axial) = (base.nu, ax.nu);
-        let t = m.track(p, nu, &base, &offset);
+        let t = m.track(&p.check().expect("finite point"), nu, &base, &offset);
         nu = t.nu;
         if settled.is_none() && !t.status.contains(Status::TRACKING) {
             settled = Some(k);
@@ -124,9 +124,9 @@ fn tracking_follows_a_descent() {
         let (mut worst, mut off) = (0.0f64, 0usize);
         for k in 0..=5000 {
             let p = FlightPoint { eta: -6e-4 * k as f32, mu_bar: 0.3, ct: CT };
-            let (base, ax, offset) = m.track_baseline(p, nu0, axial);
+            let (base, ax, offset) = m.track_baseline(&p.check().expect("finite point"), nu0, axial);
             (nu0, axial) = (base.nu, ax.nu);
-            let t = m.track(p, nu, &base, &offset);
+            let t = m.track(&p.check().expect("finite point"), nu, &base, &offset);
             nu = t.nu;
             if k < 12 || k % 5 != 0 {
                 continue; // cold start; sampled every fifth update

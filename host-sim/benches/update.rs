@@ -6,12 +6,12 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use vrs_canned as canned;
-use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::inflow::models::Model;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rings::k_ring;
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::monitor::{Monitor, MonitorConfig, MonitorModel};
+use vrs_monitor::monitor::{Monitor, MonitorConfig};
 
 /// Complete elliptic integrals K, E by AGM in f32 (5 steps: f32 precision for m ≤ 0.999).
 fn ellip_f32(m: f32) -> (f32, f32) {
@@ -84,13 +84,13 @@ pub fn k_ring_direct_f32(x: f32, z: f32, core: f32) -> f32 {
     sum / std::f32::consts::PI
 }
 
-fn monitor(model: MonitorModel) -> Monitor {
+fn monitor(model: Model) -> Monitor {
     Monitor::new(MonitorConfig { model, ..MonitorConfig::DAUPHIN }).expect("valid")
 }
 
 fn benches(c: &mut Criterion) {
-    let rvm = monitor(MonitorModel::Rvm(RvmConstants::CALIBRATED));
-    let mt = monitor(MonitorModel::Comparison(ComparisonModel::MomentumTheory));
+    let rvm = monitor(Model::Rvm(RvmConstants::CALIBRATED));
+    let mt = monitor(Model::MomentumTheory);
     for (k, class) in canned::CLASSES.iter().enumerate() {
         let (_, dt, inputs) = canned::sample(k * canned::PER_CLASS + canned::PER_CLASS / 2);
         let mut m = rvm.clone();
@@ -107,9 +107,12 @@ fn benches(c: &mut Criterion) {
     let p = FlightPoint { eta: -0.9, mu_bar: 0.1, ct: 0.0068 };
     c.bench_function("rvm_solve/n2_vrs", |b| b.iter(|| model.solve(black_box(p), RootChoice::HoverSide)));
     // The monitor's fixed-cost step at the same point, continued from its root.
-    let (base, _, offset) = model.track_baseline(p, f32::NAN, f32::NAN);
+    let checked = p.check().expect("finite point");
+    let (base, _, offset) = model.track_baseline(&checked, f32::NAN, f32::NAN);
     let root = model.solve(p, RootChoice::HoverSide).nu;
-    c.bench_function("rvm_track/n2_vrs", |b| b.iter(|| model.track(black_box(p), black_box(root), &base, &offset)));
+    c.bench_function("rvm_track/n2_vrs", |b| {
+        b.iter(|| model.track(black_box(&checked), black_box(root), &base, &offset))
+    });
     let core = RvmConstants::CALIBRATED.core_radius;
     c.bench_function("k_ring/table", |b| b.iter(|| k_ring(black_box(0.3), black_box(0.1), core)));
     c.bench_function("k_ring/direct_f32", |b| b.iter(|| k_ring_direct_f32(black_box(0.3), black_box(0.1), core)));

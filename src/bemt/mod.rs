@@ -367,8 +367,11 @@ impl Blade {
         let Some(m) = model else {
             return (base.nu, *baseline, base.status);
         };
+        let Ok(checked) = point.check() else {
+            return (f32::NAN, [f32::NAN; STATIONS], Status::INPUT_NOT_FINITE);
+        };
         let mut radial = *baseline;
-        let s = m.solve_with_baseline(point, choice, base, offset);
+        let s = m.solve_with_baseline(&checked, choice, base, offset);
         let c = m.config().constants;
         let spacing = ring_spacing(point.ct, m.config().blades, c.spacing_factor);
         let nu_ver = vertical_convection(s.nu, s.eta, c.conv_slope());

@@ -26,6 +26,7 @@ pub mod params;
 pub mod rings;
 pub mod rvm;
 
+use crate::support::limits;
 use crate::Status;
 
 /// Most rings the model carries (the capacity of every ring array).
@@ -46,6 +47,56 @@ pub struct FlightPoint {
     pub mu_bar: f32,
     /// Thrust coefficient T / (ρ A (Ω R)²); sets the ring spacing (M1).
     pub ct: f32,
+}
+
+impl FlightPoint {
+    /// Checks the point once against [`crate::support::limits`]: η clamped to
+    /// [`limits::ETA_MIN`], [`limits::ETA_MAX`], |μ̄| to [0, [`limits::MU_BAR_MAX`]], C_T to
+    /// [`limits::CT_MIN`], [`limits::CT_MAX`], each clamp flagged
+    /// [`Status::INPUT_CLAMPED`]; a non-finite value gives `Err` with
+    /// [`Status::INPUT_NOT_FINITE`].
+    pub fn check(self) -> Result<CheckedPoint, Status> {
+        let (eta, s_eta) = limits::eta(self.eta);
+        let (mu_bar, s_mu) = limits::mu_bar(self.mu_bar);
+        let (ct, s_ct) = limits::ct(self.ct);
+        let status = s_eta | s_mu | s_ct;
+        if status.is_unusable() {
+            Err(status)
+        } else {
+            Ok(CheckedPoint { eta, mu_bar, ct, status })
+        }
+    }
+}
+
+/// A [`FlightPoint`] checked once ([`FlightPoint::check`], the only way to build one): finite
+/// and inside the accepted ranges, with the flags of what was clamped. The models take it and
+/// do not check again.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct CheckedPoint {
+    eta: f32,
+    mu_bar: f32,
+    ct: f32,
+    status: Status,
+}
+
+impl CheckedPoint {
+    /// η = V_z / V_h, as used.
+    pub fn eta(&self) -> f32 {
+        self.eta
+    }
+    /// |μ̄| = |V_x| / V_h, as used.
+    pub fn mu_bar(&self) -> f32 {
+        self.mu_bar
+    }
+    /// C_T, as used.
+    pub fn ct(&self) -> f32 {
+        self.ct
+    }
+    /// [`Status::INPUT_CLAMPED`] when the check clamped a value, else [`Status::OK`].
+    pub fn status(&self) -> Status {
+        self.status
+    }
 }
 
 /// Which root of (M3) to return where there are several.
@@ -157,6 +208,20 @@ impl InflowSolution {
 
 /// A steady inflow model: ν(η, μ̄, C_T) with its derivatives (MODEL.md §2–3).
 pub trait InflowModel {
-    /// Solves at `point`; `choice` picks the branch where the model has several roots.
-    fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution;
+    /// Solves at a checked point; `choice` picks the branch where the model has several roots.
+    fn solve_checked(&self, point: &CheckedPoint, choice: RootChoice) -> InflowSolution;
+
+    /// Rings the model carries (0 for a model without rings).
+    fn ring_count(&self) -> u8 {
+        0
+    }
+
+    /// Checks `point` ([`FlightPoint::check`]) and solves; a non-finite input gives NaN
+    /// outputs flagged [`Status::INPUT_NOT_FINITE`].
+    fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution {
+        match point.check() {
+            Ok(p) => self.solve_checked(&p, choice),
+            Err(_) => InflowSolution::unusable(self.ring_count()),
+        }
+    }
 }

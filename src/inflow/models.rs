@@ -7,21 +7,10 @@
 
 use crate::inflow::johnson2005::{zero_damping_points, V_XM, V_ZN, V_ZX};
 use crate::inflow::momentum::{self, MassFlow, MomentumSolution};
-use crate::inflow::params::{check, range, Field, ParamError};
+use crate::inflow::params::{check, range, Field, ParamError, RvmConfig, RvmConstants};
 use crate::inflow::rvm::RingVortexModel;
 use crate::inflow::InflowModel;
-use crate::inflow::{FlightPoint, InflowSolution, RootChoice};
-use crate::support::limits;
-use crate::Status;
-
-/// Checks (η, μ̄, C_T) as every model does; None when unusable.
-fn inputs(p: FlightPoint) -> Option<(f32, f32, Status)> {
-    let (eta, a) = limits::eta(p.eta);
-    let (mu, b) = limits::mu_bar(p.mu_bar);
-    let (_, c) = limits::ct(p.ct);
-    let s = a | b | c;
-    (!s.is_unusable()).then_some((eta, mu, s))
-}
+use crate::inflow::{CheckedPoint, InflowSolution, RootChoice};
 
 /// Momentum theory (P1) on the branch for η relative to a range [lo, hi]: helicopter above,
 /// windmill below. Returns (ν, ν_η, ν_μ).
@@ -55,6 +44,7 @@ fn hermite(a: f32, fa: f32, da: f32, b: f32, fb: f32, db: f32, x: f32) -> (f32, 
 /// ν = κ + k1 η + k2 η² + k3 η³ + k4 η⁴, k1..k4 = −1.125, −1.372, −1.718, −0.655.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Leishman {
     /// κ: 1.15 in Leishman (induced-power factor), 1.0 for a pure shape comparison.
     pub kappa: f32,
@@ -64,8 +54,8 @@ pub struct Leishman {
 pub const LEISHMAN_K: [f32; 4] = [-1.125, -1.372, -1.718, -0.655];
 
 impl InflowModel for Leishman {
-    fn solve(&self, p: FlightPoint, _: RootChoice) -> InflowSolution {
-        let Some((eta, mu, s)) = inputs(p) else { return InflowSolution::unusable_input() };
+    fn solve_checked(&self, p: &CheckedPoint, _: RootChoice) -> InflowSolution {
+        let (eta, mu, s) = (p.eta(), p.mu_bar(), p.status());
         let (nu, de, dm) = if (-2.0..=0.0).contains(&eta) {
             let [k1, k2, k3, k4] = LEISHMAN_K;
             let nu = self.kappa + eta * (k1 + eta * (k2 + eta * (k3 + eta * k4)));
@@ -84,8 +74,8 @@ impl InflowModel for Leishman {
 pub struct Young;
 
 impl InflowModel for Young {
-    fn solve(&self, p: FlightPoint, _: RootChoice) -> InflowSolution {
-        let Some((eta, mu, s)) = inputs(p) else { return InflowSolution::unusable_input() };
+    fn solve_checked(&self, p: &CheckedPoint, _: RootChoice) -> InflowSolution {
+        let (eta, mu, s) = (p.eta(), p.mu_bar(), p.status());
         let (nu, de, dm) = if (-1.5..=0.0).contains(&eta) {
             (1.0 - eta, -1.0, 0.0)
         } else if (-2.0..-1.5).contains(&eta) {
@@ -103,8 +93,8 @@ impl InflowModel for Young {
 pub struct Johnson1980;
 
 impl InflowModel for Johnson1980 {
-    fn solve(&self, p: FlightPoint, _: RootChoice) -> InflowSolution {
-        let Some((eta, mu, s)) = inputs(p) else { return InflowSolution::unusable_input() };
+    fn solve_checked(&self, p: &CheckedPoint, _: RootChoice) -> InflowSolution {
+        let (eta, mu, s) = (p.eta(), p.mu_bar(), p.status());
         let (nu, de, dm) = if eta > -2.0 && eta < -1.0 {
             let m2 = mu * mu;
             (eta * (0.373 * eta * eta + 0.598 * m2 - 1.991), 1.119 * eta * eta + 0.598 * m2 - 1.991, 1.196 * mu * eta)
@@ -126,6 +116,7 @@ impl InflowModel for Johnson1980 {
 /// g = (1 − (μ̄/V_xM)⁶)^½. ν_μ is a central difference in μ̄ (h = 1e-3).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Johnson2005 {
     /// κ, induced-power factor (1 by default).
     pub kappa: f32,
@@ -217,8 +208,8 @@ impl Johnson2005 {
 }
 
 impl InflowModel for Johnson2005 {
-    fn solve(&self, p: FlightPoint, _: RootChoice) -> InflowSolution {
-        let Some((eta, mu, s)) = inputs(p) else { return InflowSolution::unusable_input() };
+    fn solve_checked(&self, p: &CheckedPoint, _: RootChoice) -> InflowSolution {
+        let (eta, mu, s) = (p.eta(), p.mu_bar(), p.status());
         let (nu, de) = self.value(eta, mu);
         let h = 1e-3;
         let dm = if mu > h { (self.value(eta, mu + h).0 - self.value(eta, mu - h).0) / (2.0 * h) } else { 0.0 };
@@ -226,88 +217,120 @@ impl InflowModel for Johnson2005 {
     }
 }
 
-/// A comparison model, by value (configuration: every variant is plain data).
+/// The one model choice: every inflow model the crate has, as one enum (MODEL.md §3, §7).
+///
+/// `R` is what the RVM variant carries, so one enum serves every stage: in a configuration,
+/// the RVM's constants (`Model`, the default); configured for one ring count, a validated
+/// [`RingVortexModel`] ([`ConfiguredModel`], an [`InflowModel`]); inside the monitor, its
+/// N = 2 / N = 3 tracker. The comparison variants are plain data in every stage.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum ComparisonModel {
+pub enum Model<R = RvmConstants> {
+    /// The ring vortex model (M3).
+    Rvm(R),
     /// Momentum theory (P1), helicopter branch.
     MomentumTheory,
     /// The augmented equation (P13).
     Augmented,
     /// Johnson (2005).
-    Johnson2005 {
-        /// κ.
-        kappa: f32,
-        /// f.
-        f: f32,
-    },
+    Johnson2005(Johnson2005),
     /// Leishman's polynomial.
-    Leishman {
-        /// κ.
-        kappa: f32,
-    },
+    Leishman(Leishman),
     /// Young's piecewise model.
     Young,
     /// Johnson (1980).
     Johnson1980,
 }
 
-impl ComparisonModel {
-    /// Checks the model's parameters (κ in [`range::KAPPA`], f in [`range::INCREMENT_SCALE`]).
+/// A [`Model`] configured for one ring count: what the boundary search and the studies solve.
+pub type ConfiguredModel = Model<RingVortexModel>;
+
+impl Model {
+    /// Every model with its published or calibrated parameters, in the order the comparison
+    /// studies list them: momentum theory, (P13), the RVM with the paper's then the calibrated
+    /// constants, Johnson (2005) with κ = f = 1, Leishman with κ = 1.15 (his induced-power
+    /// factor, MODEL.md §7), Young, Johnson (1980).
+    pub const ALL: [Model; 8] = [
+        Model::MomentumTheory,
+        Model::Augmented,
+        Model::Rvm(RvmConstants::PAPER),
+        Model::Rvm(RvmConstants::CALIBRATED),
+        Model::Johnson2005(Johnson2005::DEFAULT),
+        Model::Leishman(Leishman { kappa: 1.15 }),
+        Model::Young,
+        Model::Johnson1980,
+    ];
+
+    /// Validates the parameters and configures the model for `rings` rings (RVM only) on a
+    /// rotor of `blades` blades.
+    pub fn configure(self, rings: u8, blades: u8) -> Result<ConfiguredModel, ParamError> {
+        self.try_map_rvm(|constants| RingVortexModel::new(RvmConfig { constants, rings, blades }))
+    }
+}
+
+impl<R> Model<R> {
+    /// The same model with the RVM's payload replaced by `f`'s result, after
+    /// [`Model::validate`].
+    pub fn try_map_rvm<S, E: From<ParamError>>(self, f: impl FnOnce(R) -> Result<S, E>) -> Result<Model<S>, E> {
+        self.validate()?;
+        Ok(match self {
+            Model::Rvm(r) => Model::Rvm(f(r)?),
+            Model::MomentumTheory => Model::MomentumTheory,
+            Model::Augmented => Model::Augmented,
+            Model::Johnson2005(m) => Model::Johnson2005(m),
+            Model::Leishman(m) => Model::Leishman(m),
+            Model::Young => Model::Young,
+            Model::Johnson1980 => Model::Johnson1980,
+        })
+    }
+
+    /// Checks a comparison model's parameters: κ in [`range::KAPPA`], f in
+    /// [`range::INCREMENT_SCALE`] (the RVM's constants are checked with its ring count and
+    /// blades, by [`Model::configure`]).
     pub fn validate(&self) -> Result<(), ParamError> {
-        match *self {
-            ComparisonModel::Johnson2005 { kappa, f } => {
-                check(Field::Kappa, kappa, range::KAPPA)?;
-                check(Field::IncrementScale, f, range::INCREMENT_SCALE).map(|_| ())
+        match self {
+            Model::Johnson2005(m) => {
+                check(Field::Kappa, m.kappa, range::KAPPA)?;
+                check(Field::IncrementScale, m.f, range::INCREMENT_SCALE).map(|_| ())
             }
-            ComparisonModel::Leishman { kappa } => check(Field::Kappa, kappa, range::KAPPA).map(|_| ()),
+            Model::Leishman(m) => check(Field::Kappa, m.kappa, range::KAPPA).map(|_| ()),
             _ => Ok(()),
         }
     }
 
-    /// Lower-case name as used on host-sim's command line.
-    pub const fn name(&self) -> &'static str {
+    /// The RVM's payload, None for a comparison model.
+    pub fn rvm(&self) -> Option<&R> {
         match self {
-            ComparisonModel::MomentumTheory => "mt",
-            ComparisonModel::Augmented => "augmented",
-            ComparisonModel::Johnson2005 { .. } => "johnson2005",
-            ComparisonModel::Leishman { .. } => "leishman",
-            ComparisonModel::Young => "young",
-            ComparisonModel::Johnson1980 => "johnson1980",
+            Model::Rvm(r) => Some(r),
+            _ => None,
         }
+    }
+
+    /// A comparison model's solution (None for the RVM, whose payload solves itself).
+    pub fn solve_comparison(&self, p: &CheckedPoint, c: RootChoice) -> Option<InflowSolution> {
+        Some(match self {
+            Model::Rvm(_) => return None,
+            Model::MomentumTheory => MomentumModel(MassFlow::Plain).solve_checked(p, c),
+            Model::Augmented => MomentumModel(MassFlow::Augmented).solve_checked(p, c),
+            Model::Johnson2005(m) => m.solve_checked(p, c),
+            Model::Leishman(m) => m.solve_checked(p, c),
+            Model::Young => Young.solve_checked(p, c),
+            Model::Johnson1980 => Johnson1980.solve_checked(p, c),
+        })
     }
 }
 
-impl InflowModel for ComparisonModel {
-    fn solve(&self, p: FlightPoint, c: RootChoice) -> InflowSolution {
-        match *self {
-            ComparisonModel::MomentumTheory => MomentumModel(MassFlow::Plain).solve(p, c),
-            ComparisonModel::Augmented => MomentumModel(MassFlow::Augmented).solve(p, c),
-            ComparisonModel::Johnson2005 { kappa, f } => Johnson2005 { kappa, f }.solve(p, c),
-            ComparisonModel::Leishman { kappa } => Leishman { kappa }.solve(p, c),
-            ComparisonModel::Young => Young.solve(p, c),
-            ComparisonModel::Johnson1980 => Johnson1980.solve(p, c),
+impl InflowModel for ConfiguredModel {
+    fn solve_checked(&self, p: &CheckedPoint, c: RootChoice) -> InflowSolution {
+        match self {
+            Model::Rvm(m) => m.solve_checked(p, c),
+            other => other.solve_comparison(p, c).unwrap_or_else(InflowSolution::unusable_input),
         }
     }
-}
 
-/// Any of the crate's inflow models, configured.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum AnyModel {
-    /// The ring vortex model (one ring count).
-    Rvm(RingVortexModel),
-    /// A comparison model.
-    Comparison(ComparisonModel),
-}
-
-impl InflowModel for AnyModel {
-    fn solve(&self, p: FlightPoint, c: RootChoice) -> InflowSolution {
-        match self {
-            AnyModel::Rvm(m) => m.solve(p, c),
-            AnyModel::Comparison(m) => m.solve(p, c),
-        }
+    fn ring_count(&self) -> u8 {
+        self.rvm().map_or(0, |m| m.config().rings)
     }
 }
 
@@ -317,18 +340,18 @@ impl InflowModel for AnyModel {
 pub struct MomentumModel(pub MassFlow);
 
 impl InflowModel for MomentumModel {
-    fn solve(&self, point: FlightPoint, _choice: RootChoice) -> InflowSolution {
-        // C_T does not enter momentum theory; it is still checked like every input.
-        let (_, s_ct) = crate::support::limits::ct(point.ct);
-        let m = if s_ct.is_unusable() {
-            MomentumSolution::UNUSABLE
-        } else {
-            momentum::solve(self.0, point.eta, point.mu_bar)
-        };
-        let mut s = InflowSolution::from_momentum(m, point.eta, point.mu_bar);
-        if !s.status.is_unusable() {
-            s.status |= s_ct;
-        }
+    fn solve_checked(&self, point: &CheckedPoint, _choice: RootChoice) -> InflowSolution {
+        // C_T does not enter momentum theory; it is checked like every input.
+        let m = momentum::solve_checked(self.0, point.eta(), point.mu_bar());
+        let mut s = InflowSolution::without_rings(
+            point.eta(),
+            point.mu_bar(),
+            m.nu,
+            m.nu_eta,
+            m.nu_mu,
+            m.status | point.status(),
+        );
+        s.iterations.momentum = m.iterations;
         s
     }
 }

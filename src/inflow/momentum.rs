@@ -142,6 +142,16 @@ pub fn solve(mass_flow: MassFlow, eta: f32, mu_bar: f32) -> MomentumSolution {
     let Some((eq, status)) = MassFlowEquation::checked(mass_flow, eta, mu_bar) else {
         return MomentumSolution::UNUSABLE;
     };
+    solve_equation(&eq, status)
+}
+
+/// [`solve`] at η and |μ̄| already checked (a [`crate::inflow::CheckedPoint`]'s, or its η with
+/// μ̄ = 0): no second check, no input flags (the point carries them).
+pub(crate) fn solve_checked(mass_flow: MassFlow, eta: f32, mu: f32) -> MomentumSolution {
+    solve_equation(&MassFlowEquation::new(mass_flow, eta, mu), Status::OK)
+}
+
+fn solve_equation(eq: &MassFlowEquation, status: Status) -> MomentumSolution {
     let root = bracketed_newton(|nu| eq.h(nu), eq.hi, 0.0, eq.hi, MAX_ITERATIONS, TOLERANCE);
     eq.solution(root.x, root.iterations, status.with_if(Status::NOT_CONVERGED, !root.converged))
 }
@@ -151,12 +161,21 @@ pub const TRACK_STEPS: u8 = 2;
 
 /// (P1) or (P13) at (η, μ̄) continued from `prev`, the root at a nearby earlier point (NaN:
 /// none; then from the upper bound, as [`solve`]), by exactly [`TRACK_STEPS`] safeguarded
-/// Newton steps ([`crate::support::solver::safeguarded_step`]) — the monitor's fixed-cost path. Flags
+/// Newton steps (Newton clamped into the root's bracket) — the monitor's fixed-cost path. Flags
 /// [`Status::TRACKING`] while the last step exceeds [`crate::inflow::TRACK_TOLERANCE`] · ν.
 pub fn track(mass_flow: MassFlow, eta: f32, mu_bar: f32, prev: f32) -> MomentumSolution {
     let Some((eq, status)) = MassFlowEquation::checked(mass_flow, eta, mu_bar) else {
         return MomentumSolution::UNUSABLE;
     };
+    track_equation(&eq, status, prev)
+}
+
+/// [`track`] at η and |μ̄| already checked (as [`solve_checked`]).
+pub(crate) fn track_checked(mass_flow: MassFlow, eta: f32, mu: f32, prev: f32) -> MomentumSolution {
+    track_equation(&MassFlowEquation::new(mass_flow, eta, mu), Status::OK, prev)
+}
+
+fn track_equation(eq: &MassFlowEquation, status: Status, prev: f32) -> MomentumSolution {
     let mut x = if prev.is_finite() { limits::clamp(prev, 0.0, eq.hi) } else { eq.hi };
     let mut step = 0.0;
     for _ in 0..TRACK_STEPS {

@@ -15,7 +15,9 @@ use crate::inflow::momentum::{self, MassFlow, MomentumSolution};
 use crate::inflow::params::{ParamError, RvmConfig};
 use crate::inflow::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
 use crate::inflow::MAX_RINGS;
-use crate::inflow::{FlightPoint, InflowModel, InflowSolution, Iterations, Ring, RootChoice, TRACK_TOLERANCE};
+use crate::inflow::{
+    CheckedPoint, FlightPoint, InflowModel, InflowSolution, Iterations, Ring, RootChoice, TRACK_TOLERANCE,
+};
 use crate::support::limits;
 use crate::support::solver::bracketed_newton;
 use crate::tables::generated::K_RING;
@@ -178,104 +180,37 @@ impl RingVortexModel {
     /// Solves (M3) at `point`. Never panics; non-finite inputs give NaN outputs flagged
     /// [`Status::INPUT_NOT_FINITE`], out-of-range inputs are clamped and flagged.
     pub fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution {
-        let base = momentum::solve(MassFlow::Augmented, point.eta, point.mu_bar);
-        let axial = momentum::solve(MassFlow::Augmented, point.eta, 0.0);
+        InflowModel::solve(self, point, choice)
+    }
+
+    /// Solves (M3) at a checked point.
+    pub fn solve_checked(&self, point: &CheckedPoint, choice: RootChoice) -> InflowSolution {
+        let base = momentum::solve_checked(MassFlow::Augmented, point.eta(), point.mu_bar());
+        let axial = momentum::solve_checked(MassFlow::Augmented, point.eta(), 0.0);
         self.solve_with_baseline(point, choice, &base, &self.strength_offset(&base, &axial))
     }
 
-    /// [`RingVortexModel::solve`] with the baseline and the strength offset already computed by
-    /// the caller, who solves several ring counts at one point: `base` is normally
-    /// `momentum::solve(MassFlow::Augmented, point.eta, point.mu_bar)` (the blade-element
-    /// model passes its own baseline) and `offset` [`RingVortexModel::strength_offset`] of the
-    /// (P13) solutions at (η, μ̄) and (η, 0).
+    /// [`RingVortexModel::solve_checked`] with the baseline and the strength offset already
+    /// computed by the caller, who solves several ring counts at one point: `base` is normally
+    /// (P13) at the point's (η, μ̄) (the blade-element model passes its own baseline) and
+    /// `offset` [`RingVortexModel::strength_offset`] of the (P13) solutions at (η, μ̄) and
+    /// (η, 0). An unusable `base` gives NaN outputs.
     pub fn solve_with_baseline(
         &self,
-        point: FlightPoint,
+        point: &CheckedPoint,
         choice: RootChoice,
         base: &MomentumSolution,
         offset: &StrengthOffset,
     ) -> InflowSolution {
-        let (eta, s_eta) = limits::eta(point.eta);
-        let (mu, s_mu) = limits::mu_bar(point.mu_bar);
-        let (ct, s_ct) = limits::ct(point.ct);
-        let status = s_eta | s_mu | s_ct;
         let choice = match choice {
             RootChoice::Near(p) if !p.is_finite() => RootChoice::HoverSide,
             c => c,
         };
-        if status.is_unusable() || base.status.is_unusable() {
+        if base.status.is_unusable() {
             return InflowSolution::unusable(self.config.rings);
         }
-        self.solve_checked(eta, mu, ct, status, choice, base, offset)
-    }
-
-    /// The baselines of the fixed-cost path at `point`: (P13) at (η, μ̄) and at (η, 0), each
-    /// continued from its previous root by [`momentum::track`] (NaN: none), and the (M9)
-    /// offset they give. The first carries the flags of both (pass it to
-    /// [`RingVortexModel::track`] with the offset); the second is returned so that its root can
-    /// be continued at the next sample.
-    pub fn track_baseline(
-        &self,
-        point: FlightPoint,
-        prev_nu0: f32,
-        prev_axial: f32,
-    ) -> (MomentumSolution, MomentumSolution, StrengthOffset) {
-        let base = momentum::track(MassFlow::Augmented, point.eta, point.mu_bar, prev_nu0);
-        let axial = momentum::track(MassFlow::Augmented, point.eta, 0.0, prev_axial);
-        let offset = self.strength_offset(&base, &axial);
-        (MomentumSolution { status: base.status | axial.status, ..base }, axial, offset)
-    }
-
-    /// (M3) at `point` continued from `prev_nu`, the root at a nearby earlier point (NaN: none;
-    /// then from ν0), by one safeguarded Newton step — the monitor's fixed-cost path: one ring
-    /// sum with slopes (N table lookups), no uniqueness test, no scan. The residual and its
-    /// slopes are evaluated once, at the start point x = `prev_nu` clamped into the root's
-    /// bracket; ν is the iterate after the step, ν_η and ν_μ and the rings are those at x
-    /// (they agree with [`RingVortexModel::solve`]'s once the step is below
-    /// [`TRACK_TOLERANCE`] · ν; until then [`Status::TRACKING`] is set). Following the
-    /// previous root keeps the branch the rotor is on, as [`RootChoice::Near`] does; where
-    /// that branch ends (a fold) the steps move to the remaining root.
-    /// `base` must be `momentum::solve` or `momentum::track` at the same (η, μ̄), `offset`
-    /// [`RingVortexModel::strength_offset`] of it and of the same at (η, 0); the flags of
-    /// `base` carry over. Never panics; unusable inputs give NaN outputs as `solve`.
-    pub fn track(
-        &self,
-        point: FlightPoint,
-        prev_nu: f32,
-        base: &MomentumSolution,
-        offset: &StrengthOffset,
-    ) -> InflowSolution {
-        let (eta, s_eta) = limits::eta(point.eta);
-        let (mu, s_mu) = limits::mu_bar(point.mu_bar);
-        let (ct, s_ct) = limits::ct(point.ct);
-        let status = s_eta | s_mu | s_ct | base.status;
-        if status.is_unusable() {
-            return InflowSolution::unusable(self.config.rings);
-        }
-        let nu0 = base.nu;
-        let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
-        let (lo, hi) = self.bracket(nu0, offset.delta);
-        let x = limits::clamp(if prev_nu.is_finite() { prev_nu } else { nu0 }, lo, hi);
-        let (f, f_nu, s) = self.residual::<true>(x, nu0, offset.delta, eta, mu, spacing);
-        let nu = crate::support::solver::safeguarded_step(x, f, f_nu, lo, hi);
-        let settled = libm::fabsf(nu - x) <= TRACK_TOLERANCE * nu;
-        let iterations = Iterations { momentum: base.iterations, rings: 1, scanned: false };
-        self.with_slopes(nu, x, f_nu, &s, base, offset, iterations, status.with_if(Status::TRACKING, !settled))
-    }
-
-    /// The solve proper, on checked inputs.
-    #[allow(clippy::too_many_arguments)]
-    fn solve_checked(
-        &self,
-        eta: f32,
-        mu: f32,
-        ct: f32,
-        mut status: Status,
-        choice: RootChoice,
-        base: &MomentumSolution,
-        offset: &StrengthOffset,
-    ) -> InflowSolution {
-        status |= base.status;
+        let (eta, mu, ct) = (point.eta(), point.mu_bar(), point.ct());
+        let mut status = point.status() | base.status;
         let (nu0, delta) = (base.nu, offset.delta);
         let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
         let kg = self.config.constants.k_gamma;
@@ -323,6 +258,59 @@ impl RingVortexModel {
 
         let iterations = Iterations { momentum: base.iterations, rings: iterations, scanned };
         self.with_slopes(nu, nu, f_nu, &s, base, offset, iterations, status)
+    }
+
+    /// The baselines of the fixed-cost path at `point`: (P13) at (η, μ̄) and at (η, 0), each
+    /// continued from its previous root by [`momentum::track`] (NaN: none), and the (M9)
+    /// offset they give. The first carries the flags of both (pass it to
+    /// [`RingVortexModel::track`] with the offset); the second is returned so that its root can
+    /// be continued at the next sample.
+    pub fn track_baseline(
+        &self,
+        point: &CheckedPoint,
+        prev_nu0: f32,
+        prev_axial: f32,
+    ) -> (MomentumSolution, MomentumSolution, StrengthOffset) {
+        let base = momentum::track_checked(MassFlow::Augmented, point.eta(), point.mu_bar(), prev_nu0);
+        let axial = momentum::track_checked(MassFlow::Augmented, point.eta(), 0.0, prev_axial);
+        let offset = self.strength_offset(&base, &axial);
+        (MomentumSolution { status: base.status | axial.status, ..base }, axial, offset)
+    }
+
+    /// (M3) at `point` continued from `prev_nu`, the root at a nearby earlier point (NaN: none;
+    /// then from ν0), by one safeguarded Newton step — the monitor's fixed-cost path: one ring
+    /// sum with slopes (N table lookups), no uniqueness test, no scan. The residual and its
+    /// slopes are evaluated once, at the start point x = `prev_nu` clamped into the root's
+    /// bracket; ν is the iterate after the step, ν_η and ν_μ and the rings are those at x
+    /// (they agree with [`RingVortexModel::solve`]'s once the step is below
+    /// [`TRACK_TOLERANCE`] · ν; until then [`Status::TRACKING`] is set). Following the
+    /// previous root keeps the branch the rotor is on, as [`RootChoice::Near`] does; where
+    /// that branch ends (a fold) the steps move to the remaining root.
+    /// `base` must be (P13) solved or tracked at the same point, `offset`
+    /// [`RingVortexModel::strength_offset`] of it and of the same at (η, 0)
+    /// ([`RingVortexModel::track_baseline`] gives both); the flags of `base` carry over. Never
+    /// panics; an unusable `base` gives NaN outputs.
+    pub fn track(
+        &self,
+        point: &CheckedPoint,
+        prev_nu: f32,
+        base: &MomentumSolution,
+        offset: &StrengthOffset,
+    ) -> InflowSolution {
+        let status = point.status() | base.status;
+        if status.is_unusable() {
+            return InflowSolution::unusable(self.config.rings);
+        }
+        let (eta, mu, ct) = (point.eta(), point.mu_bar(), point.ct());
+        let nu0 = base.nu;
+        let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
+        let (lo, hi) = self.bracket(nu0, offset.delta);
+        let x = limits::clamp(if prev_nu.is_finite() { prev_nu } else { nu0 }, lo, hi);
+        let (f, f_nu, s) = self.residual::<true>(x, nu0, offset.delta, eta, mu, spacing);
+        let nu = crate::support::solver::safeguarded_step(x, f, f_nu, lo, hi);
+        let settled = libm::fabsf(nu - x) <= TRACK_TOLERANCE * nu;
+        let iterations = Iterations { momentum: base.iterations, rings: 1, scanned: false };
+        self.with_slopes(nu, x, f_nu, &s, base, offset, iterations, status.with_if(Status::TRACKING, !settled))
     }
 
     /// The solution with root (or latest iterate) `nu`, its slopes ν_η, ν_μ from the implicit
@@ -447,7 +435,11 @@ impl RingVortexModel {
 }
 
 impl InflowModel for RingVortexModel {
-    fn solve(&self, point: FlightPoint, choice: RootChoice) -> InflowSolution {
-        RingVortexModel::solve(self, point, choice)
+    fn solve_checked(&self, point: &CheckedPoint, choice: RootChoice) -> InflowSolution {
+        RingVortexModel::solve_checked(self, point, choice)
+    }
+
+    fn ring_count(&self) -> u8 {
+        self.config.rings
     }
 }

@@ -4,9 +4,9 @@
 //! the opt-in `fast-math` estimate), the accepted input ranges and the clamping that enforces
 //! them ([`limits`]), the status flags every result carries ([`status`], re-exported as
 //! [`crate::Status`]), and the bounded, bracketed Newton iteration both inflow solvers use
-//! ([`solver`]). Contract: nothing here panics, allocates or loops without a constant bound.
+//! (`solver`, crate-internal). Contract: nothing here panics, allocates or loops without a constant bound.
 
 pub mod limits;
 pub mod math;
-pub mod solver;
+pub(crate) mod solver;
 pub mod status;

@@ -151,10 +151,10 @@ fn main() -> ! {
             class,
             ticks: ticks24(a, b).saturating_sub(overhead),
             level: o.level as u8,
-            nu_2: o.rings_2.nu.to_bits(),
-            nu_3: o.rings_3.nu.to_bits(),
-            caution: bits(o.rings_3.descent_margin_m_s),
-            warning: bits(o.rings_2.descent_margin_m_s),
+            nu_2: o.criteria.warning.nu.to_bits(),
+            nu_3: o.criteria.caution.nu.to_bits(),
+            caution: bits(o.criteria.caution.descent_margin_m_s),
+            warning: bits(o.criteria.warning.descent_margin_m_s),
         };
     }
     let stack_update = sp.saturating_sub(lowest_touched());

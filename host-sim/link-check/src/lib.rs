@@ -3,14 +3,14 @@
 //! optimisation, the object references `vrs_monitor_panic_path_is_reachable`.
 #![no_std]
 
-use vrs_monitor::inflow::models::ComparisonModel;
+use vrs_monitor::inflow::models::{Johnson2005, Leishman, Model};
 use vrs_monitor::inflow::momentum::{self, MassFlow};
 use vrs_monitor::inflow::params::RvmConfig;
 use vrs_monitor::inflow::rings::k_ring;
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::monitor::{Inputs, Monitor, MonitorConfig, MonitorModel, Outputs, RvmMonitor, Thrust};
+use vrs_monitor::monitor::{Inputs, Monitor, MonitorConfig, Outputs, RvmMonitor, Thrust};
 use vrs_monitor::stability::boundary::RegionTable;
 
 extern "C" {
@@ -102,14 +102,14 @@ pub extern "C" fn vrs_check_monitor_comparison(
     dt: f32,
 ) -> u8 {
     let model = match which % 6 {
-        0 => ComparisonModel::MomentumTheory,
-        1 => ComparisonModel::Augmented,
-        2 => ComparisonModel::Johnson2005 { kappa: vx, f: vz },
-        3 => ComparisonModel::Leishman { kappa: vx },
-        4 => ComparisonModel::Young,
-        _ => ComparisonModel::Johnson1980,
+        0 => Model::MomentumTheory,
+        1 => Model::Augmented,
+        2 => Model::Johnson2005(Johnson2005 { kappa: vx, f: vz }),
+        3 => Model::Leishman(Leishman { kappa: vx }),
+        4 => Model::Young,
+        _ => Model::Johnson1980,
     };
-    match Monitor::new(MonitorConfig { model: MonitorModel::Comparison(model), ..MonitorConfig::DAUPHIN }) {
+    match Monitor::new(MonitorConfig { model, ..MonitorConfig::DAUPHIN }) {
         Ok(mut m) => {
             let inputs = Inputs {
                 vx_m_s: vx,
@@ -128,12 +128,12 @@ pub extern "C" fn vrs_check_monitor_comparison(
 #[no_mangle]
 pub extern "C" fn vrs_check_comparison(which: u8, eta: f32, mu_bar: f32, ct: f32, k: f32) -> f32 {
     let model = match which % 6 {
-        0 => ComparisonModel::MomentumTheory,
-        1 => ComparisonModel::Augmented,
-        2 => ComparisonModel::Johnson2005 { kappa: k, f: k },
-        3 => ComparisonModel::Leishman { kappa: k },
-        4 => ComparisonModel::Young,
-        _ => ComparisonModel::Johnson1980,
+        0 => Model::MomentumTheory,
+        1 => Model::Augmented,
+        2 => Model::Johnson2005(Johnson2005 { kappa: k, f: k }),
+        3 => Model::Leishman(Leishman { kappa: k }),
+        4 => Model::Young,
+        _ => Model::Johnson1980,
     };
     let s = model.solve(FlightPoint { eta, mu_bar, ct }, RootChoice::HoverSide);
     s.nu + s.nu_eta + s.nu_mu

@@ -215,24 +215,35 @@ pub fn boundary_terms(t2: &RegionTable, t3: &RegionTable) -> (Vec<f32>, bool) {
     (terms, nested)
 }
 
-/// The cost of parameters outside the search ranges: 10 plus how far outside (None inside).
-fn outside_penalty(p: &[f64]) -> Option<f64> {
-    let outside: f64 =
-        p.iter().zip(LOWER.iter().zip(UPPER.iter())).map(|(v, (lo, hi))| (lo - v).max(0.0) + (v - hi).max(0.0)).sum();
-    (outside > 0.0).then_some(10.0 + outside)
+/// A calibration cost inside the search ranges ([`LOWER`], [`UPPER`]); [`InBox`] gives it to
+/// argmin with the penalty outside them.
+pub trait BoxCost {
+    /// The cost at `p`, inside the ranges.
+    fn cost_in_box(&self, p: &[f64]) -> f64;
 }
 
-impl CostFunction for Problem {
+/// A [`BoxCost`] as an argmin cost: outside the ranges, 10 plus how far outside.
+struct InBox<P>(P);
+
+impl<P: BoxCost> CostFunction for InBox<P> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, p: &Vec<f64>) -> Result<f64, Error> {
-        if let Some(penalty) = outside_penalty(p) {
-            return Ok(penalty);
-        }
-        Ok(match self.residuals(self.mechanism.constants(p)) {
+        let outside: f64 = p
+            .iter()
+            .zip(LOWER.iter().zip(UPPER.iter()))
+            .map(|(v, (lo, hi))| (lo - v).max(0.0) + (v - hi).max(0.0))
+            .sum();
+        Ok(if outside > 0.0 { 10.0 + outside } else { self.0.cost_in_box(p) })
+    }
+}
+
+impl BoxCost for Problem {
+    fn cost_in_box(&self, p: &[f64]) -> f64 {
+        match self.residuals(self.mechanism.constants(p)) {
             Ok(r) => r.castles_gray_rms.powi(2) + self.boundary_weight * r.boundary_rms.powi(2),
             Err(_) => 10.0,
-        })
+        }
     }
 }
 
@@ -259,20 +270,18 @@ fn simplex(start: &[f64]) -> Vec<Vec<f64>> {
 
 /// Runs Nelder–Mead from `start` (stopping at a simplex spread of `tolerance`); returns (best
 /// parameters, best cost).
-pub fn fit<P: CostFunction<Param = Vec<f64>, Output = f64>>(
-    problem: P,
-    start: &[f64],
-    iterations: u64,
-    tolerance: f64,
-) -> Result<(Vec<f64>, f64), String> {
+pub fn fit<P: BoxCost>(problem: P, start: &[f64], iterations: u64, tolerance: f64) -> Result<(Vec<f64>, f64), String> {
     let solver = NelderMead::new(simplex(start)).with_sd_tolerance(tolerance).map_err(|e| e.to_string())?;
-    let res = Executor::new(problem, solver).configure(|s| s.max_iters(iterations)).run().map_err(|e| e.to_string())?;
+    let res = Executor::new(InBox(problem), solver)
+        .configure(|s| s.max_iters(iterations))
+        .run()
+        .map_err(|e| e.to_string())?;
     let best = res.state().get_best_param().cloned().ok_or("no result")?;
     Ok((best, res.state().get_best_cost()))
 }
 
 /// [`fit`] from every start of [`starts`], one thread each; the results in start order.
-fn fit_all<P: CostFunction<Param = Vec<f64>, Output = f64>>(
+fn fit_all<P: BoxCost>(
     make: impl Fn() -> P + Sync,
     iterations: u64,
     tolerance: f64,
@@ -371,27 +380,29 @@ pub fn print_residuals(name: &str, r: &Residuals) {
     );
 }
 
+/// The constants' lines of a preset file (`before_age`: lines written before the not-fitted
+/// age offset).
+fn constants_toml(c: &RvmConstants, before_age: &str) -> String {
+    format!(
+        "k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\n\
+         axial_strength = {:.5}\n{before_age}in_plane_age_offset = {}\n",
+        c.k_gamma, c.nu_peak, c.eta_peak, c.core_radius, c.spacing_factor, c.axial_strength, c.in_plane_age_offset
+    )
+}
+
 fn preset_toml(c: RvmConstants, r: &Residuals, data: &str, a: &Args) -> String {
     format!(
         "# Model preset written by `host-sim calibrate --iterations {} --boundary-weight {}`.\n\
          # Targets: (a) Castles & Gray λ1 (thrust), N = 2, data {data}; (b) the Dauphin boundary\n\
          # against Johnson's 2005 zero-damping region (N = 2 inside, N = 3 around, hover Clear).\n\
-         name = \"calibrated\"\n\
-         k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\naxial_strength = {:.5}\n\
-         # not fitted (MODEL.md (M10)):\nin_plane_age_offset = {}\n\n\
+         name = \"calibrated\"\n{}\n\
          [calibration]\n\
          castles_gray_rms = {:.5}\ncastles_gray_points = {}\nboundary_rms = {:.5}\n\
          n2_entry_at_0 = {}\nn2_exit_at_0 = {}\nn3_entry_at_0 = {}\nn3_exit_at_0 = {}\n\
          n2_closes_at = {}\nn3_closes_at = {}\nnested = {}\n",
         a.iterations,
         a.boundary_weight,
-        c.k_gamma,
-        c.nu_peak,
-        c.eta_peak,
-        c.core_radius,
-        c.spacing_factor,
-        c.axial_strength,
-        c.in_plane_age_offset,
+        constants_toml(&c, "# not fitted (MODEL.md (M10)):\n"),
         r.castles_gray_rms,
         r.castles_gray_points,
         r.boundary_rms,
@@ -450,14 +461,9 @@ impl BemtProblem {
     }
 }
 
-impl CostFunction for BemtProblem {
-    type Param = Vec<f64>;
-    type Output = f64;
-    fn cost(&self, p: &Vec<f64>) -> Result<f64, Error> {
-        if let Some(penalty) = outside_penalty(p) {
-            return Ok(penalty);
-        }
-        Ok(self.rms(constants(p)).map_or(10.0, |r| r.0.powi(2)))
+impl BoxCost for BemtProblem {
+    fn cost_in_box(&self, p: &[f64]) -> f64 {
+        self.rms(constants(p)).map_or(10.0, |r| r.0.powi(2))
     }
 }
 
@@ -487,20 +493,13 @@ fn run_bemt(a: &Args) -> Result<(), String> {
         "# Model preset written by `host-sim calibrate --target bemt-rvm --bemt-preset {} --iterations {}`.\n\
          # Target: the blade-element rotor with rings and the three-state inflow (constants {}), Castles & Gray\n\
          # rotor, C_T {BEMT_CT}, N = 2 and 3, eta 0.5 .. -2.4; RMS of nu {rms:.5} (N = 2 {:.5}, N = 3 {:.5}).\n\
-         name = \"bemt-fit\"\n\
-         k_gamma = {:.5}\nnu_peak = {:.5}\neta_peak = {:.5}\ncore_radius = {:.5}\nspacing_factor = {:.5}\naxial_strength = {:.5}\nin_plane_age_offset = {}\n",
+         name = \"bemt-fit\"\n{}",
         a.bemt_preset,
         a.iterations,
         bemt.name,
         per[0],
         per[1],
-        c.k_gamma,
-        c.nu_peak,
-        c.eta_peak,
-        c.core_radius,
-        c.spacing_factor,
-        c.axial_strength,
-        c.in_plane_age_offset
+        constants_toml(&c, "")
     );
     if let Some(dir) = a.out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

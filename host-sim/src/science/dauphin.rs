@@ -14,7 +14,7 @@ use crate::science::replay::monitor_for;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
-use vrs_monitor::inflow::models::{AnyModel, ComparisonModel};
+use vrs_monitor::inflow::models::{ConfiguredModel, Model};
 use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, Thrust};
@@ -209,8 +209,8 @@ pub fn score(monitor: &Monitor, text: &str, file: &str) -> Result<PointsOut, Str
     Ok(PointsOut { file: file.to_string(), n_points: classified.len(), warning, caution, rejected, classified })
 }
 
-fn inflow_plot(path: &Path, rvm: &AnyModel, ct: f32, preset: &str) -> Result<(), String> {
-    let mt = AnyModel::Comparison(ComparisonModel::MomentumTheory);
+fn inflow_plot(path: &Path, rvm: &ConfiguredModel, ct: f32, preset: &str) -> Result<(), String> {
+    let mt = Model::MomentumTheory;
     let mut series = Vec::new();
     for (k, &mu) in TEST_SPEEDS.iter().enumerate() {
         for (m, style, label) in
@@ -261,7 +261,7 @@ pub fn compute(a: &Args) -> Result<Out, String> {
     std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let mut files = Vec::new();
     let inflow_svg = a.out.join("dauphin_inflow.svg");
-    inflow_plot(&inflow_svg, &AnyModel::Rvm(preset.model(2, rotor.rotor.blades)?), rotor.ct(), &preset.name)?;
+    inflow_plot(&inflow_svg, &Model::Rvm(preset.model(2, rotor.rotor.blades)?), rotor.ct(), &preset.name)?;
     files.push(inflow_svg.display().to_string());
     let descents: Vec<DescentOut> = TEST_SPEEDS.iter().map(|&mu| descent(&monitor, &rotor, mu)).collect();
     let v_h = f64::from(rotor.v_h_m_s());
@@ -303,7 +303,7 @@ pub fn compute(a: &Args) -> Result<Out, String> {
         &markers,
     )?;
     files.push(boundary_svg.display().to_string());
-    let (w, c) = (monitor.warning_boundary(), monitor.caution_boundary());
+    let (w, c) = (&monitor.boundaries().warning, &monitor.boundaries().caution);
     let closes = |t: &vrs_monitor::stability::boundary::RegionTable| (!t.empty && t.closes).then_some(t.mu_bar_max);
     let fast: Vec<&DescentOut> = descents.iter().filter(|d| d.vx_over_vh > 1.0).collect();
     let region_beyond_1 =

@@ -82,7 +82,7 @@ pub struct InflowOut {
     pub nu_mu: f32,
     pub rings: Vec<RingOut>,
     pub iterations: IterationsOut,
-    pub status: Vec<&'static str>,
+    pub status: Vec<String>,
     pub status_bits: u16,
     /// ν of the f64 reference (direct quadrature, no tables; hover-side root).
     pub nu_reference: f64,
@@ -90,8 +90,8 @@ pub struct InflowOut {
     pub roots_reference: Vec<f64>,
 }
 
-pub fn status_names(s: Status) -> Vec<&'static str> {
-    Status::NAMED.iter().filter(|(f, _)| s.contains(*f)).map(|(_, n)| *n).collect()
+pub fn status_names(s: Status) -> Vec<String> {
+    s.iter_names().map(|(n, _)| n.to_ascii_lowercase()).collect()
 }
 
 /// The f64 reference configuration of `constants`.

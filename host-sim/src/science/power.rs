@@ -19,9 +19,9 @@ use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 
 /// Induced-power factor κ of (M8) (a typical value; an assumption).
-pub const KAPPA: f64 = 1.15;
+pub const KAPPA: f32 = 1.15;
 /// Profile-drag coefficient C_d0 (MODEL.md §8; also assumed for the NACA 0015 model rotor).
-pub const CD0: f64 = 0.01;
+pub const CD0: f32 = 0.01;
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
@@ -64,11 +64,6 @@ pub struct Out {
     pub files: Vec<String>,
 }
 
-/// (M8) at axial flight: C_Q from C_T, η + ν and σ.
-pub fn cq(ct: f64, eta_plus_nu: f64, sigma: f64) -> f64 {
-    KAPPA * ct * eta_plus_nu * (ct / 2.0).sqrt() + sigma * CD0 / 8.0
-}
-
 pub fn run(a: &Args) -> Result<(), String> {
     let rotor = presets::rotor(&a.rotor)?;
     let ct = a.ct.unwrap_or_else(|| rotor.ct());
@@ -79,7 +74,6 @@ pub fn run(a: &Args) -> Result<(), String> {
             vrs_monitor::support::limits::CT_MAX
         ));
     }
-    let sigma = f64::from(rotor.rotor.solidity);
     let models = ModelSpec::parse_list(&a.models)?;
     std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let etas: Vec<f64> = (0..=290).map(|i| 0.5 - 0.01 * i as f64).collect();
@@ -95,7 +89,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 let c = RootChoice::Near(prev);
                 let s = m.solve(FlightPoint { eta: eta as f32, mu_bar: 0.0, ct }, c);
                 prev = s.nu;
-                cq(f64::from(ct), eta + f64::from(s.nu), sigma)
+                f64::from(rotor.rotor.torque_coefficient(ct, s.eta_plus_nu, 0.0, KAPPA, CD0))
             })
             .collect();
         let hover = col[etas.iter().position(|e| e.abs() < 1e-9).unwrap_or(0)];
@@ -176,8 +170,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     let out = Out {
         rotor: rotor.name.clone(),
         ct,
-        kappa: KAPPA,
-        cd0: CD0,
+        kappa: f64::from(KAPPA),
+        cd0: f64::from(CD0),
         models: outs,
         data_points,
         data_reference: "unknown (defined in the report's text, not available): trend only, each run shifted to zero at its hover row".into(),

@@ -15,7 +15,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use vrs_monitor::monitor::{AlertLevel, InputFlags, Inputs, Monitor, MonitorConfig, Outputs, Thrust};
+use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, MonitorConfig, Outputs, Thrust};
 use vrs_monitor::Status;
 
 #[derive(ClapArgs, Debug)]
@@ -231,12 +231,11 @@ pub const OUTPUT_HEADER: [&str; 17] = [
 /// The input flags, then the model flags of either ring count (`tracking` while the
 /// fixed-cost tracker settles, `table_domain_left`, ...), `|`-separated.
 fn flag_names(o: &Outputs) -> String {
-    let model = o.rings_2.status | o.rings_3.status;
-    let inputs = InputFlags::NAMED.iter().filter(|(x, _)| o.input_flags.contains(*x)).map(|(_, n)| *n);
+    let model = o.criteria.warning.status | o.criteria.caution.status;
     // A sample with unusable inputs has no model result: its `input_not_finite` is implied.
-    let model_names =
-        Status::NAMED.iter().filter(|(x, _)| !o.input_flags.is_unusable() && model.contains(*x)).map(|(_, n)| *n);
-    inputs.chain(model_names).collect::<Vec<_>>().join("|")
+    let model = if o.input_flags.is_unusable() { Status::OK } else { model };
+    let inputs = o.input_flags.iter_names().map(|(n, _)| n);
+    inputs.chain(model.iter_names().map(|(n, _)| n)).map(str::to_ascii_lowercase).collect::<Vec<_>>().join("|")
 }
 
 fn opt(v: Option<f32>) -> String {
@@ -252,14 +251,14 @@ fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 17] {
         o.eta.to_string(),
         o.mu_bar.to_string(),
         o.v_h_m_s.to_string(),
-        o.rings_2.nu.to_string(),
-        o.rings_3.nu.to_string(),
-        o.rings_2.z_w_per_s.to_string(),
-        o.rings_3.z_w_per_s.to_string(),
-        o.rings_2.eta_plus_nu.to_string(),
-        opt(o.rings_3.descent_margin_m_s),
-        opt(o.rings_2.descent_margin_m_s),
-        opt(o.rings_3.forward_speed_to_exit_m_s),
+        o.criteria.warning.nu.to_string(),
+        o.criteria.caution.nu.to_string(),
+        o.criteria.warning.z_w_per_s.to_string(),
+        o.criteria.caution.z_w_per_s.to_string(),
+        o.criteria.warning.eta_plus_nu.to_string(),
+        opt(o.criteria.caution.descent_margin_m_s),
+        opt(o.criteria.warning.descent_margin_m_s),
+        opt(o.criteria.caution.forward_speed_to_exit_m_s),
         opt(o.time_to_warning_s),
         flag_names(o),
     ]
@@ -468,7 +467,7 @@ pub fn monitor_for(rotor: &RotorPreset, model: &str) -> Result<Monitor, String> 
     let spec = ModelSpec::parse(model)?;
     let config = MonitorConfig {
         rotor: rotor.rotor,
-        model: spec.monitor_model(),
+        model: spec.model,
         nominal_mass_kg: rotor.mass_kg,
         nominal_density_kg_m3: rotor.density_kg_m3,
         ..MonitorConfig::DAUPHIN

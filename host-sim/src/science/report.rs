@@ -2,6 +2,7 @@
 //! them together. The page records on load how many of its images rendered
 //! (`data-rendered` / `data-total` on `<body>`), which the headless-browser test reads.
 
+use crate::science::figures;
 use crate::{boundary_cmd, curve, dauphin, sensitivity, simulate, validate};
 use clap::Args as ClapArgs;
 use std::path::PathBuf;
@@ -70,11 +71,12 @@ pub fn run(a: &Args) -> Result<(), String> {
         out: out.join("sensitivity"),
         json: false,
     })?;
+    figures::write(out)?;
     let mut html = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vrs-monitor report</title>\n\
          <style>body{font-family:sans-serif;max-width:960px;margin:2em auto;color:#222}figure{margin:2em 0}\
          img{width:100%;border:1px solid #ccc}figcaption{font-size:0.95em;color:#444}</style>\n</head>\n<body>\n\
-         <h1>vrs-monitor report</h1>\n<p>Written by <code>host-sim report</code>. Numbers behind each figure: the JSON files beside it.</p>\n",
+         <h1>vrs-monitor report</h1>\n<p>Written by <code>host-sim report</code>. Numbers behind each figure: the JSON files beside it; the figures the docs quote: <a href=\"FIGURES.md\">FIGURES.md</a>.</p>\n",
     );
     for (file, caption) in FIGURES {
         html.push_str(&format!(

@@ -12,7 +12,7 @@ use clap::Args as ClapArgs;
 use rand::{Rng, SeedableRng};
 use serde::Serialize;
 use std::path::PathBuf;
-use vrs_monitor::inflow::models::AnyModel;
+use vrs_monitor::inflow::models::ConfiguredModel;
 use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_tables_gen::reference::bracketed_root;
@@ -65,21 +65,19 @@ pub struct Out {
     pub files: Vec<String>,
 }
 
-fn nu(m: &AnyModel, eta: f64, ct: f64) -> f64 {
+fn nu(m: &ConfiguredModel, eta: f64, ct: f64) -> f64 {
     f64::from(m.solve(FlightPoint { eta: eta as f32, mu_bar: 0.0, ct: ct as f32 }, RootChoice::HoverSide).nu)
 }
 
 /// Steady C_T at root collective θ0 and descent V_z (axial), solving C_T = (M6) with
 /// λ = (V_z + ν(η(C_T)) V_h(C_T)) / ΩR.
-fn steady_ct(rotor: &presets::RotorPreset, m: &AnyModel, theta0: f64, vz: f64) -> f64 {
+fn steady_ct(rotor: &presets::RotorPreset, m: &ConfiguredModel, theta0: f64, vz: f64) -> f64 {
     let r = &rotor.rotor;
     let tip = f64::from(r.rotor_speed_rad_s) * f64::from(r.radius_m);
-    let sa = f64::from(r.solidity * r.lift_slope_per_rad);
-    let tw = f64::from(r.twist_rad);
     let g = |ct: f64| {
         let vh = tip * (ct / 2.0).sqrt();
         let lambda = (vz + nu(m, vz / vh, ct) * vh) / tip;
-        ct - 0.5 * sa * (theta0 / 3.0 + 0.25 * tw - 0.5 * lambda)
+        ct - f64::from(r.thrust_coefficient_at_collective(theta0 as f32, 0.0, lambda as f32))
     };
     bracketed_root(g, 2e-4, 0.04, 1e-10)
 }
@@ -89,8 +87,8 @@ pub fn run(a: &Args) -> Result<(), String> {
         return Err(format!("--n = {} is outside the accepted range 1 ..= 10000", a.n));
     }
     let preset = presets::model(&a.preset)?;
-    let spec = ModelSpec::Rvm(preset.clone());
-    let models: Vec<AnyModel> = (0..=4).map(|n| spec.build(n, 3)).collect::<Result<_, _>>()?;
+    let spec = ModelSpec::rvm(&preset);
+    let models: Vec<ConfiguredModel> = (0..=4).map(|n| spec.build(n, 3)).collect::<Result<_, _>>()?;
     let (_, points, _) = castles_gray::load(None)?;
     let pts: Vec<&castles_gray::Point> =
         points.iter().filter(|p| p.lambda1_thrust.is_some() && p.lambda2 <= 2.4).collect();

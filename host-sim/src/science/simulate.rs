@@ -12,11 +12,12 @@ use clap::{Args as ClapArgs, ValueEnum};
 use serde::Serialize;
 use std::cell::Cell;
 use std::path::PathBuf;
-use vrs_monitor::inflow::models::AnyModel;
+use vrs_monitor::inflow::models::ConfiguredModel;
 use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::G;
 use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, MonitorConfig, Thrust};
+use vrs_tables_gen::reference;
 
 /// Integration step, s. 0.01 s is not converged near the fold of the RVM's inflow curve (the
 /// calibrated runaway settles 1.4e-4 in η away from the 0.005 s and 0.0025 s results, which
@@ -92,14 +93,14 @@ pub struct Trajectory {
 pub struct Heave<'a> {
     pub rotor: &'a RotorPreset,
     /// Model(s) by time: the model in use at t is the last one whose start time ≤ t.
-    pub models: Vec<(f64, AnyModel)>,
+    pub models: Vec<(f64, ConfiguredModel)>,
     /// V_x history (time, m/s), linear in between, held beyond the ends; one entry: constant.
     pub vx: Vec<(f64, f64)>,
     prev_nu: Cell<f32>,
 }
 
 impl<'a> Heave<'a> {
-    pub fn new(rotor: &'a RotorPreset, models: Vec<(f64, AnyModel)>, vx: Vec<(f64, f64)>) -> Heave<'a> {
+    pub fn new(rotor: &'a RotorPreset, models: Vec<(f64, ConfiguredModel)>, vx: Vec<(f64, f64)>) -> Heave<'a> {
         Heave { rotor, models, vx, prev_nu: Cell::new(f32::NAN) }
     }
 
@@ -124,20 +125,20 @@ impl<'a> Heave<'a> {
         f64::from(self.rotor.rotor.disk_area_m2())
     }
 
-    /// (M6) in f64: C_T at root collective θ0 (rad), V_x, V_z, V_i.
+    /// C_T at root collective θ0 (rad), V_x, V_z, V_i: (M6) from the f64 reference (the
+    /// integrator's accuracy needs f64 thrust; see the reference's note).
     pub fn ct(&self, theta0: f64, vx: f64, vz: f64, vi: f64) -> f64 {
         let r = &self.rotor.rotor;
-        let (sigma_a, tw) = (f64::from(r.solidity * r.lift_slope_per_rad), f64::from(r.twist_rad));
-        let mu = vx / self.tip();
-        let lambda = (vz + vi) / self.tip();
-        0.5 * sigma_a * (theta0 * (1.0 / 3.0 + 0.5 * mu * mu) + tw * (0.25 + 0.25 * mu * mu) - 0.5 * lambda)
+        let (mu, lambda) = (vx / self.tip(), (vz + vi) / self.tip());
+        let sigma_a = f64::from(r.solidity * r.lift_slope_per_rad);
+        reference::thrust_coefficient_at_collective(sigma_a, f64::from(r.twist_rad), theta0, mu, lambda)
     }
 
     fn thrust(&self, ct: f64) -> f64 {
         f64::from(self.rotor.density_kg_m3) * self.area() * self.tip() * self.tip() * ct
     }
 
-    fn model_at(&self, t: f64) -> &AnyModel {
+    fn model_at(&self, t: f64) -> &ConfiguredModel {
         let mut m = &self.models[0].1;
         for (t0, model) in &self.models {
             if *t0 <= t {
@@ -318,7 +319,7 @@ struct Case {
     steps: Vec<(f64, f64)>,
     duration_s: f64,
     /// Model(s) by start time.
-    models: Vec<(f64, AnyModel)>,
+    models: Vec<(f64, ConfiguredModel)>,
     /// V_x history.
     vx: Vec<(f64, f64)>,
 }
@@ -407,7 +408,7 @@ fn case(
     eta_trim: f64,
     steps: Vec<(f64, f64)>,
     duration_s: f64,
-    models: Vec<(f64, AnyModel)>,
+    models: Vec<(f64, ConfiguredModel)>,
     vx: Vec<(f64, f64)>,
 ) -> Case {
     let (model, preset) = match spec.strip_prefix("rvm-") {

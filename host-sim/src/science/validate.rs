@@ -15,7 +15,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use vrs_monitor::bemt::Inflow;
-use vrs_monitor::inflow::models::AnyModel;
+use vrs_monitor::inflow::models::ConfiguredModel;
 use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 
@@ -209,7 +209,7 @@ pub fn data_peak(points: &[&Point]) -> (f64, f64) {
 }
 
 /// ν of `model` at η = −λ2 for a point's C_T.
-fn model_nu(model: &AnyModel, eta: f64, ct: f64) -> f64 {
+fn model_nu(model: &ConfiguredModel, eta: f64, ct: f64) -> f64 {
     f64::from(model.solve(FlightPoint { eta: eta as f32, mu_bar: 0.0, ct: ct as f32 }, RootChoice::HoverSide).nu)
 }
 

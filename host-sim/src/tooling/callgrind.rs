@@ -8,8 +8,8 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::process::Command;
 use vrs_canned as canned;
-use vrs_monitor::inflow::models::ComparisonModel;
-use vrs_monitor::monitor::{Monitor, MonitorConfig, MonitorModel};
+use vrs_monitor::inflow::models::Model;
+use vrs_monitor::monitor::{Monitor, MonitorConfig};
 
 /// Updates in the long run.
 pub const COUNT: u32 = 50;
@@ -37,9 +37,9 @@ pub struct LoopArgs {
 /// The workload: configure, one update, then `count` more of the same class sample.
 pub fn bench_loop(a: &LoopArgs) -> Result<(), String> {
     let model = if a.momentum {
-        MonitorModel::Comparison(ComparisonModel::MomentumTheory)
+        Model::MomentumTheory
     } else {
-        MonitorModel::Rvm(vrs_monitor::inflow::params::RvmConstants::CALIBRATED)
+        Model::Rvm(vrs_monitor::inflow::params::RvmConstants::CALIBRATED)
     };
     let mut m = Monitor::new(MonitorConfig { model, ..MonitorConfig::DAUPHIN }).map_err(|e| e.to_string())?;
     let (_, dt, inputs) = canned::sample(a.class * canned::PER_CLASS + canned::PER_CLASS / 2);

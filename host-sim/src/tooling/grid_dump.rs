@@ -48,14 +48,14 @@ pub fn dump() -> Result<Dump, String> {
         }
     }
     let mut mon = Monitor::new(MonitorConfig::DAUPHIN).map_err(|e| e.to_string())?;
-    let (w, c) = (*mon.warning_boundary(), *mon.caution_boundary());
+    let (w, c) = (mon.boundaries().warning, mon.boundaries().caution);
     let boundary_eta = [w.eta_entry, w.eta_exit, c.eta_entry, c.eta_exit].concat();
     let mut margins_m_s = Vec::new();
     for i in 0..canned::LEN {
         let (_, dt, inputs) = canned::sample(i);
         let o = mon.update(dt, &inputs);
-        margins_m_s.push(o.rings_3.descent_margin_m_s);
-        margins_m_s.push(o.rings_2.descent_margin_m_s);
+        margins_m_s.push(o.criteria.caution.descent_margin_m_s);
+        margins_m_s.push(o.criteria.warning.descent_margin_m_s);
     }
     Ok(Dump {
         fast_math: cfg!(feature = "fast-math"),

@@ -121,6 +121,16 @@ pub fn p13(eta: f64, mu: f64) -> f64 {
     *momentum_roots(eta, mu, true).last().unwrap_or(&f64::NAN)
 }
 
+/// (M6) in f64: C_T = (σ a / 2) [θ_0 (1/3 + μ²/2) + θ_tw (1/4 + μ²/4) − λ/2] for σa, twist
+/// θ_tw and root collective θ_0 (rad), advance ratio μ and inflow ratio λ = (V_z + V_i)/(Ω R).
+/// The reference of the crate's `Rotor::thrust_coefficient_at_collective`, and the thrust of
+/// host-sim's heave simulation, whose integrator needs f64 (f32 thrust on a 35 kN rotor
+/// rounds by about 2 mN: with it a hover trim drifts by 5.6e-6 m/s in 60 s, against the
+/// 1e-6 the simulation tests allow).
+pub fn thrust_coefficient_at_collective(sigma_a: f64, twist: f64, theta0: f64, mu: f64, lambda: f64) -> f64 {
+    0.5 * sigma_a * (theta0 * (1.0 / 3.0 + 0.5 * mu * mu) + twist * (0.25 + 0.25 * mu * mu) - 0.5 * lambda)
+}
+
 /// (M1) ring spacing per unit convection speed, rotor radii.
 pub fn ring_spacing(ct: f64, blades: usize, factor: f64) -> f64 {
     (ct / 2.0).sqrt() * 2.0 * std::f64::consts::PI / blades as f64 * factor

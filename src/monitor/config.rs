@@ -1,0 +1,148 @@
+//! What the monitor is configured with, and why a configuration is refused (MODEL.md §4).
+//! Validated once, at [`crate::Monitor::new`]; each error names the field and its range.
+
+use crate::inflow::models::Model;
+use crate::inflow::params::{ParamError, RvmConstants};
+use crate::monitor::alert::Hysteresis;
+use crate::monitor::G;
+use crate::rotor::{Rotor, RotorError};
+use crate::stability::boundary::{RegionTable, BOUNDARY_NODES};
+use crate::support::limits;
+
+/// Highest region entry accepted, V_z / V_h: a model whose heave-unstable region reaches above
+/// it (a descent slower than 0.1 V_h, 1.2 m/s on the Dauphin, where no VRS has been observed;
+/// Johnson's 2005 entry is −0.45) is refused ([`ConfigError::UnstableNearHover`]).
+pub const HOVER_CLEARANCE_ETA: f32 = -0.1;
+
+/// Everything the monitor is configured with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct MonitorConfig {
+    /// The main rotor.
+    pub rotor: Rotor,
+    /// The inflow model (the RVM with [`RvmConstants::CALIBRATED`] by default). The RVM gives
+    /// Warning inside its N = 2 region and Caution inside N = 3; a comparison model gives
+    /// Warning inside its own heave-unstable region and, having no advance warning, never
+    /// Caution.
+    pub model: Model,
+    /// Nominal mass, kg (0.1 ..= 1e5): sets the boundary's C_T, and Z_w when only thrust is
+    /// measured.
+    pub nominal_mass_kg: f32,
+    /// Nominal air density, kg/m³ (0.3 ..= 1.5), for the boundary's C_T.
+    pub nominal_density_kg_m3: f32,
+    /// Hysteresis times.
+    pub hysteresis: Hysteresis,
+    /// Time constant of the low-pass filter on dV_z/dt, s (0.05 ..= 10).
+    pub accel_filter_s: f32,
+}
+
+impl MonitorConfig {
+    /// The Dauphin SA 365N (MODEL.md §8) at 3500 kg, sea level, calibrated constants,
+    /// 1 s entry / 2 s exit hysteresis, 1 s invalid hold, 1 s acceleration filter.
+    pub const DAUPHIN: MonitorConfig = MonitorConfig {
+        rotor: Rotor::DAUPHIN,
+        model: Model::Rvm(RvmConstants::CALIBRATED),
+        nominal_mass_kg: 3500.0,
+        nominal_density_kg_m3: 1.225,
+        hysteresis: Hysteresis { entry_s: 1.0, exit_s: 2.0, invalid_hold_s: 1.0 },
+        accel_filter_s: 1.0,
+    };
+
+    /// Checks every field but the model's (the monitor checks those when it builds the model)
+    /// and returns the nominal C_T the boundary is computed at.
+    pub fn validate(&self) -> Result<f32, ConfigError> {
+        self.rotor.validate().map_err(ConfigError::Rotor)?;
+        check("nominal_mass_kg", self.nominal_mass_kg, 0.1, 1.0e5)?;
+        check("nominal_density_kg_m3", self.nominal_density_kg_m3, 0.3, 1.5)?;
+        check("hysteresis.entry_s", self.hysteresis.entry_s, 0.0, 10.0)?;
+        check("hysteresis.exit_s", self.hysteresis.exit_s, 0.0, 30.0)?;
+        check("hysteresis.invalid_hold_s", self.hysteresis.invalid_hold_s, 0.0, 10.0)?;
+        check("accel_filter_s", self.accel_filter_s, 0.05, 10.0)?;
+        let r = &self.rotor;
+        let ct = r.thrust_coefficient(self.nominal_mass_kg * G, self.nominal_density_kg_m3, r.rotor_speed_rad_s);
+        check("nominal C_T (from mass, density, rotor)", ct, limits::CT_MIN, limits::CT_MAX)?;
+        Ok(ct)
+    }
+}
+
+/// Why a configuration was rejected.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum ConfigError {
+    /// A rotor field.
+    Rotor(RotorError),
+    /// A model constant.
+    Model(ParamError),
+    /// The monitor type does not take this model ([`crate::RvmMonitor`] takes the RVM only).
+    ModelNotSupported,
+    /// The model's heave-unstable region reaches up to η = `eta_entry` > [`HOVER_CLEARANCE_ETA`]
+    /// (at μ̄ = `mu_bar`): a model that calls hover or a near-hover descent unstable gives no
+    /// usable boundary (Leishman's polynomial: its slope at η = 0 is −1.125, so 1 + ν_η < 0
+    /// for −0.05 < η < 0 at every μ̄).
+    UnstableNearHover {
+        /// Entry of the region, V_z / V_h.
+        eta_entry: f32,
+        /// Where, V_x / V_h.
+        mu_bar: f32,
+    },
+    /// A monitor field (`name` = `value` outside [`min`, `max`]).
+    OutOfRange {
+        /// Field name.
+        name: &'static str,
+        /// Value given.
+        value: f32,
+        /// Smallest accepted.
+        min: f32,
+        /// Largest accepted.
+        max: f32,
+    },
+}
+
+impl From<ParamError> for ConfigError {
+    fn from(e: ParamError) -> ConfigError {
+        ConfigError::Model(e)
+    }
+}
+
+impl core::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ConfigError::Rotor(e) => write!(f, "rotor: {e}"),
+            ConfigError::Model(e) => write!(f, "model: {e}"),
+            ConfigError::ModelNotSupported => f.write_str("model: this monitor type takes the RVM only"),
+            ConfigError::UnstableNearHover { eta_entry, mu_bar } => write!(
+                f,
+                "model: heave unstable near hover (region entry at V_z/V_h = {eta_entry} at V_x/V_h = {mu_bar}, \
+                 above {HOVER_CLEARANCE_ETA}): no usable VRS boundary"
+            ),
+            ConfigError::OutOfRange { name, value, min, max } => {
+                write!(f, "{name} = {value} is outside the accepted range [{min}, {max}]")
+            }
+        }
+    }
+}
+
+fn check(name: &'static str, value: f32, min: f32, max: f32) -> Result<(), ConfigError> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(ConfigError::OutOfRange { name, value, min, max })
+    }
+}
+
+/// Refuses a boundary table whose region reaches above [`HOVER_CLEARANCE_ETA`] (configuration
+/// time only; kept out of line so that the firmware image carries one copy).
+#[inline(never)]
+pub(crate) fn check_clear_of_hover(t: &RegionTable) -> Result<(), ConfigError> {
+    if t.empty {
+        return Ok(());
+    }
+    let step = t.mu_bar_max / (BOUNDARY_NODES - 1) as f32;
+    for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
+        if eta_entry > HOVER_CLEARANCE_ETA {
+            return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar: step * i as f32 });
+        }
+    }
+    Ok(())
+}
