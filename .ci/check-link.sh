@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Link-time checks of the no_std crate on thumbv7em-none-eabihf (Cortex-M4F, single-precision
-# FPU). host-sim/link-check is a staticlib that calls the crate's evaluation API, built with
-# fat LTO and panic = "abort", so its one object file holds exactly the reachable code.
+# FPU). host-sim/link-check is a staticlib that calls the crate's evaluation API, and ffi/ the
+# C ABI firmware links; both built with fat LTO and panic = "abort", so each one object file
+# holds exactly the reachable code.
 #  1. No double-precision soft-float routine is referenced. Checked names (ARM EABI, libgcc):
 #     __aeabi_dadd __aeabi_dsub __aeabi_drsub __aeabi_dmul __aeabi_ddiv __aeabi_dcmp{eq,lt,le,ge,gt,un}
 #     __aeabi_d2{f,iz,uiz,lz,ulz} __aeabi_{f,i,ui,l,ul}2d __adddf3 __subdf3 __muldf3 __divdf3
@@ -20,26 +21,37 @@ if [ ! -x "$bin/llvm-nm" ]; then
   rustup component add llvm-tools >/dev/null
   bin=$(dirname "$(find "$sysroot" -name llvm-nm -type f | head -n 1)")
 fi
-(cd host-sim/link-check && cargo build --quiet --release --target thumbv7em-none-eabihf ${VRS_LINK_CHECK_FEATURES:+--features "$VRS_LINK_CHECK_FEATURES"})
-lib=host-sim/link-check/target/thumbv7em-none-eabihf/release/libvrs_link_check.a
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-member=$("$bin/llvm-ar" t "$lib" | grep '^vrs_link_check-' | head -n 1)
-(cd "$work" && "$bin/llvm-ar" x "$OLDPWD/$lib" "$member")
-undefined=$("$bin/llvm-nm" --undefined-only "$work/$member" | awk '{print $NF}' | sort -u)
+# check_lib DIR LIB MEMBER_PREFIX WHAT: the checks on one staticlib built in DIR.
+check_lib() {
+  local dir=$1 lib=$2 prefix=$3 what=$4
+  local work member undefined doubles st=0
+  work=$(mktemp -d)
+  member=$("$bin/llvm-ar" t "$dir/$lib" | grep "^$prefix" | head -n 1)
+  (cd "$work" && "$bin/llvm-ar" x "$OLDPWD/$dir/$lib" "$member")
+  undefined=$("$bin/llvm-nm" --undefined-only "$work/$member" | awk '{print $NF}' | sort -u)
+  doubles=$(printf '%s\n' "$undefined" | grep -E "$pattern" || true)
+  if [ -n "$doubles" ]; then
+    echo "FAIL ($what): double-precision soft-float routines referenced:"; echo "$doubles"; st=1
+  else
+    echo "ok ($what): no double-precision soft-float routine referenced"
+  fi
+  if printf '%s\n' "$undefined" | grep -qx vrs_monitor_panic_path_is_reachable; then
+    if [ $expect_panic = 1 ]; then echo "ok ($what): the deliberate panicking path was detected"; else echo "FAIL ($what): a panicking path is reachable"; st=1; fi
+  else
+    if [ $expect_panic = 1 ]; then echo "FAIL ($what): the deliberate panicking path was not detected"; st=1; else echo "ok ($what): no panicking path reachable"; fi
+  fi
+  echo "undefined symbols of the LTO object ($what): $(printf '%s ' $undefined)"
+  "$bin/llvm-size" "$work/$member" | tail -n 1 | awk -v w="$what" '{print "size of the LTO object (" w "): text " $1 " B, data " $2 " B, bss " $3 " B"}'
+  rm -rf "$work"
+  return $st
+}
 pattern='^(__aeabi_(d(add|sub|rsub|mul|div|cmp[a-z]+|2[a-z]+)|(f|i|ui|l|ul)2d)|__(add|sub|mul|div)df3|__(eq|ne|lt|le|gt|ge|unord)df2|__extendsfdf2|__truncdfsf2|__fix(uns)?df[sd]i|__float(un)?[sd]idf|__powidf2)$'
 status=0
-doubles=$(printf '%s\n' "$undefined" | grep -E "$pattern" || true)
-if [ -n "$doubles" ]; then
-  echo "FAIL: double-precision soft-float routines referenced:"; echo "$doubles"; status=1
-else
-  echo "ok: no double-precision soft-float routine referenced"
+(cd host-sim/link-check && cargo build --quiet --release --target thumbv7em-none-eabihf ${VRS_LINK_CHECK_FEATURES:+--features "$VRS_LINK_CHECK_FEATURES"})
+check_lib host-sim/link-check target/thumbv7em-none-eabihf/release/libvrs_link_check.a vrs_link_check- "probe" || status=1
+# The C ABI (ffi/), as firmware links it; not with the probe's deliberate faults.
+if [ $expect_panic = 0 ]; then
+  (cd ffi && cargo build --quiet --release --target thumbv7em-none-eabihf ${VRS_LINK_CHECK_FEATURES:+--features "$VRS_LINK_CHECK_FEATURES"})
+  check_lib ffi target/thumbv7em-none-eabihf/release/libvrs_monitor_ffi.a vrs_monitor_ffi- "C ABI" || status=1
 fi
-if printf '%s\n' "$undefined" | grep -qx vrs_monitor_panic_path_is_reachable; then
-  if [ $expect_panic = 1 ]; then echo "ok: the deliberate panicking path was detected"; else echo "FAIL: a panicking path is reachable from the evaluation API"; status=1; fi
-else
-  if [ $expect_panic = 1 ]; then echo "FAIL: the deliberate panicking path was not detected"; status=1; else echo "ok: no panicking path reachable"; fi
-fi
-echo "undefined symbols of the LTO object: $(printf '%s ' $undefined)"
-"$bin/llvm-size" "$work/$member" | tail -n 1 | awk '{print "size of the LTO object: text " $1 " B, data " $2 " B, bss " $3 " B"}'
 exit $status

@@ -6,6 +6,7 @@
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
 pub struct Rotor {
     /// R, rotor radius, m (0.1 ..= 30).
     pub radius_m: f32,

@@ -9,6 +9,7 @@ use crate::inflow::MAX_RINGS;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
 pub struct RvmConstants {
     /// k_Γ, ring strength factor of (P8): Γ = k_Γ R V_i. Paper: 0.2667 / 2 (P12).
     pub k_gamma: f32,

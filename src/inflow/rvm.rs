@@ -106,6 +106,14 @@ impl RingVortexModel {
         })
     }
 
+    /// The same constants and blades with `rings` rings: validated again (the loop gain
+    /// depends on N), the table bounds reused (they depend on the core only).
+    pub fn with_rings(&self, rings: u8) -> Result<RingVortexModel, ParamError> {
+        let config = RvmConfig { rings, ..self.config };
+        config.validate()?;
+        Ok(RingVortexModel { config, ..*self })
+    }
+
     /// The configuration.
     pub fn config(&self) -> &RvmConfig {
         &self.config

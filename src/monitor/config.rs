@@ -4,6 +4,7 @@
 use crate::inflow::models::Model;
 use crate::inflow::params::{ParamError, RvmConstants};
 use crate::monitor::alert::Hysteresis;
+use crate::monitor::boundaries::TablesError;
 use crate::monitor::G;
 use crate::rotor::{Rotor, RotorError};
 use crate::stability::boundary::{RegionTable, BOUNDARY_NODES};
@@ -35,6 +36,25 @@ pub struct MonitorConfig {
     pub hysteresis: Hysteresis,
     /// Time constant of the low-pass filter on dV_z/dt, s (0.05 ..= 10).
     pub accel_filter_s: f32,
+    /// The flight conditions the aircraft operates in: the C_T range that ground-generated
+    /// boundary tables must cover ([`MonitorConfig::ct_range`]).
+    pub operating: OperatingRange,
+}
+
+/// The operating envelope, as (lowest, highest) pairs inside the input ranges
+/// ([`crate::monitor::input_range`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct OperatingRange {
+    /// Mass, kg.
+    pub mass_kg: (f32, f32),
+    /// Air density, kg/m³.
+    pub density_kg_m3: (f32, f32),
+    /// Load factor n.
+    pub load_factor: (f32, f32),
+    /// Rotor speed as a fraction of the nominal.
+    pub rotor_speed_fraction: (f32, f32),
 }
 
 impl MonitorConfig {
@@ -47,7 +67,25 @@ impl MonitorConfig {
         nominal_density_kg_m3: 1.225,
         hysteresis: Hysteresis { entry_s: 1.0, exit_s: 2.0, invalid_hold_s: 1.0 },
         accel_filter_s: 1.0,
+        operating: OperatingRange {
+            mass_kg: (2000.0, 5500.0),
+            density_kg_m3: (0.7, 1.4),
+            load_factor: (0.8, 1.5),
+            rotor_speed_fraction: (0.95, 1.05),
+        },
     };
+
+    /// The C_T range of [`MonitorConfig::operating`]: lightest, slowest-loaded, densest and
+    /// fastest-turning to the opposite corner.
+    pub fn ct_range(&self) -> (f32, f32) {
+        let (r, o) = (&self.rotor, &self.operating);
+        let omega = r.rotor_speed_rad_s;
+        let ct = |m: f32, n: f32, rho: f32, w: f32| r.thrust_coefficient(m * G * n, rho, w * omega);
+        (
+            ct(o.mass_kg.0, o.load_factor.0, o.density_kg_m3.1, o.rotor_speed_fraction.1),
+            ct(o.mass_kg.1, o.load_factor.1, o.density_kg_m3.0, o.rotor_speed_fraction.0),
+        )
+    }
 
     /// Checks every field but the model's (the monitor checks those when it builds the model)
     /// and returns the nominal C_T the boundary is computed at.
@@ -59,6 +97,13 @@ impl MonitorConfig {
         check("hysteresis.exit_s", self.hysteresis.exit_s, 0.0, 30.0)?;
         check("hysteresis.invalid_hold_s", self.hysteresis.invalid_hold_s, 0.0, 10.0)?;
         check("accel_filter_s", self.accel_filter_s, 0.05, 10.0)?;
+        let o = &self.operating;
+        use crate::monitor::input_range as ir;
+        check_pair("operating.mass_kg", o.mass_kg, ir::MASS_KG)?;
+        check_pair("operating.density_kg_m3", o.density_kg_m3, ir::DENSITY_KG_M3)?;
+        check_pair("operating.load_factor", o.load_factor, ir::LOAD_FACTOR)?;
+        check_pair("operating.rotor_speed_fraction", o.rotor_speed_fraction, ir::ROTOR_SPEED_FRACTION)?;
+
         let r = &self.rotor;
         let ct = r.thrust_coefficient(self.nominal_mass_kg * G, self.nominal_density_kg_m3, r.rotor_speed_rad_s);
         check("nominal C_T (from mass, density, rotor)", ct, limits::CT_MIN, limits::CT_MAX)?;
@@ -74,6 +119,8 @@ pub enum ConfigError {
     Rotor(RotorError),
     /// A model constant.
     Model(ParamError),
+    /// Ground-generated boundary tables refused ([`crate::Monitor::from_tables`]).
+    Tables(TablesError),
     /// The monitor type does not take this model ([`crate::RvmMonitor`] takes the RVM only).
     ModelNotSupported,
     /// The model's heave-unstable region reaches up to η = `eta_entry` > [`HOVER_CLEARANCE_ETA`]
@@ -110,6 +157,7 @@ impl core::fmt::Display for ConfigError {
         match self {
             ConfigError::Rotor(e) => write!(f, "rotor: {e}"),
             ConfigError::Model(e) => write!(f, "model: {e}"),
+            ConfigError::Tables(e) => write!(f, "{e}"),
             ConfigError::ModelNotSupported => f.write_str("model: this monitor type takes the RVM only"),
             ConfigError::UnstableNearHover { eta_entry, mu_bar } => write!(
                 f,
@@ -129,6 +177,13 @@ fn check(name: &'static str, value: f32, min: f32, max: f32) -> Result<(), Confi
     } else {
         Err(ConfigError::OutOfRange { name, value, min, max })
     }
+}
+
+/// A (lowest, highest) pair: each inside `range`, lowest ≤ highest (the highest is checked
+/// against [lowest, range's top]).
+fn check_pair(name: &'static str, (lo, hi): (f32, f32), range: (f32, f32)) -> Result<(), ConfigError> {
+    check(name, lo, range.0, range.1)?;
+    check(name, hi, lo, range.1)
 }
 
 /// Refuses a boundary table whose region reaches above [`HOVER_CLEARANCE_ETA`] (configuration

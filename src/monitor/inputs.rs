@@ -93,6 +93,9 @@ bitflags::bitflags! {
         /// Inputs are unusable and the last valid level is being held (at most
         /// `invalid_hold_s`).
         const HOLDING_LAST_LEVEL = 1 << 12;
+        /// The sample's C_T lies outside the ground-generated tables' span: the boundary of
+        /// the nearer end is used (the verdict stands, for a C_T the tables do not cover).
+        const CT_OUTSIDE_TABLES = 1 << 13;
     }
 }
 

@@ -17,6 +17,7 @@
 //! - [`outputs`]: [`Outputs`] and the per-threshold [`Criteria`].
 
 pub mod alert;
+pub mod boundaries;
 pub mod config;
 pub mod frames;
 pub mod inputs;
@@ -24,7 +25,8 @@ pub mod outputs;
 pub mod tracker;
 
 pub use crate::monitor::alert::{AlertLevel, Hysteresis};
-pub use crate::monitor::config::{ConfigError, MonitorConfig, HOVER_CLEARANCE_ETA};
+pub use crate::monitor::boundaries::{BoundaryTables, TablesError};
+pub use crate::monitor::config::{ConfigError, MonitorConfig, OperatingRange, HOVER_CLEARANCE_ETA};
 pub use crate::monitor::inputs::{input_range, InputFlags, Inputs, Thrust};
 pub use crate::monitor::outputs::{Criteria, Criterion, Outputs};
 pub use crate::monitor::tracker::{AnyTracker, RvmTracker, Tracker};
@@ -35,6 +37,7 @@ use crate::monitor::config::check_clear_of_hover;
 use crate::rotor::Disk;
 use crate::stability::boundary::RegionTable;
 use crate::stability::heave_stability;
+use crate::support::limits::{CT_MAX, CT_MIN};
 use crate::Status;
 
 /// Standard gravity, m/s².
@@ -42,19 +45,44 @@ pub const G: f32 = 9.80665;
 /// Budget of the monitor's state, bytes (issue #3); checked at compile time below.
 pub const STATE_BUDGET_BYTES: usize = 512;
 
-/// The monitor: configuration, the rotor's per-sample constants, the tracker, the two boundary
-/// tables, and the filter and hysteresis state. `T` chooses the models it accepts (see
+/// The monitor: the few configuration values a sample needs, the rotor's per-sample
+/// constants, the tracker, the boundary (two tables, or a reference to the ground tables), and
+/// the filter and hysteresis state. `T` chooses the models it accepts (see
 /// [`tracker`]).
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Monitor<T: Tracker = AnyTracker> {
-    config: MonitorConfig,
+    run: RunConstants,
     disk: Disk,
     tracker: T,
-    boundaries: Criteria<RegionTable>,
+    boundaries: Boundaries,
     alert: AlertLogic,
     prev_vz: f32,
     vz_rate: f32,
+}
+
+/// The configuration values a sample uses (the rest is consumed at configuration).
+#[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+struct RunConstants {
+    /// Nominal rotor speed, rad/s (the input check's reference).
+    rotor_speed_rad_s: f32,
+    /// Nominal mass, kg (Z_w when only thrust is measured).
+    nominal_mass_kg: f32,
+    /// C_T of the nominal mass and density.
+    nominal_ct: f32,
+    /// Time constant of the dV_z/dt filter, s.
+    accel_filter_s: f32,
+}
+
+/// Where the boundary comes from.
+#[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+enum Boundaries {
+    /// Computed at start-up for the nominal C_T.
+    Nominal(Criteria<RegionTable>),
+    /// Generated on the ground across C_T (in flash), interpolated at each sample's C_T.
+    Ground(&'static BoundaryTables),
 }
 
 const _: () = assert!(core::mem::size_of::<Monitor>() <= STATE_BUDGET_BYTES, "Monitor exceeds its 512-byte budget");
@@ -81,32 +109,74 @@ impl RvmMonitor {
     }
 }
 
+impl RvmMonitor {
+    /// As [`RvmMonitor::new_rvm`], with the boundary generated on the ground
+    /// (`host-sim boundary --emit rust|c`) instead of searched at start-up: checks the tables'
+    /// CRC-32 and that they are for this rotor and these RVM constants and cover
+    /// [`MonitorConfig::ct_range`] ([`ConfigError::Tables`] otherwise). At each sample the
+    /// boundary is interpolated at the sample's C_T.
+    pub fn from_tables(config: MonitorConfig, tables: &'static BoundaryTables) -> Result<RvmMonitor, ConfigError> {
+        let ct = config.validate()?;
+        let Some(constants) = config.model.rvm() else {
+            return Err(ConfigError::Tables(TablesError::ModelMismatch));
+        };
+        let (lo, hi) = config.ct_range();
+        for (name, ct) in [("operating C_T, lowest", lo), ("operating C_T, highest", hi)] {
+            if !(CT_MIN..=CT_MAX).contains(&ct) {
+                return Err(ConfigError::OutOfRange { name, value: ct, min: CT_MIN, max: CT_MAX });
+            }
+        }
+        tables.check(&config.rotor, constants, (lo, hi)).map_err(ConfigError::Tables)?;
+        for (w, c) in tables.warning.iter().zip(tables.caution.iter()) {
+            check_clear_of_hover(w)?;
+            check_clear_of_hover(c)?;
+        }
+        let tracker = RvmTracker::new(&config.model, config.rotor.blades)?;
+        Ok(Monitor::assemble(&config, ct, tracker, Boundaries::Ground(tables)))
+    }
+}
+
 impl<T: Tracker> Monitor<T> {
     fn build(config: MonitorConfig) -> Result<Self, ConfigError> {
         let ct = config.validate()?;
-        let disk = config.rotor.disk();
-        let (tracker, boundaries) = T::build(&config.model, config.rotor.blades, disk.sigma_a, ct)?;
+        let tracker = T::new(&config.model, config.rotor.blades)?;
+        let boundaries = tracker.boundaries(config.rotor.disk().sigma_a, ct)?;
         check_clear_of_hover(&boundaries.warning)?;
         check_clear_of_hover(&boundaries.caution)?;
-        Ok(Self {
-            config,
-            disk,
+        Ok(Monitor::assemble(&config, ct, tracker, Boundaries::Nominal(boundaries)))
+    }
+
+    fn assemble(config: &MonitorConfig, nominal_ct: f32, tracker: T, boundaries: Boundaries) -> Self {
+        Self {
+            run: RunConstants {
+                rotor_speed_rad_s: config.rotor.rotor_speed_rad_s,
+                nominal_mass_kg: config.nominal_mass_kg,
+                nominal_ct,
+                accel_filter_s: config.accel_filter_s,
+            },
+            disk: config.rotor.disk(),
             tracker,
             boundaries,
             alert: AlertLogic::new(&config.hysteresis),
             prev_vz: f32::NAN,
             vz_rate: 0.0,
-        })
+        }
     }
 
-    /// The configuration.
-    pub fn config(&self) -> &MonitorConfig {
-        &self.config
+    /// The Warning and Caution boundary tables at C_T = `ct` (the nominal tables whatever `ct`
+    /// is when they were computed at start-up) and whether `ct` lies outside the ground
+    /// tables' span (then the nearer end's tables).
+    pub fn boundaries_at(&self, ct: f32) -> (Criteria<RegionTable>, bool) {
+        match self.boundaries {
+            Boundaries::Nominal(b) => (b, false),
+            Boundaries::Ground(t) => t.at(ct),
+        }
     }
 
-    /// The Warning (N = 2) and Caution (N = 3) boundary tables.
-    pub fn boundaries(&self) -> &Criteria<RegionTable> {
-        &self.boundaries
+    /// The Warning (N = 2) and Caution (N = 3) boundary tables at the nominal C_T (from the
+    /// configuration's nominal mass and density).
+    pub fn boundaries(&self) -> Criteria<RegionTable> {
+        self.boundaries_at(self.run.nominal_ct).0
     }
 
     /// The level currently shown.
@@ -117,9 +187,10 @@ impl<T: Tracker> Monitor<T> {
     /// The level of (μ̄, η) by the boundary tables alone: Warning inside N = 2, Caution inside
     /// N = 3, else Clear.
     pub fn classify(&self, mu_bar: f32, eta: f32) -> AlertLevel {
-        if self.boundaries.warning.contains(mu_bar, eta) {
+        let b = self.boundaries();
+        if b.warning.contains(mu_bar, eta) {
             AlertLevel::Warning
-        } else if self.boundaries.caution.contains(mu_bar, eta) {
+        } else if b.caution.contains(mu_bar, eta) {
             AlertLevel::Caution
         } else {
             AlertLevel::Clear
@@ -131,7 +202,7 @@ impl<T: Tracker> Monitor<T> {
     /// an unusable sample holds a Caution or Warning for at most `invalid_hold_s` and never
     /// yields `Clear`; `Invalid` before the first usable sample).
     pub fn update(&mut self, dt_s: f32, inputs: &Inputs) -> Outputs {
-        let (mut flags, thrust_n) = inputs::check(dt_s, inputs, self.config.rotor.rotor_speed_rad_s);
+        let (mut flags, thrust_n) = inputs::check(dt_s, inputs, self.run.rotor_speed_rad_s);
         let dt = (!flags.contains(InputFlags::DT_INVALID)).then_some(dt_s);
         if flags.is_unusable() {
             return self.unusable(dt, flags);
@@ -144,7 +215,7 @@ impl<T: Tracker> Monitor<T> {
         let mu_bar = libm::fabsf(inputs.vx_m_s) / v_h;
         let mass = match inputs.thrust {
             Thrust::Weight { mass_kg, .. } => mass_kg,
-            Thrust::Newtons(_) => self.config.nominal_mass_kg,
+            Thrust::Newtons(_) => self.run.nominal_mass_kg,
         };
         // Finite inputs inside their ranges give a finite point; checked once here all the same.
         let Ok(point) = (FlightPoint { eta, mu_bar, ct }).check() else {
@@ -152,6 +223,8 @@ impl<T: Tracker> Monitor<T> {
         };
         let s = self.tracker.evaluate(&point);
         flags.set(InputFlags::MODEL_INPUT_CLAMPED, point.status().contains(Status::INPUT_CLAMPED));
+        let (tables, ct_outside) = self.boundaries_at(ct);
+        flags.set(InputFlags::CT_OUTSIDE_TABLES, ct_outside);
         let (area, tip, sigma_a) = (self.disk.area_m2, self.disk.tip_speed_m_s(omega), self.disk.sigma_a);
         let criterion = |s: &InflowSolution, table: &RegionTable| {
             let h = heave_stability(rho, area, tip, sigma_a, ct, mass, s);
@@ -172,8 +245,8 @@ impl<T: Tracker> Monitor<T> {
                 status: s.status.with_if(Status::REGION_OPEN, p.inside && p.mu_bar_to_leave.is_none()),
             }
         };
-        let warning = criterion(&s.warning, &self.boundaries.warning);
-        let caution = criterion(&s.caution, &self.boundaries.caution).enclosing(&warning);
+        let warning = criterion(&s.warning, &tables.warning);
+        let caution = criterion(&s.caution, &tables.caution).enclosing(&warning);
         let raw = if warning.inside {
             AlertLevel::Warning
         } else if caution.inside {
@@ -206,7 +279,7 @@ impl<T: Tracker> Monitor<T> {
     fn filter_vz(&mut self, dt: f32, vz: f32) {
         if self.prev_vz.is_finite() && dt > 0.0 {
             let raw = (vz - self.prev_vz) / dt;
-            let a = dt / (self.config.accel_filter_s + dt);
+            let a = dt / (self.run.accel_filter_s + dt);
             self.vz_rate += a * (raw - self.vz_rate);
         }
         self.prev_vz = vz;

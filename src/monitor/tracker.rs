@@ -4,7 +4,7 @@
 //! tracker; [`RvmTracker`] takes the RVM only, so firmware that uses
 //! [`crate::RvmMonitor`] links no comparison model.
 
-use crate::inflow::models::Model;
+use crate::inflow::models::{ConfiguredModel, Model};
 use crate::inflow::params::RvmConfig;
 use crate::inflow::rvm::RingVortexModel;
 use crate::inflow::{CheckedPoint, InflowSolution, RootChoice};
@@ -12,12 +12,14 @@ use crate::monitor::config::ConfigError;
 use crate::monitor::outputs::Criteria;
 use crate::stability::boundary::RegionTable;
 
-/// Builds the per-threshold inflow state and boundary tables once, then gives the Warning and
-/// Caution solutions at each valid sample.
+/// Builds the per-threshold inflow state once, then gives the Warning and Caution solutions
+/// at each valid sample.
 pub trait Tracker: Clone + core::fmt::Debug + Sized {
-    /// Validates `model` for a rotor with `blades` blades and builds the tracker and the
-    /// boundary tables at C_T = `ct` (σa = solidity × lift slope).
-    fn build(model: &Model, blades: u8, sigma_a: f32, ct: f32) -> Result<(Self, Criteria<RegionTable>), ConfigError>;
+    /// Validates `model` for a rotor with `blades` blades and builds the tracker.
+    fn new(model: &Model, blades: u8) -> Result<Self, ConfigError>;
+    /// The Warning and Caution boundary tables of its models at C_T = `ct` (σa = solidity ×
+    /// lift slope): the boundary search, at configuration.
+    fn boundaries(&self, sigma_a: f32, ct: f32) -> Result<Criteria<RegionTable>, ConfigError>;
     /// The Warning and Caution solutions at `point` (a comparison model gives its one
     /// solution for both).
     fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowSolution>;
@@ -37,17 +39,21 @@ pub struct RvmTracker {
 }
 
 impl Tracker for RvmTracker {
-    fn build(model: &Model, blades: u8, sigma_a: f32, ct: f32) -> Result<(Self, Criteria<RegionTable>), ConfigError> {
+    fn new(model: &Model, blades: u8) -> Result<Self, ConfigError> {
         let Model::Rvm(constants) = *model else {
             return Err(ConfigError::ModelNotSupported);
         };
-        let model = |rings| RingVortexModel::new(RvmConfig { constants, rings, blades });
-        let models = Criteria { warning: model(2)?, caution: model(3)? };
-        let warning = RegionTable::compute(&models.warning, sigma_a, ct);
-        let mut caution = RegionTable::compute(&models.caution, sigma_a, ct);
-        caution.enclose(&warning);
+        let warning = RingVortexModel::new(RvmConfig { constants, rings: 2, blades })?;
+        let models = Criteria { warning, caution: warning.with_rings(3)? };
         let nan = Criteria { warning: f32::NAN, caution: f32::NAN };
-        Ok((RvmTracker { models, nu0: f32::NAN, nu0_axial: f32::NAN, nu: nan }, Criteria { warning, caution }))
+        Ok(RvmTracker { models, nu0: f32::NAN, nu0_axial: f32::NAN, nu: nan })
+    }
+
+    fn boundaries(&self, sigma_a: f32, ct: f32) -> Result<Criteria<RegionTable>, ConfigError> {
+        let warning = RegionTable::compute(&self.models.warning, sigma_a, ct);
+        let mut caution = RegionTable::compute(&self.models.caution, sigma_a, ct);
+        caution.enclose(&warning);
+        Ok(Criteria { warning, caution })
     }
 
     fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowSolution> {
@@ -72,16 +78,22 @@ pub struct AnyTracker {
 }
 
 impl Tracker for AnyTracker {
-    fn build(model: &Model, blades: u8, sigma_a: f32, ct: f32) -> Result<(Self, Criteria<RegionTable>), ConfigError> {
-        if model.rvm().is_some() {
-            let (t, tables) = RvmTracker::build(model, blades, sigma_a, ct)?;
-            return Ok((AnyTracker { model: Model::Rvm(t), prev_nu: f32::NAN }, tables));
+    fn new(model: &Model, blades: u8) -> Result<Self, ConfigError> {
+        let model = if model.rvm().is_some() {
+            Model::Rvm(RvmTracker::new(model, blades)?)
+        } else {
+            model.try_map_rvm(|_| Err(ConfigError::ModelNotSupported))?
+        };
+        Ok(AnyTracker { model, prev_nu: f32::NAN })
+    }
+
+    fn boundaries(&self, sigma_a: f32, ct: f32) -> Result<Criteria<RegionTable>, ConfigError> {
+        if let Model::Rvm(t) = &self.model {
+            return t.boundaries(sigma_a, ct);
         }
-        // A comparison model: its parameters checked, its one region as the Warning table.
-        let configured = model.configure(0, blades)?;
-        let warning = RegionTable::compute(&configured, sigma_a, ct);
-        let model = configured.try_map_rvm(|_| Err(ConfigError::ModelNotSupported))?;
-        Ok((AnyTracker { model, prev_nu: f32::NAN }, Criteria { warning, caution: RegionTable::EMPTY }))
+        // A comparison model: its one region as the Warning table.
+        let configured: ConfiguredModel = self.model.try_map_rvm(|_| Err(ConfigError::ModelNotSupported))?;
+        Ok(Criteria { warning: RegionTable::compute(&configured, sigma_a, ct), caution: RegionTable::EMPTY })
     }
 
     fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowSolution> {

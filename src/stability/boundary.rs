@@ -135,6 +135,7 @@ fn bisect<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32, hi: f32
 /// The boundary of one unstable region, as a table over μ̄.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[repr(C)]
 pub struct RegionTable {
     /// μ̄ of the last node: where the region closes, or [`MU_BAR_SCAN_MAX`] if it does not.
     pub mu_bar_max: f32,
@@ -313,14 +314,19 @@ impl RegionTable {
             }
         }
         let found = k < BOUNDARY_NODES;
+        // k ∈ [1, N − 1]; the `get`s cannot miss (they keep the path free of panics).
         let k = if found { k } else { BOUNDARY_NODES - 1 };
+        let node = |a: &[f32; BOUNDARY_NODES], j: usize| a.get(j).copied().unwrap_or(f32::NAN);
         let m1 = h * k as f32;
-        let node_before = h * (k - 1) as f32;
+        let node_before = h * k.saturating_sub(1) as f32;
         // Margins at the segment's start m0 (positive when inside, by the choice of k) and at m1.
-        let (m0, (entry0, exit0)) =
-            if node_before > mu { (node_before, (self.eta_entry[k - 1], self.eta_exit[k - 1])) } else { (mu, at_mu) };
-        let (g1a, g1b) = (entry0 - eta, self.eta_entry[k] - eta);
-        let (g2a, g2b) = (eta - exit0, eta - self.eta_exit[k]);
+        let (m0, (entry0, exit0)) = if node_before > mu {
+            (node_before, (node(&self.eta_entry, k.saturating_sub(1)), node(&self.eta_exit, k.saturating_sub(1))))
+        } else {
+            (mu, at_mu)
+        };
+        let (g1a, g1b) = (entry0 - eta, node(&self.eta_entry, k) - eta);
+        let (g2a, g2b) = (eta - exit0, eta - node(&self.eta_exit, k));
         let zero = |ga: f32, gb: f32| if gb <= 0.0 && ga > gb { m0 + (m1 - m0) * ga / (ga - gb) } else { m1 };
         let z = zero(g1a, g1b).min(zero(g2a, g2b));
         let leave = if !found {

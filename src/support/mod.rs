@@ -6,6 +6,7 @@
 //! [`crate::Status`]), and the bounded, bracketed Newton iteration both inflow solvers use
 //! (`solver`, crate-internal). Contract: nothing here panics, allocates or loops without a constant bound.
 
+pub mod crc;
 pub mod limits;
 pub mod math;
 pub(crate) mod solver;

@@ -1,5 +1,7 @@
 //! Cortex-M4F firmware for QEMU mps2-an386 (see Cargo.toml). Output lines (semihosting):
-//!   `N <ticks>`: SysTick ticks of `RvmMonitor::new_rvm` (boundary search);
+//!   `N <ticks>`: SysTick ticks of the start-up: `RvmMonitor::from_tables` with the
+//!     ground-generated tables of `dauphin_tables.rs` (default), or `RvmMonitor::new_rvm`'s
+//!     boundary search (feature `search`);
 //!   `O <ticks>`: ticks of an empty measurement (subtracted from each update);
 //!   `U <i> <class> <ticks> <level> <nu_2> <nu_3> <margin_caution> <margin_warning>`: one
 //!     update, the floats as hex bit patterns (a missing margin is `none`);
@@ -13,6 +15,12 @@
 #![no_main]
 
 use vrs_canned as canned;
+
+/// The Dauphin's boundary tables, generated on the ground (`host-sim boundary --rotor dauphin
+/// --preset calibrated --emit rust --out host-sim/firmware/src/dauphin_tables.rs`; CI checks
+/// the file is what that command writes).
+#[cfg(not(feature = "search"))]
+mod dauphin_tables;
 
 use core::sync::atomic::{AtomicU32, Ordering};
 use cortex_m::peripheral::{syst::SystClkSource, SYST};
@@ -121,6 +129,9 @@ fn main() -> ! {
 
     let w0 = WRAPS.load(Ordering::Relaxed);
     let t0 = SYST::get_current();
+    #[cfg(not(feature = "search"))]
+    let monitor = RvmMonitor::from_tables(MonitorConfig::DAUPHIN, &dauphin_tables::VRS_BOUNDARY_TABLES);
+    #[cfg(feature = "search")]
     let monitor = RvmMonitor::new_rvm(MonitorConfig::DAUPHIN);
     let t1 = SYST::get_current();
     let w1 = WRAPS.load(Ordering::Relaxed);

@@ -3,11 +3,13 @@
 
 use crate::plot::{palette, region_plot, Region};
 use crate::presets;
+use crate::science::emit_tables;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
 use vrs_monitor::inflow::johnson2005;
+use vrs_monitor::monitor::MonitorConfig;
 use vrs_monitor::stability::boundary::{RegionTable, BOUNDARY_NODES};
 
 #[derive(ClapArgs, Debug)]
@@ -24,9 +26,20 @@ pub struct Args {
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
-    /// Write boundary.json and boundary.svg into this folder.
+    /// Write boundary.json and boundary.svg into this folder (with --emit: the file to write).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Write the monitor's boundary tables across the C_T range (N = 2 and 3, the preset's
+    /// constants) as a constant for firmware, in this language, to --out.
+    #[arg(long, value_enum)]
+    pub emit: Option<emit_tables::Language>,
+    /// C_T range of the emitted tables, LO,HI (default for the Dauphin: the range of
+    /// `MonitorConfig::DAUPHIN`'s operating envelope; required for other rotors).
+    #[arg(long, value_delimiter = ',', num_args = 2)]
+    pub ct_range: Option<Vec<f32>>,
+    /// Name of the emitted constant.
+    #[arg(long, default_value = "VRS_BOUNDARY_TABLES")]
+    pub name: String,
 }
 
 #[derive(Serialize, Clone)]
@@ -137,7 +150,44 @@ pub fn regions(out: &Out) -> Vec<Region> {
     r
 }
 
+/// `--emit`: the tables across C_T, written to `--out`.
+fn emit(a: &Args, lang: emit_tables::Language) -> Result<(), String> {
+    let path = a.out.as_ref().ok_or("--emit needs --out FILE")?;
+    let r = presets::rotor(&a.rotor)?;
+    let p = presets::model(&a.preset)?;
+    let range = match (&a.ct_range, r.name.as_str()) {
+        (Some(v), _) => {
+            let (lo, hi) = (v[0], v[1]);
+            let (min, max) = (vrs_monitor::support::limits::CT_MIN, vrs_monitor::support::limits::CT_MAX);
+            if !(lo >= min && hi <= max && lo < hi) {
+                return Err(format!("--ct-range = {lo},{hi}: need {min} <= LO < HI <= {max}"));
+            }
+            (lo, hi)
+        }
+        (None, "dauphin") => MonitorConfig { rotor: r.rotor, ..MonitorConfig::DAUPHIN }.ct_range(),
+        (None, other) => return Err(format!("rotor {other}: give the tables' C_T range with --ct-range LO,HI")),
+    };
+    let t = emit_tables::compute(&r.rotor, p.constants, range)?;
+    let provenance = [
+        (
+            "command",
+            format!("host-sim boundary --rotor {} --preset {} --emit {lang:?}", a.rotor, a.preset).to_lowercase(),
+        ),
+        ("rotor", r.name.clone()),
+        ("preset", p.name.clone()),
+        ("C_T range", format!("{} .. {} ({} nodes, uniform in sqrt(C_T))", range.0, range.1, t.ct.len())),
+        ("generator", format!("host-sim {}", env!("CARGO_PKG_VERSION"))),
+    ];
+    let text = emit_tables::emit(lang, &a.name, &t, &provenance);
+    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    println!("wrote {} (CRC-32 {:#010x})", path.display(), t.crc32);
+    Ok(())
+}
+
 pub fn run(a: &Args) -> Result<(), String> {
+    if let Some(lang) = a.emit {
+        return emit(a, lang);
+    }
     let out = compute(&a.rotor, &a.preset, &a.rings)?;
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

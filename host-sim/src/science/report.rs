@@ -43,6 +43,9 @@ pub fn run(a: &Args) -> Result<(), String> {
         rings: vec![2, 3],
         json: false,
         out: Some(out.clone()),
+        emit: None,
+        ct_range: None,
+        name: String::new(),
     })?;
     curve::run(&curve::Args {
         rings: vec![0, 1, 2, 3, 4],

@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vrs_canned as canned;
-use vrs_monitor::monitor::{MonitorConfig, RvmMonitor};
+use vrs_monitor::monitor::{BoundaryTables, MonitorConfig, RvmMonitor};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
@@ -19,10 +19,25 @@ pub struct Args {
     /// Exit non-zero when a figure exceeds host-sim/firmware/budgets.toml.
     #[arg(long)]
     pub check_budgets: bool,
+    /// The firmware's start-up: `ground` (`RvmMonitor::from_tables` with the generated
+    /// `host-sim/firmware/src/dauphin_tables.rs`, the default) or `search` (`new_rvm`'s
+    /// boundary search).
+    #[arg(long, value_enum, default_value = "ground")]
+    pub image: Image,
     /// Also write the figures as Markdown to this file (CI writes host-sim/figures/TARGET.md
     /// and checks it is unchanged: the counts are deterministic under -icount).
     #[arg(long)]
     pub figures: Option<PathBuf>,
+}
+
+/// Which start-up the firmware image uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Image {
+    /// Ground-generated tables (`from_tables`).
+    Ground,
+    /// The boundary search at start-up (`new_rvm`).
+    Search,
 }
 
 /// SysTick period (25 MHz core clock) and the virtual time of one instruction under
@@ -51,11 +66,14 @@ pub struct Out {
     pub insns_max: u64,
     pub insns_median: u64,
     pub insns_by_class: BTreeMap<String, ClassStats>,
-    /// Instructions of `Monitor::new` (the boundary search, once at configuration).
+    /// The image's start-up (`from_tables` or `new_rvm`).
+    pub image: Image,
+    /// Instructions of the start-up (once at configuration): `from_tables` (the CRC and
+    /// checks) or `new_rvm` (the boundary search).
     pub insns_new: u64,
     /// Stack used by `update` below its caller's SP, bytes (the budgeted figure).
     pub stack_bytes: u64,
-    /// Stack used by `Monitor::new` (once, at configuration) below its caller's SP, bytes.
+    /// Stack used by the start-up (once, at configuration) below its caller's SP, bytes.
     pub stack_new_bytes: u64,
     pub flash_bytes: u64,
     pub ram_bytes: u64,
@@ -123,24 +141,34 @@ fn sizes(elf: &Path) -> Result<(u64, u64), String> {
     Ok((flash, ram))
 }
 
-fn build(firmware: &Path, baseline: bool) -> Result<PathBuf, String> {
+fn build(firmware: &Path, baseline: bool, image: Image) -> Result<PathBuf, String> {
     let mut c = Command::new("cargo");
     c.current_dir(firmware).args(["build", "--release", "--quiet"]);
     let fast = cfg!(feature = "fast-math");
-    let sub = match (baseline, fast) {
-        (true, false) => "baseline",
-        (true, true) => "baseline-fast-math",
-        (false, false) => "full",
-        (false, true) => "full-fast-math",
-    };
+    let search = image == Image::Search && !baseline;
+    let sub = format!(
+        "{}{}{}",
+        if baseline { "baseline" } else { "full" },
+        if search { "-search" } else { "" },
+        if fast { "-fast-math" } else { "" }
+    );
     c.args(["--target-dir", &format!("target/{sub}")]);
     let features: Vec<&str> =
-        [(baseline, "baseline"), (fast, "fast-math")].iter().filter(|f| f.0).map(|f| f.1).collect();
+        [(baseline, "baseline"), (search, "search"), (fast, "fast-math")].iter().filter(|f| f.0).map(|f| f.1).collect();
     if !features.is_empty() {
         c.args(["--features", &features.join(",")]);
     }
     run(&mut c, &format!("building the firmware ({sub})"))?;
     Ok(firmware.join(format!("target/{sub}/thumbv7em-none-eabihf/release/vrs-firmware")))
+}
+
+/// The firmware's ground tables, recomputed here as `host-sim boundary --emit` computes them
+/// (the freshness check in CI makes the file agree).
+fn ground_tables() -> Result<&'static BoundaryTables, String> {
+    let c = MonitorConfig::DAUPHIN;
+    let model = c.model.rvm().copied().ok_or("the Dauphin configuration's model is the RVM")?;
+    let t = crate::science::emit_tables::compute(&c.rotor, model, c.ct_range())?;
+    Ok(Box::leak(Box::new(t)))
 }
 
 fn median(v: &mut [u64]) -> u64 {
@@ -152,15 +180,15 @@ fn to_insns(ticks: u64) -> u64 {
     (ticks as f64 * TICK_NS / INSN_NS).round() as u64
 }
 
-pub fn bench() -> Result<Out, String> {
+pub fn bench(image: Image) -> Result<Out, String> {
     let firmware = repo().join("host-sim/firmware");
     let budgets: Budgets = toml::from_str(
         &std::fs::read_to_string(firmware.join("budgets.toml"))
             .map_err(|e| format!("cannot read budgets.toml: {e}"))?,
     )
     .map_err(|e| format!("budgets.toml: {e}"))?;
-    let elf = build(&firmware, false)?;
-    let base = build(&firmware, true)?;
+    let elf = build(&firmware, false, image)?;
+    let base = build(&firmware, true, image)?;
     let q = qemu()?;
     let text = run(
         Command::new("timeout")
@@ -184,8 +212,12 @@ pub fn bench() -> Result<Out, String> {
             .arg(&elf),
         "QEMU run of the firmware",
     )?;
-    // Host replay of the same profile.
-    let mut host = RvmMonitor::new_rvm(MonitorConfig::DAUPHIN).map_err(|e| e.to_string())?;
+    // Host replay of the same profile, with the same start-up.
+    let mut host = match image {
+        Image::Ground => RvmMonitor::from_tables(MonitorConfig::DAUPHIN, ground_tables()?),
+        Image::Search => RvmMonitor::new_rvm(MonitorConfig::DAUPHIN),
+    }
+    .map_err(|e| e.to_string())?;
     let mut by_class: BTreeMap<usize, Vec<u64>> = BTreeMap::new();
     let mut all = Vec::new();
     let mut mismatches = Vec::new();
@@ -249,6 +281,7 @@ pub fn bench() -> Result<Out, String> {
                 (canned::CLASSES[c].to_string(), ClassStats { min: v[0], median: med, max: v[n - 1], updates: n })
             })
             .collect(),
+        image,
         insns_new: to_insns(new_ticks),
         stack_bytes: stack,
         stack_new_bytes: stack_new,
@@ -272,8 +305,8 @@ fn figures_md(out: &Out) -> String {
         "# Emulated Cortex-M4F figures\n\n\
          Generated by `host-sim target-bench --figures host-sim/figures/TARGET.md` (do not edit; CI\n\
          checks that the command reproduces this file). QEMU mps2-an386, `-icount shift=10`, the\n\
-         firmware image `host-sim/firmware` (`RvmMonitor`, Dauphin, calibrated constants) replaying\n\
-         the canned profile.\n\n| class | min | median | max |\n|---|---|---|---|\n",
+         firmware image `host-sim/firmware` (`RvmMonitor`, Dauphin, calibrated constants; its\n\
+         start-up below) replaying the canned profile.\n\n| class | min | median | max |\n|---|---|---|---|\n",
     );
     for (c, s) in &out.insns_by_class {
         md.push_str(&format!("| {c} | {} | {} | {} |\n", s.min, s.median, s.max));
@@ -281,8 +314,8 @@ fn figures_md(out: &Out) -> String {
     md.push_str(&format!(
         "\n- Instructions per `update`: median {}, worst {} (budget {}); every valid class within {:.1} % \
          of the worst (least valid {}).\n\
-         - `Monitor::new` (the boundary search, once): {} instructions.\n\
-         - Stack: `update` {} B below its caller's SP (budget {}), `Monitor::new` {} B.\n\
+         - Start-up (once), {}: {} instructions.\n\
+         - Stack: `update` {} B below its caller's SP (budget {}), start-up {} B.\n\
          - Library share of the image: {} B of flash (budget {}), {} B of RAM (budget {}).\n\
          - Outputs against the x86 host over {} updates: {} ({}).\n",
         out.insns_median,
@@ -290,6 +323,10 @@ fn figures_md(out: &Out) -> String {
         out.budgets.insns_max,
         spread,
         least,
+        match out.image {
+            Image::Ground => "`RvmMonitor::from_tables` (CRC-32 and checks of the ground tables)",
+            Image::Search => "`RvmMonitor::new_rvm` (the boundary search)",
+        },
         out.insns_new,
         out.stack_bytes,
         out.budgets.stack_bytes,
@@ -306,7 +343,7 @@ fn figures_md(out: &Out) -> String {
 }
 
 pub fn run_cmd(a: &Args) -> Result<u8, String> {
-    let out = bench()?;
+    let out = bench(a.image)?;
     if let Some(path) = &a.figures {
         std::fs::write(path, figures_md(&out)).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }

@@ -1,0 +1,166 @@
+//! The C ABI's tooling (issue #15): `c-header` writes `ffi/include/vrs_monitor.h` with cbindgen
+//! (`--check`: fails when the checked-in header differs, as for the tables), and `c-replay`
+//! builds the static library, compiles `ffi/tests/replay.c` with the host's C compiler, replays
+//! the canned profile through it and compares every output with the Rust monitor's, bit for bit.
+
+use clap::Args as ClapArgs;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use vrs_canned as canned;
+use vrs_monitor::monitor::{MonitorConfig, Thrust};
+use vrs_monitor::RvmMonitor;
+
+#[derive(ClapArgs, Debug)]
+pub struct HeaderArgs {
+    /// Compare with the checked-in header instead of writing it; exit 1 when it differs.
+    #[arg(long)]
+    pub check: bool,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct ReplayArgs {
+    /// C compiler (default: $CC, else cc).
+    #[arg(long)]
+    pub cc: Option<String>,
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+const HEADER: &str = "ffi/include/vrs_monitor.h";
+
+/// The header cbindgen generates from `ffi/src/lib.rs` (and the repr(C) types of vrs-monitor
+/// it uses).
+pub fn header() -> Result<String, String> {
+    let ffi = repo().join("ffi");
+    let config = cbindgen::Config::from_file(ffi.join("cbindgen.toml")).map_err(|e| e.to_string())?;
+    let bindings = cbindgen::Builder::new()
+        .with_crate(&ffi)
+        .with_config(config)
+        .generate()
+        .map_err(|e| format!("cbindgen: {e}"))?;
+    let mut out = Vec::new();
+    bindings.write(&mut out);
+    String::from_utf8(out).map_err(|e| e.to_string())
+}
+
+pub fn header_cmd(a: &HeaderArgs) -> Result<u8, String> {
+    let text = header()?;
+    let path = repo().join(HEADER);
+    if a.check {
+        let old = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {HEADER}: {e}"))?;
+        if old != text {
+            eprintln!("{HEADER} is not what `host-sim c-header` writes: regenerate it");
+            return Ok(1);
+        }
+        println!("ok: {HEADER} is fresh");
+        return Ok(0);
+    }
+    std::fs::write(&path, text).map_err(|e| format!("cannot write {HEADER}: {e}"))?;
+    println!("wrote {HEADER}");
+    Ok(0)
+}
+
+fn run(cmd: &mut Command, what: &str) -> Result<(), String> {
+    let out = cmd.output().map_err(|e| format!("{what}: cannot start: {e}"))?;
+    if out.status.success() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{what} failed ({}):\n{}{}",
+            out.status,
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ))
+    }
+}
+
+fn hex(v: f32) -> String {
+    format!("{:08x}", v.to_bits())
+}
+
+pub fn replay_cmd(a: &ReplayArgs) -> Result<u8, String> {
+    let root = repo();
+    let ffi = root.join("ffi");
+    run(Command::new("cargo").current_dir(&ffi).args(["build", "--release", "--quiet"]), "building the C ABI (ffi)")?;
+    let out_dir = root.join("target/tmp/c-replay");
+    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    let exe = out_dir.join("replay");
+    let cc = a.cc.clone().or_else(|| std::env::var("CC").ok()).unwrap_or_else(|| "cc".into());
+    run(
+        Command::new(&cc)
+            .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2"])
+            .arg("-I")
+            .arg(ffi.join("include"))
+            .arg(ffi.join("tests/replay.c"))
+            .arg(ffi.join("tests/dauphin_tables.c"))
+            .arg(ffi.join("target/release/libvrs_monitor_ffi.a"))
+            .args(["-lm", "-o"])
+            .arg(&exe),
+        &format!("compiling ffi/tests/replay.c with {cc}"),
+    )?;
+    // The canned profile as hex bit patterns.
+    let mut input = String::new();
+    for i in 0..canned::LEN {
+        let (_, dt, s) = canned::sample(i);
+        let (thrust, mass, lf) = match s.thrust {
+            Thrust::Newtons(t) => (t, 0.0, 0.0),
+            Thrust::Weight { mass_kg, load_factor } => (0.0, mass_kg, load_factor),
+        };
+        let row = [dt, s.vx_m_s, s.vz_m_s, thrust, mass, lf, s.density_kg_m3, s.rotor_speed_rad_s];
+        input.push_str(&row.iter().map(|v| hex(*v)).collect::<Vec<_>>().join(" "));
+        input.push('\n');
+    }
+    let mut child = Command::new(&exe)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+    child.stdin.take().ok_or("no stdin")?.write_all(input.as_bytes()).map_err(|e| e.to_string())?;
+    let out = child.wait_with_output().map_err(|e| e.to_string())?;
+    if !out.status.success() {
+        return Err(format!("the C replay failed: {}", String::from_utf8_lossy(&out.stderr)));
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    // The Rust monitor with the same configuration and tables.
+    let c = MonitorConfig::DAUPHIN;
+    let model = c.model.rvm().copied().ok_or("RVM")?;
+    let tables: &'static _ = Box::leak(Box::new(crate::science::emit_tables::compute(&c.rotor, model, c.ct_range())?));
+    let mut m = RvmMonitor::from_tables(c, tables).map_err(|e| e.to_string())?;
+    let (mut lines, mut mismatches) = (0usize, Vec::new());
+    for (i, line) in text.lines().enumerate() {
+        let (_, dt, s) = canned::sample(i);
+        let o = m.update(dt, &s);
+        let none = f32::NAN;
+        let want = format!(
+            "{} {} {} {} {} {} {} {}",
+            o.level as u8,
+            o.raw_level as u8,
+            o.input_flags.bits(),
+            hex(o.criteria.warning.nu),
+            hex(o.criteria.caution.nu),
+            hex(o.criteria.caution.descent_margin_m_s.unwrap_or(none)),
+            hex(o.criteria.warning.descent_margin_m_s.unwrap_or(none)),
+            hex(o.eta)
+        );
+        if line.trim() != want {
+            mismatches.push(format!("sample {i}: C `{line}`, Rust `{want}`"));
+        }
+        lines += 1;
+    }
+    if lines != canned::LEN {
+        return Err(format!("the C replay printed {lines} of {} samples", canned::LEN));
+    }
+    println!(
+        "c-replay: {} samples through the C ABI ({cc}, ffi/tests/replay.c): {}",
+        lines,
+        if mismatches.is_empty() { "every output bit-identical to the Rust monitor" } else { "MISMATCH" }
+    );
+    for m in mismatches.iter().take(10) {
+        println!("  {m}");
+    }
+    Ok(if mismatches.is_empty() { 0 } else { 1 })
+}
