@@ -19,8 +19,9 @@
 //! - [`bemt`]: the paper's full blade-element model, beside the rest (ground studies only).
 //!
 //! ## Public API
-//! - Firmware: the façade re-exported here ([`Monitor`], [`RvmMonitor`], [`MonitorConfig`],
-//!   [`Inputs`], [`Outputs`], [`AlertLevel`], [`Status`]) and [`monitor`]'s types.
+//! - Firmware: the façade re-exported here ([`Monitor`], [`RvmMonitor`], [`CyclicMonitor`] —
+//!   the under-3 000-instruction update —, [`MonitorConfig`], [`Inputs`], [`Outputs`],
+//!   [`AlertLevel`], [`Status`]) and [`monitor`]'s types; C firmware uses `ffi/`.
 //! - Ground tools (host-sim, the studies): [`inflow`] (the one model choice
 //!   [`inflow::models::Model`] and every model), [`stability`], [`rotor`], [`bemt`], [`tables`]
 //!   (checked against the generator by the tests) and [`support`]'s limits, flags and square
@@ -43,7 +44,8 @@
 //!   fixed number of safeguarded Newton steps continued from the previous sample's roots,
 //!   [`inflow::rvm::RingVortexModel::track`], [`inflow::momentum::track`]; no early exits); its criteria carry
 //!   [`Status::TRACKING`] until the tracked roots settle. Firmware that needs only the RVM uses
-//!   [`RvmMonitor`], which links no comparison model.
+//!   [`RvmMonitor`], which links no comparison model, or [`CyclicMonitor`], which spreads the
+//!   tracking over a five-sample cycle (the verdict every sample; the criteria lag).
 //! - **Units**: SI at the API; non-dimensional quantities named as in MODEL.md (`eta` = V_z/V_h,
 //!   positive in climb; `mu_bar` = V_x/V_h; `nu` = V_i/V_h, positive down through the disk).
 //! - **MSRV**: Rust 1.95 (the only toolchain tested).
@@ -60,7 +62,7 @@ pub mod support;
 pub mod tables;
 
 pub use monitor::alert::AlertLevel;
-pub use monitor::{Inputs, Monitor, MonitorConfig, Outputs, RvmMonitor};
+pub use monitor::{CyclicMonitor, Inputs, Monitor, MonitorConfig, Outputs, RvmMonitor};
 pub use support::status::Status;
 
 /// The README's Rust examples, compiled and run as doctests.

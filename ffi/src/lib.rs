@@ -1,9 +1,10 @@
 //! # vrs-monitor's C ABI
 //!
-//! The Dauphin-class monitor for C and C++ firmware: caller-owned storage (no heap), a
-//! configuration struct checked once with an error code and the field it names, boundary tables
-//! generated on the ground (`host-sim boundary --emit c`) and checked by CRC-32, and an update
-//! that takes plain C structs and returns one. The header `include/vrs_monitor.h` is generated
+//! vrs-monitor's `CyclicMonitor` (the update under 3 000 instructions on a Cortex-M4F: the
+//! verdict every sample, the inflow criteria on a five-sample cycle) for C and C++ firmware:
+//! caller-owned storage (no heap), a configuration struct checked once with an error code and
+//! the field it names, boundary tables generated on the ground (`host-sim boundary --emit c`)
+//! and checked by CRC-32, and an update that takes plain C structs and returns one. The header `include/vrs_monitor.h` is generated
 //! from this file by cbindgen (`cargo run --release -p host-sim -- c-header`).
 //!
 //! Contract: no function panics or allocates; a null pointer is answered with an error code
@@ -17,12 +18,12 @@
 use core::mem::{align_of, size_of};
 use vrs_monitor::inflow::models::Model;
 use vrs_monitor::inflow::params::{ParamError, RvmConstants};
+use vrs_monitor::monitor::CyclicMonitor;
 use vrs_monitor::monitor::{
     AlertLevel, BoundaryTables, ConfigError, Criterion, Hysteresis, Inputs, MonitorConfig, OperatingRange, Outputs,
     Thrust,
 };
 use vrs_monitor::rotor::Rotor;
-use vrs_monitor::RvmMonitor;
 
 /// 64-bit words of caller-owned storage a monitor needs (its 512-byte state budget).
 pub const VRS_MONITOR_STORAGE_WORDS: usize = 64;
@@ -44,8 +45,8 @@ pub struct VrsMonitor {
 }
 
 const MAGIC: u64 = 0x5652_534D_4F4E_0001; // "VRSMON", version 1
-const _: () = assert!(size_of::<RvmMonitor>() <= 8 * VRS_MONITOR_STORAGE_WORDS, "storage too small");
-const _: () = assert!(align_of::<RvmMonitor>() <= 8, "storage under-aligned");
+const _: () = assert!(size_of::<CyclicMonitor>() <= 8 * VRS_MONITOR_STORAGE_WORDS, "storage too small");
+const _: () = assert!(align_of::<CyclicMonitor>() <= 8, "storage under-aligned");
 
 /// The configuration (SI units; see vrs_monitor::MonitorConfig).
 #[repr(C)]
@@ -307,11 +308,11 @@ pub unsafe extern "C" fn vrs_monitor_init(
     let Some(t) = t else {
         return VrsInitCode::NullPointer;
     };
-    match RvmMonitor::from_tables(self::config(c), t) {
+    match CyclicMonitor::from_tables(self::config(c), t) {
         Ok(mon) => {
             // SAFETY: the storage is 8-aligned and large enough (asserted at compile time);
             // writing a value over bytes that hold no live object drops nothing.
-            unsafe { m.storage.as_mut_ptr().cast::<RvmMonitor>().write(mon) };
+            unsafe { m.storage.as_mut_ptr().cast::<CyclicMonitor>().write(mon) };
             m.initialised = MAGIC;
             VrsInitCode::Ok
         }
@@ -426,7 +427,7 @@ pub unsafe extern "C" fn vrs_monitor_update(
     }
     // SAFETY: the magic value is written only after a monitor was written into the storage,
     // which is aligned and large enough for it; nothing else writes the storage.
-    let mon = unsafe { &mut *m.storage.as_mut_ptr().cast::<RvmMonitor>() };
+    let mon = unsafe { &mut *m.storage.as_mut_ptr().cast::<CyclicMonitor>() };
     outputs(&mon.update(dt_s, &self::inputs(i)))
 }
 

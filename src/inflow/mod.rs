@@ -206,6 +206,38 @@ impl InflowSolution {
     }
 }
 
+/// The part of an [`InflowSolution`] the heave derivative (M7) and the monitor's criteria use.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct InflowState {
+    /// η used.
+    pub eta: f32,
+    /// |μ̄| used.
+    pub mu_bar: f32,
+    /// ν.
+    pub nu: f32,
+    /// ∂ν/∂η.
+    pub nu_eta: f32,
+    /// ∂ν/∂μ̄.
+    pub nu_mu: f32,
+    /// Flags.
+    pub status: Status,
+}
+
+impl InflowSolution {
+    /// The part the heave derivative and the criteria use.
+    pub fn state(&self) -> InflowState {
+        InflowState {
+            eta: self.eta,
+            mu_bar: self.mu_bar,
+            nu: self.nu,
+            nu_eta: self.nu_eta,
+            nu_mu: self.nu_mu,
+            status: self.status,
+        }
+    }
+}
+
 /// A steady inflow model: ν(η, μ̄, C_T) with its derivatives (MODEL.md §2–3).
 pub trait InflowModel {
     /// Solves at a checked point; `choice` picks the branch where the model has several roots.

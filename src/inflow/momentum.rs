@@ -102,11 +102,12 @@ impl MassFlowEquation {
         let a = eta * inv_aug;
         let c = a * a + mu * mu;
         let mut hi = helicopter_branch(eta);
-        if c > 0.0 {
-            let cap = 1.0 / crate::support::math::sqrt(c);
-            if cap < hi {
-                hi = cap;
-            }
+        // Computed for every c, the same work at hover as elsewhere: c = 0 (hover, where
+        // `sqrtf` would take its fast exit) is raised to the smallest normal number, whose cap
+        // 9e18 never binds, as an infinite one would not.
+        let cap = 1.0 / crate::support::math::sqrt(c.max(f32::MIN_POSITIVE));
+        if cap < hi {
+            hi = cap;
         }
         MassFlowEquation { eta, mu, inv_aug, a, c, hi }
     }
@@ -167,25 +168,25 @@ pub fn track(mass_flow: MassFlow, eta: f32, mu_bar: f32, prev: f32) -> MomentumS
     let Some((eq, status)) = MassFlowEquation::checked(mass_flow, eta, mu_bar) else {
         return MomentumSolution::UNUSABLE;
     };
-    track_equation(&eq, status, prev)
+    track_equation::<TRACK_STEPS>(&eq, status, prev)
 }
 
-/// [`track`] at η and |μ̄| already checked (as [`solve_checked`]).
-pub(crate) fn track_checked(mass_flow: MassFlow, eta: f32, mu: f32, prev: f32) -> MomentumSolution {
-    track_equation(&MassFlowEquation::new(mass_flow, eta, mu), Status::OK, prev)
+/// [`track`] at η and |μ̄| already checked (as [`solve_checked`]), with `STEPS` Newton steps.
+pub(crate) fn track_checked<const STEPS: u8>(mass_flow: MassFlow, eta: f32, mu: f32, prev: f32) -> MomentumSolution {
+    track_equation::<STEPS>(&MassFlowEquation::new(mass_flow, eta, mu), Status::OK, prev)
 }
 
-fn track_equation(eq: &MassFlowEquation, status: Status, prev: f32) -> MomentumSolution {
+fn track_equation<const STEPS: u8>(eq: &MassFlowEquation, status: Status, prev: f32) -> MomentumSolution {
     let mut x = if prev.is_finite() { limits::clamp(prev, 0.0, eq.hi) } else { eq.hi };
     let mut step = 0.0;
-    for _ in 0..TRACK_STEPS {
+    for _ in 0..STEPS {
         let (h, dh) = eq.h(x);
         let next = crate::support::solver::safeguarded_step(x, h, dh, 0.0, eq.hi);
         step = libm::fabsf(next - x);
         x = next;
     }
     let settled = step <= crate::inflow::TRACK_TOLERANCE * x;
-    eq.solution(x, TRACK_STEPS, status.with_if(Status::TRACKING, !settled))
+    eq.solution(x, STEPS, status.with_if(Status::TRACKING, !settled))
 }
 
 /// (P1) on the windmill branch: the smallest positive root of h(ν) = ν²((ν + η)² + μ̄²) − 1

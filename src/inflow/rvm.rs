@@ -16,7 +16,7 @@ use crate::inflow::params::{ParamError, RvmConfig};
 use crate::inflow::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
 use crate::inflow::MAX_RINGS;
 use crate::inflow::{
-    CheckedPoint, FlightPoint, InflowModel, InflowSolution, Iterations, Ring, RootChoice, TRACK_TOLERANCE,
+    CheckedPoint, FlightPoint, InflowModel, InflowSolution, InflowState, Iterations, Ring, RootChoice, TRACK_TOLERANCE,
 };
 use crate::support::limits;
 use crate::support::solver::bracketed_newton;
@@ -68,6 +68,23 @@ struct RingSum {
     /// The η and μ̄ it was evaluated at.
     eta: f32,
     mu: f32,
+}
+
+/// A ring sum S = Σ k_ring being added up ring by ring ([`RingVortexModel::add_ring`]), with
+/// ∂S/∂ν, ∂S/∂η, ∂S/∂μ̄ and whether a ring left the tabulated domain.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct PartialSum {
+    /// S.
+    pub sum: f32,
+    /// ∂S/∂ν.
+    pub d_nu: f32,
+    /// ∂S/∂η.
+    pub d_eta: f32,
+    /// ∂S/∂μ̄.
+    pub d_mu: f32,
+    /// A ring lay outside the table.
+    pub outside: bool,
 }
 
 /// The ring vortex model, configured and validated.
@@ -149,6 +166,101 @@ impl RingVortexModel {
         out
     }
 
+    /// Adds ring `m`'s term of the ring sum at ν = `x` and `point` to `acc` (S, ∂S/∂ν, ∂S/∂η,
+    /// ∂S/∂μ̄ and the domain flag, as [`RingVortexModel::track`] sums them): the unit of work
+    /// of a caller that spreads one tracking step over several samples.
+    pub fn add_ring(&self, acc: &mut PartialSum, m: usize, x: f32, point: &CheckedPoint, spacing: f32) {
+        let (core, age) = (self.config.constants.core_radius, self.config.constants.in_plane_age_offset);
+        let nu_ver = vertical_convection(x, point.eta(), self.conv_slope);
+        let (px, z) = ring_position(m, spacing, point.mu_bar(), nu_ver, age);
+        let k = k_ring(px, z, core);
+        let dz = spacing * m as f32;
+        let dx = spacing * (m as f32 - age);
+        acc.sum += k.value;
+        acc.d_nu += k.d_b * dz;
+        acc.d_eta += k.d_b * dz * self.conv_slope;
+        acc.d_mu += k.d_a * dx;
+        acc.outside |= k.outside;
+    }
+
+    /// The ring spacing s of (M1) at C_T = `ct` for this rotor and constants.
+    pub fn spacing(&self, ct: f32) -> f32 {
+        ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor)
+    }
+
+    /// Where a tracking step with `rings` rings starts: `prev_nu` (NaN: ν0) clamped into the
+    /// root's bracket for the baseline `base` and offset `offset`.
+    pub fn step_start(&self, rings: u8, prev_nu: f32, base: &MomentumSolution, offset: &StrengthOffset) -> f32 {
+        let (lo, hi) = self.bracket_for(rings, base.nu, offset.delta);
+        limits::clamp(if prev_nu.is_finite() { prev_nu } else { base.nu }, lo, hi)
+    }
+
+    /// The tracking step of [`RingVortexModel::track`] with `rings` rings from `x`, given the
+    /// ring sum `acc` at `x` (summed by [`RingVortexModel::add_ring`] over rings 1 ..= `rings`,
+    /// at `point`) and the baseline and offset at `point` (the rings are not returned).
+    pub fn finish_step(
+        &self,
+        rings: u8,
+        x: f32,
+        acc: &PartialSum,
+        point: &CheckedPoint,
+        base: &MomentumSolution,
+        offset: &StrengthOffset,
+    ) -> InflowState {
+        let status = point.status() | base.status;
+        let s = RingSum {
+            sum: acc.sum,
+            d_nu: acc.d_nu,
+            d_eta: acc.d_eta,
+            d_mu: acc.d_mu,
+            outside: acc.outside,
+            rings: [Ring::default(); MAX_RINGS],
+            eta: point.eta(),
+            mu: point.mu_bar(),
+        };
+        let (nu, f_nu, settled) = self.newton_step(rings, x, &s, base, offset);
+        let (nu_eta, nu_mu) = self.slopes(x, f_nu, &s, base, offset);
+        let status = status.with_if(Status::TRACKING, !settled).with_if(Status::TABLE_DOMAIN_LEFT, s.outside);
+        InflowState { eta: s.eta, mu_bar: s.mu, nu, nu_eta, nu_mu, status }
+    }
+
+    /// The safeguarded Newton step of (M3) with `rings` rings from `x`, ring sum `s` at `x`:
+    /// (ν after the step, F'(x), whether the step was below [`TRACK_TOLERANCE`] · ν).
+    fn newton_step(
+        &self,
+        rings: u8,
+        x: f32,
+        s: &RingSum,
+        base: &MomentumSolution,
+        offset: &StrengthOffset,
+    ) -> (f32, f32, bool) {
+        let kg = self.config.constants.k_gamma;
+        let (nu0, delta) = (base.nu, offset.delta);
+        let (lo, hi) = self.bracket_for(rings, nu0, delta);
+        let f = x * (1.0 - kg * s.sum) - nu0 - kg * delta * s.sum;
+        let f_nu = 1.0 - kg * s.sum - kg * (x + delta) * s.d_nu;
+        let nu = crate::support::solver::safeguarded_step(x, f, f_nu, lo, hi);
+        (nu, f_nu, libm::fabsf(nu - x) <= TRACK_TOLERANCE * nu)
+    }
+
+    /// One safeguarded Newton step of (M3) with `rings` rings from `x`, ring sum `s` at `x`.
+    fn step_from(
+        &self,
+        rings: u8,
+        x: f32,
+        s: &RingSum,
+        base: &MomentumSolution,
+        offset: &StrengthOffset,
+        status: Status,
+    ) -> InflowSolution {
+        let (nu, f_nu, settled) = self.newton_step(rings, x, s, base, offset);
+        let iterations = Iterations { momentum: base.iterations, rings: 1, scanned: false };
+        let mut out =
+            self.with_slopes(nu, x, f_nu, s, base, offset, iterations, status.with_if(Status::TRACKING, !settled));
+        out.ring_count = rings;
+        out
+    }
+
     /// F(ν) = ν (1 − k_Γ S(ν)) − ν0 − k_Γ δ S(ν) (M3 with M9) and F'(ν) (with `FULL`, the
     /// whole ring sum too).
     #[allow(clippy::too_many_arguments)]
@@ -179,8 +291,13 @@ impl RingVortexModel {
     /// The root's bracket: ν = (ν0 + k_Γ δ S) / (1 − k_Γ S) rises with S (ν0 + δ > 0), so the
     /// table's bounds on S give it.
     fn bracket(&self, nu0: f32, delta: f32) -> (f32, f32) {
+        self.bracket_for(self.config.rings, nu0, delta)
+    }
+
+    /// [`RingVortexModel::bracket`] for `rings` rings.
+    fn bracket_for(&self, rings: u8, nu0: f32, delta: f32) -> (f32, f32) {
         let kg = self.config.constants.k_gamma;
-        let n = f32::from(self.config.rings);
+        let n = f32::from(rings);
         let at = |k: f32| (nu0 + kg * delta * n * k) / (1.0 - kg * n * k);
         (at(self.k_min), at(self.k_max))
     }
@@ -279,8 +396,14 @@ impl RingVortexModel {
         prev_nu0: f32,
         prev_axial: f32,
     ) -> (MomentumSolution, MomentumSolution, StrengthOffset) {
-        let base = momentum::track_checked(MassFlow::Augmented, point.eta(), point.mu_bar(), prev_nu0);
-        let axial = momentum::track_checked(MassFlow::Augmented, point.eta(), 0.0, prev_axial);
+        let base = momentum::track_checked::<{ momentum::TRACK_STEPS }>(
+            MassFlow::Augmented,
+            point.eta(),
+            point.mu_bar(),
+            prev_nu0,
+        );
+        let axial =
+            momentum::track_checked::<{ momentum::TRACK_STEPS }>(MassFlow::Augmented, point.eta(), 0.0, prev_axial);
         let offset = self.strength_offset(&base, &axial);
         (MomentumSolution { status: base.status | axial.status, ..base }, axial, offset)
     }
@@ -309,16 +432,10 @@ impl RingVortexModel {
         if status.is_unusable() {
             return InflowSolution::unusable(self.config.rings);
         }
-        let (eta, mu, ct) = (point.eta(), point.mu_bar(), point.ct());
-        let nu0 = base.nu;
-        let spacing = ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor);
-        let (lo, hi) = self.bracket(nu0, offset.delta);
-        let x = limits::clamp(if prev_nu.is_finite() { prev_nu } else { nu0 }, lo, hi);
-        let (f, f_nu, s) = self.residual::<true>(x, nu0, offset.delta, eta, mu, spacing);
-        let nu = crate::support::solver::safeguarded_step(x, f, f_nu, lo, hi);
-        let settled = libm::fabsf(nu - x) <= TRACK_TOLERANCE * nu;
-        let iterations = Iterations { momentum: base.iterations, rings: 1, scanned: false };
-        self.with_slopes(nu, x, f_nu, &s, base, offset, iterations, status.with_if(Status::TRACKING, !settled))
+        let spacing = self.spacing(point.ct());
+        let x = self.step_start(self.config.rings, prev_nu, base, offset);
+        let s = self.ring_sum::<true>(x, point.eta(), point.mu_bar(), spacing);
+        self.step_from(self.config.rings, x, &s, base, offset, status)
     }
 
     /// The solution with root (or latest iterate) `nu`, its slopes ν_η, ν_μ from the implicit
@@ -337,10 +454,7 @@ impl RingVortexModel {
         status: Status,
     ) -> InflowSolution {
         let kg = self.config.constants.k_gamma;
-        let f_nu = if libm::fabsf(f_nu) < 1e-6 { 1e-6 } else { f_nu };
-        let g = x + offset.delta;
-        let f_eta = -kg * g * s.d_eta - kg * s.sum * offset.d_eta - base.nu_eta;
-        let f_mu = -kg * g * s.d_mu - kg * s.sum * offset.d_mu - base.nu_mu;
+        let (nu_eta, nu_mu) = self.slopes(x, f_nu, s, base, offset);
         InflowSolution {
             eta: s.eta,
             mu_bar: s.mu,
@@ -348,13 +462,24 @@ impl RingVortexModel {
             nu0: base.nu,
             strength: kg * (nu + offset.delta),
             eta_plus_nu: s.eta + nu,
-            nu_eta: -f_eta / f_nu,
-            nu_mu: -f_mu / f_nu,
+            nu_eta,
+            nu_mu,
             rings: s.rings,
             ring_count: self.config.rings,
             iterations,
             status: status.with_if(Status::TABLE_DOMAIN_LEFT, s.outside),
         }
+    }
+
+    /// ν_η and ν_μ from the implicit derivatives of F(ν, η, μ̄) = ν − ν0(η, μ̄) − k_Γ (ν + δ(η, μ̄)) S
+    /// = 0 at `x` (F'(x) = `f_nu`, ring sum `s`).
+    fn slopes(&self, x: f32, f_nu: f32, s: &RingSum, base: &MomentumSolution, offset: &StrengthOffset) -> (f32, f32) {
+        let kg = self.config.constants.k_gamma;
+        let f_nu = if libm::fabsf(f_nu) < 1e-6 { 1e-6 } else { f_nu };
+        let g = x + offset.delta;
+        let f_eta = -kg * g * s.d_eta - kg * s.sum * offset.d_eta - base.nu_eta;
+        let f_mu = -kg * g * s.d_mu - kg * s.sum * offset.d_mu - base.nu_mu;
+        (-f_eta / f_nu, -f_mu / f_nu)
     }
 
     /// Bounds over ν ∈ [lo, hi] of S = Σ k_ring (min, max) and of Σ |∂k/∂ν| = Σ |∂k/∂z| s m:

@@ -11,6 +11,9 @@ use crate::rotor::Rotor;
 use crate::stability::boundary::{RegionTable, BOUNDARY_NODES};
 use crate::support::crc::Crc32;
 
+/// Stages of [`BoundaryTables::blend_stage`].
+pub const BLEND_STAGES: u8 = 5;
+
 /// C_T nodes of ground-generated tables, uniform in sqrt(C_T) (the ring spacing's variable,
 /// (M1)) between the range's ends.
 pub const CT_NODES: usize = 8;
@@ -184,40 +187,74 @@ impl BoundaryTables {
         Ok(())
     }
 
-    /// The Warning and Caution tables at `ct`, interpolated linearly in C_T between the two
-    /// nodes around it, node by node (each table's nodes sit at the same fractions of its μ̄
-    /// range, so the blend moves the closing point too); clamped to the end nodes outside the
-    /// span (the second value says so). A region empty at either node is taken from the nearer
-    /// node. Fixed cost.
-    pub fn at(&self, ct: f32) -> (Criteria<RegionTable>, bool) {
-        let outside = !(ct >= self.ct[0] && ct <= self.ct[CT_NODES - 1]);
-        // The interval: the last node ≤ ct (0 below the span; NaN → 0).
+    /// Whether `ct` lies outside the tables' span.
+    pub fn outside(&self, ct: f32) -> bool {
+        !(ct >= self.ct[0] && ct <= self.ct[CT_NODES - 1])
+    }
+
+    /// The node interval around `ct` (the last node ≤ `ct`; 0 below the span, NaN → 0) and the
+    /// fraction across it, clamped to [0, 1].
+    fn interval(&self, ct: f32) -> (usize, f32) {
         let mut i = 0;
         for k in 1..CT_NODES - 1 {
             if self.ct[k] <= ct {
                 i = k;
             }
         }
-        let (a, b) = (self.ct[i], self.ct[i + 1]);
+        let a = self.ct.get(i).copied().unwrap_or(f32::NAN);
+        let b = self.ct.get(i + 1).copied().unwrap_or(a);
         let f = crate::support::limits::clamp((ct - a) / (b - a), 0.0, 1.0);
-        let f = if f.is_nan() { 0.0 } else { f };
-        let blend = |p: &RegionTable, q: &RegionTable| {
+        (i, if f.is_nan() { 0.0 } else { f })
+    }
+
+    /// One of the [`BLEND_STAGES`] stages of [`BoundaryTables::at`] at `ct`, written into
+    /// `current`: stage 0 the Warning η_entry nodes, 1 its η_exit, 2 and 3 the Caution's, 4 the
+    /// ranges and flags. The monitor runs one stage per sample, so the boundary follows C_T
+    /// with a lag of up to two cycles and each sample does the same work. Fixed cost.
+    pub fn blend_stage(&self, ct: f32, stage: u8, current: &mut Criteria<RegionTable>) {
+        let (i, f) = self.interval(ct);
+        let pick = |t: &[RegionTable; CT_NODES]| (t[i], t[(i + 1).min(CT_NODES - 1)]);
+        let ((pw, qw), (pc, qc)) = (pick(&self.warning), pick(&self.caution));
+        let lerp = |p: &RegionTable, q: &RegionTable, a: &[f32; BOUNDARY_NODES], b: &[f32; BOUNDARY_NODES]| {
+            let nearer = if f < 0.5 { a } else { b };
+            let blended: [f32; BOUNDARY_NODES] = core::array::from_fn(|n| a[n] + (b[n] - a[n]) * f);
             if p.empty || q.empty {
-                return if f < 0.5 { *p } else { *q };
-            }
-            let lerp = |a: &[f32; BOUNDARY_NODES], b: &[f32; BOUNDARY_NODES]| -> [f32; BOUNDARY_NODES] {
-                core::array::from_fn(|n| a[n] + (b[n] - a[n]) * f)
-            };
-            RegionTable {
-                mu_bar_max: p.mu_bar_max + (q.mu_bar_max - p.mu_bar_max) * f,
-                closes: p.closes && q.closes,
-                empty: false,
-                eta_entry: lerp(&p.eta_entry, &q.eta_entry),
-                eta_exit: lerp(&p.eta_exit, &q.eta_exit),
+                *nearer
+            } else {
+                blended
             }
         };
-        let warning = blend(&self.warning[i], &self.warning[i + 1]);
-        let caution = blend(&self.caution[i], &self.caution[i + 1]);
-        (Criteria { warning, caution }, outside)
+        let scalars = |p: &RegionTable, q: &RegionTable, into: &mut RegionTable| {
+            let nearer = if f < 0.5 { p } else { q };
+            if p.empty || q.empty {
+                (into.mu_bar_max, into.closes, into.empty) = (nearer.mu_bar_max, nearer.closes, nearer.empty);
+            } else {
+                into.mu_bar_max = p.mu_bar_max + (q.mu_bar_max - p.mu_bar_max) * f;
+                (into.closes, into.empty) = (p.closes && q.closes, false);
+            }
+        };
+        match stage {
+            0 => current.warning.eta_entry = lerp(&pw, &qw, &pw.eta_entry, &qw.eta_entry),
+            1 => current.warning.eta_exit = lerp(&pw, &qw, &pw.eta_exit, &qw.eta_exit),
+            2 => current.caution.eta_entry = lerp(&pc, &qc, &pc.eta_entry, &qc.eta_entry),
+            3 => current.caution.eta_exit = lerp(&pc, &qc, &pc.eta_exit, &qc.eta_exit),
+            _ => {
+                scalars(&pw, &qw, &mut current.warning);
+                scalars(&pc, &qc, &mut current.caution);
+            }
+        }
+    }
+
+    /// The Warning and Caution tables at `ct`, interpolated linearly in C_T between the two
+    /// nodes around it, node by node (each table's nodes sit at the same fractions of its μ̄
+    /// range, so the blend moves the closing point too); clamped to the end nodes outside the
+    /// span (the second value says so). A region empty at either node is taken from the nearer
+    /// node.
+    pub fn at(&self, ct: f32) -> (Criteria<RegionTable>, bool) {
+        let mut t = Criteria { warning: RegionTable::EMPTY, caution: RegionTable::EMPTY };
+        for stage in 0..BLEND_STAGES {
+            self.blend_stage(ct, stage, &mut t);
+        }
+        (t, self.outside(ct))
     }
 }

@@ -29,14 +29,14 @@ pub use crate::monitor::boundaries::{BoundaryTables, TablesError};
 pub use crate::monitor::config::{ConfigError, MonitorConfig, OperatingRange, HOVER_CLEARANCE_ETA};
 pub use crate::monitor::inputs::{input_range, InputFlags, Inputs, Thrust};
 pub use crate::monitor::outputs::{Criteria, Criterion, Outputs};
-pub use crate::monitor::tracker::{AnyTracker, RvmTracker, Tracker};
+pub use crate::monitor::tracker::{AnyTracker, CyclicTracker, RvmTracker, Tracker};
 
-use crate::inflow::{FlightPoint, InflowSolution};
+use crate::inflow::{FlightPoint, InflowState};
 use crate::monitor::alert::AlertLogic;
 use crate::monitor::config::check_clear_of_hover;
 use crate::rotor::Disk;
 use crate::stability::boundary::RegionTable;
-use crate::stability::heave_stability;
+use crate::stability::heave_stability_with;
 use crate::support::limits::{CT_MAX, CT_MIN};
 use crate::Status;
 
@@ -81,13 +81,44 @@ struct RunConstants {
 enum Boundaries {
     /// Computed at start-up for the nominal C_T.
     Nominal(Criteria<RegionTable>),
-    /// Generated on the ground across C_T (in flash), interpolated at each sample's C_T.
-    Ground(&'static BoundaryTables),
+    /// Generated on the ground across C_T (in flash), blended at the samples' C_T one stage
+    /// per sample ([`BoundaryTables::blend_stage`]): `current` at the C_T `ct` taken at
+    /// stage 0.
+    Ground {
+        /// The tables.
+        tables: &'static BoundaryTables,
+        /// The blend in use.
+        current: Criteria<RegionTable>,
+        /// C_T of the blend in progress.
+        ct: f32,
+        /// Next stage.
+        stage: u8,
+    },
+}
+
+impl Boundaries {
+    /// This sample's boundary: the nominal tables, or one more stage of the ground tables'
+    /// blend at the samples' C_T (and whether `ct` lies outside their span).
+    fn step(&mut self, ct: f32) -> (&Criteria<RegionTable>, bool) {
+        match self {
+            Boundaries::Nominal(b) => (b, false),
+            Boundaries::Ground { tables, current, ct: blend_ct, stage } => {
+                if *stage == 0 {
+                    *blend_ct = ct;
+                }
+                tables.blend_stage(*blend_ct, *stage, current);
+                *stage = (*stage + 1) % boundaries::BLEND_STAGES;
+                (current, tables.outside(ct))
+            }
+        }
+    }
 }
 
 const _: () = assert!(core::mem::size_of::<Monitor>() <= STATE_BUDGET_BYTES, "Monitor exceeds its 512-byte budget");
 const _: () =
     assert!(core::mem::size_of::<RvmMonitor>() <= STATE_BUDGET_BYTES, "RvmMonitor exceeds its 512-byte budget");
+const _: () =
+    assert!(core::mem::size_of::<CyclicMonitor>() <= STATE_BUDGET_BYTES, "CyclicMonitor exceeds its 512-byte budget");
 
 impl Monitor {
     /// Validates `config` (each error names the field and its range) and builds the N = 2 and
@@ -109,13 +140,25 @@ impl RvmMonitor {
     }
 }
 
-impl RvmMonitor {
-    /// As [`RvmMonitor::new_rvm`], with the boundary generated on the ground
-    /// (`host-sim boundary --emit rust|c`) instead of searched at start-up: checks the tables'
-    /// CRC-32 and that they are for this rotor and these RVM constants and cover
-    /// [`MonitorConfig::ct_range`] ([`ConfigError::Tables`] otherwise). At each sample the
-    /// boundary is interpolated at the sample's C_T.
-    pub fn from_tables(config: MonitorConfig, tables: &'static BoundaryTables) -> Result<RvmMonitor, ConfigError> {
+/// The RVM monitor of the 3 000-instruction update: the criteria on a five-sample cycle
+/// ([`CyclicTracker`]; the verdict every sample as with the others). For firmware, with
+/// [`Monitor::from_tables`].
+pub type CyclicMonitor = Monitor<CyclicTracker>;
+
+impl CyclicMonitor {
+    /// As [`Monitor::new`], for the RVM only, with the criteria on [`CyclicTracker`]'s cycle.
+    pub fn new_cyclic(config: MonitorConfig) -> Result<CyclicMonitor, ConfigError> {
+        Monitor::build(config)
+    }
+}
+
+impl<T: Tracker> Monitor<T> {
+    /// A monitor whose boundary was generated on the ground (`host-sim boundary --emit
+    /// rust|c`) instead of searched at start-up: checks the tables' CRC-32 and that they are
+    /// for this rotor and these RVM constants and cover [`MonitorConfig::ct_range`]
+    /// ([`ConfigError::Tables`] otherwise). At each sample the boundary is interpolated at the
+    /// sample's C_T.
+    pub fn from_tables(config: MonitorConfig, tables: &'static BoundaryTables) -> Result<Self, ConfigError> {
         let ct = config.validate()?;
         let Some(constants) = config.model.rvm() else {
             return Err(ConfigError::Tables(TablesError::ModelMismatch));
@@ -131,12 +174,11 @@ impl RvmMonitor {
             check_clear_of_hover(w)?;
             check_clear_of_hover(c)?;
         }
-        let tracker = RvmTracker::new(&config.model, config.rotor.blades)?;
-        Ok(Monitor::assemble(&config, ct, tracker, Boundaries::Ground(tables)))
+        let tracker = T::new(&config.model, config.rotor.blades)?;
+        let current = tables.at(ct).0;
+        Ok(Monitor::assemble(&config, ct, tracker, Boundaries::Ground { tables, current, ct, stage: 0 }))
     }
-}
 
-impl<T: Tracker> Monitor<T> {
     fn build(config: MonitorConfig) -> Result<Self, ConfigError> {
         let ct = config.validate()?;
         let tracker = T::new(&config.model, config.rotor.blades)?;
@@ -169,7 +211,7 @@ impl<T: Tracker> Monitor<T> {
     pub fn boundaries_at(&self, ct: f32) -> (Criteria<RegionTable>, bool) {
         match self.boundaries {
             Boundaries::Nominal(b) => (b, false),
-            Boundaries::Ground(t) => t.at(ct),
+            Boundaries::Ground { tables, .. } => tables.at(ct),
         }
     }
 
@@ -211,37 +253,41 @@ impl<T: Tracker> Monitor<T> {
         let omega = inputs.rotor_speed_rad_s;
         let v_h = self.disk.hover_induced_velocity_m_s(thrust_n, rho);
         let ct = self.disk.thrust_coefficient(thrust_n, rho, omega);
-        let eta = inputs.vz_m_s / v_h;
-        let mu_bar = libm::fabsf(inputs.vx_m_s) / v_h;
+        let eta_raw = inputs.vz_m_s / v_h;
+        let mu_raw = libm::fabsf(inputs.vx_m_s) / v_h;
         let mass = match inputs.thrust {
             Thrust::Weight { mass_kg, .. } => mass_kg,
             Thrust::Newtons(_) => self.run.nominal_mass_kg,
         };
         // Finite inputs inside their ranges give a finite point; checked once here all the same.
-        let Ok(point) = (FlightPoint { eta, mu_bar, ct }).check() else {
+        let Ok(point) = (FlightPoint { eta: eta_raw, mu_bar: mu_raw, ct }).check() else {
             return self.unusable(dt, flags);
         };
         let s = self.tracker.evaluate(&point);
         flags.set(InputFlags::MODEL_INPUT_CLAMPED, point.status().contains(Status::INPUT_CLAMPED));
-        let (tables, ct_outside) = self.boundaries_at(ct);
+        let (tables, ct_outside) = self.boundaries.step(ct);
         flags.set(InputFlags::CT_OUTSIDE_TABLES, ct_outside);
         let (area, tip, sigma_a) = (self.disk.area_m2, self.disk.tip_speed_m_s(omega), self.disk.sigma_a);
-        let criterion = |s: &InflowSolution, table: &RegionTable| {
-            let h = heave_stability(rho, area, tip, sigma_a, ct, mass, s);
+        // The verdict and the margins at this sample's point; the inflow criteria from the
+        // tracker's solution (a few samples old with `CyclicTracker`).
+        let (eta, mu_bar) = (point.eta(), point.mu_bar());
+        let root_2ct = crate::support::math::sqrt(2.0 * ct);
+        let criterion = |s: &InflowState, table: &RegionTable| {
+            let h = heave_stability_with(rho, area, tip, sigma_a, root_2ct, mass, s);
             // One interval lookup gives the verdict and both margins.
-            let p = table.position(s.mu_bar, s.eta);
-            let descent_margin_m_s = match p.interval {
-                Some((entry, exit)) if s.eta > exit => Some(if s.eta >= entry { (s.eta - entry) * v_h } else { 0.0 }),
-                _ => None,
-            };
+            let p = table.position(mu_bar, eta);
+            // The same work whether or not there is an interval (NaN bounds compare false).
+            let (entry, exit) = p.interval.unwrap_or((f32::NAN, f32::NAN));
+            let margin = if eta >= entry { (eta - entry) * v_h } else { 0.0 };
+            let descent_margin_m_s = (p.interval.is_some() & (eta > exit)).then_some(margin);
             Criterion {
                 nu: s.nu,
-                eta_plus_nu: s.eta_plus_nu,
+                eta_plus_nu: s.eta + s.nu,
                 one_plus_nu_eta: h.one_plus_nu_eta,
                 z_w_per_s: h.z_w_per_s,
                 inside: p.inside,
                 descent_margin_m_s,
-                forward_speed_to_exit_m_s: p.mu_bar_to_leave.map(|m| (m - s.mu_bar) * v_h),
+                forward_speed_to_exit_m_s: p.mu_bar_to_leave.map(|m| (m - mu_bar) * v_h),
                 status: s.status.with_if(Status::REGION_OPEN, p.inside && p.mu_bar_to_leave.is_none()),
             }
         };
@@ -265,8 +311,8 @@ impl<T: Tracker> Monitor<T> {
         Outputs {
             level: shown.level,
             raw_level: raw,
-            eta: s.warning.eta,
-            mu_bar: s.warning.mu_bar,
+            eta,
+            mu_bar,
             v_h_m_s: v_h,
             ct,
             criteria: Criteria { warning, caution },

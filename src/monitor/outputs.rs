@@ -62,18 +62,18 @@ impl Criterion {
     /// them a point inside `inner` counts as inside here too; the descent margin is the
     /// smaller of the two, the exit speed the larger.
     pub(crate) fn enclosing(mut self, inner: &Criterion) -> Criterion {
-        self.descent_margin_m_s = match (self.descent_margin_m_s, inner.descent_margin_m_s) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        };
-        if inner.inside {
-            self.inside = true;
-            self.forward_speed_to_exit_m_s = match (self.forward_speed_to_exit_m_s, inner.forward_speed_to_exit_m_s) {
-                (Some(a), Some(b)) => Some(a.max(b)),
-                _ => None,
-            };
-            self.status = self.status.with_if(Status::REGION_OPEN, inner.status.contains(Status::REGION_OPEN));
-        }
+        // With NaN for a missing value and the same work whatever is present: the smaller
+        // margin of those present (`min` ignores one NaN), the larger exit speed if both exist.
+        let nan = |v: Option<f32>| v.unwrap_or(f32::NAN);
+        let margin = nan(self.descent_margin_m_s).min(nan(inner.descent_margin_m_s));
+        self.descent_margin_m_s = (!margin.is_nan()).then_some(margin);
+        let (a, b) = (nan(self.forward_speed_to_exit_m_s), nan(inner.forward_speed_to_exit_m_s));
+        let exit = (!(a.is_nan() | b.is_nan())).then_some(a.max(b));
+        let open = self.status.with_if(Status::REGION_OPEN, inner.status.contains(Status::REGION_OPEN));
+        let i = inner.inside;
+        self.forward_speed_to_exit_m_s = if i { exit } else { self.forward_speed_to_exit_m_s };
+        self.status = if i { open } else { self.status };
+        self.inside |= i;
         self
     }
 }

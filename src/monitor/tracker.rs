@@ -5,9 +5,10 @@
 //! [`crate::RvmMonitor`] links no comparison model.
 
 use crate::inflow::models::{ConfiguredModel, Model};
+use crate::inflow::momentum::{self, MomentumSolution};
 use crate::inflow::params::RvmConfig;
-use crate::inflow::rvm::RingVortexModel;
-use crate::inflow::{CheckedPoint, InflowSolution, RootChoice};
+use crate::inflow::rvm::{PartialSum, RingVortexModel};
+use crate::inflow::{CheckedPoint, FlightPoint, InflowSolution, InflowState, RootChoice};
 use crate::monitor::config::ConfigError;
 use crate::monitor::outputs::Criteria;
 use crate::stability::boundary::RegionTable;
@@ -22,7 +23,7 @@ pub trait Tracker: Clone + core::fmt::Debug + Sized {
     fn boundaries(&self, sigma_a: f32, ct: f32) -> Result<Criteria<RegionTable>, ConfigError>;
     /// The Warning and Caution solutions at `point` (a comparison model gives its one
     /// solution for both).
-    fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowSolution>;
+    fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowState>;
 }
 
 /// The RVM with N = 2 (Warning) and N = 3 (Caution) rings on the fixed-cost path: the tracked
@@ -56,7 +57,7 @@ impl Tracker for RvmTracker {
         Ok(Criteria { warning, caution })
     }
 
-    fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowSolution> {
+    fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowState> {
         // Fixed cost: one tracked (P13) baseline at (η, μ̄) and one at (η, 0) for (M9), shared
         // by both ring counts (same constants), one ring step each.
         let (base, axial, offset) = self.models.warning.track_baseline(point, self.nu0, self.nu0_axial);
@@ -64,7 +65,7 @@ impl Tracker for RvmTracker {
         let caution = self.models.caution.track(point, self.nu.caution, &base, &offset);
         (self.nu0, self.nu0_axial) = (base.nu, axial.nu);
         self.nu = Criteria { warning: warning.nu, caution: caution.nu };
-        Criteria { warning, caution }
+        Criteria { warning: warning.state(), caution: caution.state() }
     }
 }
 
@@ -96,7 +97,7 @@ impl Tracker for AnyTracker {
         Ok(Criteria { warning: RegionTable::compute(&configured, sigma_a, ct), caution: RegionTable::EMPTY })
     }
 
-    fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowSolution> {
+    fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowState> {
         if let Model::Rvm(t) = &mut self.model {
             return t.evaluate(point);
         }
@@ -105,6 +106,149 @@ impl Tracker for AnyTracker {
             .solve_comparison(point, RootChoice::Near(self.prev_nu))
             .unwrap_or_else(InflowSolution::unusable_input);
         self.prev_nu = s.nu;
-        Criteria { warning: s, caution: s }
+        Criteria { warning: s.state(), caution: s.state() }
+    }
+}
+
+/// Steps of [`CyclicTracker`]'s cycle: (ring count, ring) whose k_ring the step looks up.
+/// The Caution count's three rings, then the Warning count's two; a count's Newton step
+/// completes at its last ring.
+const CYCLE: [(u8, usize); 5] = [(3, 1), (3, 2), (3, 3), (2, 1), (2, 2)];
+
+/// What a completed step leaves for the criteria until the next completes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+struct Completed {
+    nu: f32,
+    nu_eta: f32,
+    nu_mu: f32,
+    status: crate::Status,
+}
+
+/// The RVM with N = 2 and N = 3 on a five-sample cycle (issue #15's 3 000-instruction update):
+/// every sample does the same work — one (P13) Newton step (the baseline at (η, μ̄) and the
+/// axial one at (η, 0) by turns), one ring's k_ring lookup added to the sum of the step in
+/// progress, and one evaluation of that step — at the point frozen at the cycle's first sample.
+/// The N = 3 step completes at the third sample, the N = 2 step at the fifth
+/// ([`RingVortexModel::add_ring`], [`RingVortexModel::finish_step`]).
+///
+/// The cost: the criteria (ν, ν_η, Z_w) are those of the last completed step, at a point up to
+/// nine samples old (0.18 s at 50 Hz), and each count takes one Newton step per cycle, so they
+/// settle five times slower than with [`RvmTracker`] (flagged [`crate::Status::TRACKING`] until
+/// then); before a count's first step completes its criteria are the (P13) baseline's, flagged
+/// the same. The verdict and the margins do not depend on the tracker: they come from the
+/// boundary tables at the current sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct CyclicTracker {
+    /// The N = 2 model (N = 3 is the same with three rings).
+    model: RingVortexModel,
+    phase: u8,
+    /// The point of the cycle (frozen at its first sample) and its ring spacing.
+    point: CheckedPoint,
+    spacing: f32,
+    base: MomentumSolution,
+    axial: MomentumSolution,
+    /// Start of the step in progress and its ring sum so far.
+    x: f32,
+    acc: PartialSum,
+    /// The last completed steps (their ν is where the next step of that count starts).
+    done: Criteria<Completed>,
+    /// η and μ̄ of the completed steps' points.
+    done_at: (f32, f32),
+}
+
+impl Tracker for CyclicTracker {
+    fn new(model: &Model, blades: u8) -> Result<Self, ConfigError> {
+        let Model::Rvm(constants) = *model else {
+            return Err(ConfigError::ModelNotSupported);
+        };
+        let warning = RingVortexModel::new(RvmConfig { constants, rings: 2, blades })?;
+        warning.with_rings(3)?;
+        let none = Completed { nu: f32::NAN, nu_eta: f32::NAN, nu_mu: f32::NAN, status: crate::Status::TRACKING };
+        let Ok(point) = (FlightPoint { eta: 0.0, mu_bar: 0.0, ct: 0.005 }).check() else {
+            return Err(ConfigError::ModelNotSupported); // unreachable: a finite point
+        };
+        Ok(CyclicTracker {
+            model: warning,
+            phase: 0,
+            point,
+            spacing: 0.0,
+            base: MomentumSolution::UNUSABLE,
+            axial: MomentumSolution::UNUSABLE,
+            x: f32::NAN,
+            acc: PartialSum::default(),
+            done: Criteria { warning: none, caution: none },
+            done_at: (f32::NAN, f32::NAN),
+        })
+    }
+
+    fn boundaries(&self, sigma_a: f32, ct: f32) -> Result<Criteria<RegionTable>, ConfigError> {
+        let warning = RegionTable::compute(&self.model, sigma_a, ct);
+        let mut caution = RegionTable::compute(&self.model.with_rings(3)?, sigma_a, ct);
+        caution.enclose(&warning);
+        Ok(Criteria { warning, caution })
+    }
+
+    fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowState> {
+        // The same work at every sample: a (P13) step, the ring spacing, a step start, one
+        // ring, one step evaluation; only which of them is kept depends on the phase.
+        let phase = usize::from(self.phase) % CYCLE.len();
+        if phase == 0 {
+            self.point = *point;
+        }
+        let p = self.point;
+        self.spacing = self.model.spacing(p.ct());
+        // One (P13) step: the baseline at (η, μ̄) on even samples, the axial one on odd.
+        let aug = momentum::MassFlow::Augmented;
+        let even = phase.is_multiple_of(2);
+        let (prev, mu) = if even { (self.base.nu, p.mu_bar()) } else { (self.axial.nu, 0.0) };
+        let stepped = momentum::track_checked::<1>(aug, p.eta(), mu, prev);
+        if even {
+            self.base = stepped;
+        } else {
+            self.axial = stepped;
+        }
+        let offset = self.model.strength_offset(&self.base, &self.axial);
+        let base = MomentumSolution { status: self.base.status | self.axial.status, ..self.base };
+        let (rings, m) = CYCLE.get(phase).copied().unwrap_or((2, 1));
+        let caution = rings == 3;
+        let done = if caution { self.done.caution } else { self.done.warning };
+        let start = core::hint::black_box(self.model.step_start(rings, done.nu, &base, &offset));
+        if m == 1 {
+            self.x = start;
+            self.acc = PartialSum::default();
+        }
+        self.model.add_ring(&mut self.acc, m, self.x, &p, self.spacing);
+        let s = core::hint::black_box(self.model.finish_step(rings, self.x, &self.acc, &p, &base, &offset));
+        if usize::from(rings) == m {
+            let c = Completed { nu: s.nu, nu_eta: s.nu_eta, nu_mu: s.nu_mu, status: s.status };
+            if caution {
+                self.done.caution = c;
+            } else {
+                self.done.warning = c;
+            }
+            self.done_at = (p.eta(), p.mu_bar());
+        }
+        self.phase = ((phase + 1) % CYCLE.len()) as u8;
+        // The criteria: the completed steps', or the baseline's before the first.
+        let solution = |c: &Completed| {
+            if c.nu.is_finite() {
+                let (eta, mu_bar) = self.done_at;
+                InflowState { eta, mu_bar, nu: c.nu, nu_eta: c.nu_eta, nu_mu: c.nu_mu, status: c.status }
+            } else {
+                let b = &self.base;
+                let status = b.status.with(crate::Status::TRACKING) | point.status();
+                InflowState {
+                    eta: point.eta(),
+                    mu_bar: point.mu_bar(),
+                    nu: b.nu,
+                    nu_eta: b.nu_eta,
+                    nu_mu: b.nu_mu,
+                    status,
+                }
+            }
+        };
+        Criteria { warning: solution(&self.done.warning), caution: solution(&self.done.caution) }
     }
 }

@@ -212,8 +212,9 @@ impl RegionTable {
         let last = (BOUNDARY_NODES - 1) as f32;
         let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max * last } else { 0.0 };
         let u = if u > last { last } else { u };
-        // `as` saturates (NaN → 0): the index stays in range.
-        let i = libm::floorf(u) as usize;
+        // u ≥ 0, so truncation is the floor; `as` saturates (NaN → 0): the index stays in
+        // range. (No `floorf`: its cost depends on the value.)
+        let i = u as usize;
         let i = if i >= BOUNDARY_NODES - 1 { BOUNDARY_NODES - 2 } else { i };
         let f = u - i as f32;
         let lerp = |a: &[f32; BOUNDARY_NODES]| {
@@ -274,8 +275,9 @@ impl RegionTable {
     pub fn interval(&self, mu_bar: f32) -> Option<(f32, f32)> {
         let mu = libm::fabsf(mu_bar);
         let (entry, exit) = self.lerp(mu);
-        let exists = !self.empty && mu.is_finite() && !(self.closes && mu >= self.mu_bar_max);
-        (exists && entry > exit).then_some((entry, exit))
+        // Non-short-circuit `&`: the same work whatever the operands.
+        let exists = !self.empty & mu.is_finite() & !(self.closes & (mu >= self.mu_bar_max));
+        (exists & (entry > exit)).then_some((entry, exit))
     }
 
     /// Whether (μ̄, η) lies inside the region (η_exit < η < η_entry).
@@ -301,8 +303,8 @@ impl RegionTable {
     pub fn position(&self, mu_bar: f32, eta: f32) -> RegionPosition {
         let mu = libm::fabsf(mu_bar);
         let interval = self.interval(mu);
-        let inside = matches!(interval, Some((entry, exit)) if eta < entry && eta > exit);
         let at_mu = interval.unwrap_or((eta, eta));
+        let inside = interval.is_some() & (eta < at_mu.0) & (eta > at_mu.1);
         let h = self.mu_bar_max / (BOUNDARY_NODES - 1) as f32;
         // First node k ≥ 1 past μ̄ with a margin ≤ 0 (none: the region reaches the table's end).
         let mut k = BOUNDARY_NODES;

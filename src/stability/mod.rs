@@ -9,7 +9,7 @@
 
 pub mod boundary;
 
-use crate::inflow::InflowSolution;
+use crate::inflow::{InflowSolution, InflowState};
 
 /// The heave derivative and its factors at one flight condition.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,8 +28,13 @@ pub struct HeaveStability {
 
 /// The non-dimensional factors of (M7): (1 + ν_η, D), with σa = solidity × lift slope.
 pub fn heave_factors(sigma_a: f32, ct: f32, s: &InflowSolution) -> (f32, f32) {
+    heave_factors_with(sigma_a, crate::support::math::sqrt(2.0 * ct), &s.state())
+}
+
+/// [`heave_factors`] with sqrt(2 C_T) given (`root_2ct`: computed once for several criteria).
+pub fn heave_factors_with(sigma_a: f32, root_2ct: f32, s: &InflowState) -> (f32, f32) {
     let e = s.nu - s.eta * s.nu_eta - s.mu_bar * s.nu_mu;
-    (1.0 + s.nu_eta, 1.0 + sigma_a * e / (8.0 * crate::support::math::sqrt(2.0 * ct)))
+    (1.0 + s.nu_eta, 1.0 + sigma_a * e / (8.0 * root_2ct))
 }
 
 /// (M7): ∂T/∂V_z = −ρ A Ω R (σ a / 4) (1 + ν_η) / D and Z_w = (∂T/∂V_z) / m, for density ρ
@@ -44,7 +49,22 @@ pub fn heave_stability(
     mass_kg: f32,
     s: &InflowSolution,
 ) -> HeaveStability {
-    let (one_plus_nu_eta, d) = heave_factors(sigma_a, ct, s);
+    let root_2ct = crate::support::math::sqrt(2.0 * ct);
+    heave_stability_with(density_kg_m3, disk_area_m2, tip_speed_m_s, sigma_a, root_2ct, mass_kg, &s.state())
+}
+
+/// [`heave_stability`] with sqrt(2 C_T) given.
+#[allow(clippy::too_many_arguments)]
+pub fn heave_stability_with(
+    density_kg_m3: f32,
+    disk_area_m2: f32,
+    tip_speed_m_s: f32,
+    sigma_a: f32,
+    root_2ct: f32,
+    mass_kg: f32,
+    s: &InflowState,
+) -> HeaveStability {
+    let (one_plus_nu_eta, d) = heave_factors_with(sigma_a, root_2ct, s);
     let dthrust = -density_kg_m3 * disk_area_m2 * tip_speed_m_s * 0.25 * sigma_a * one_plus_nu_eta / d;
     HeaveStability { one_plus_nu_eta, d, dthrust_dvz_n_per_m_s: dthrust, z_w_per_s: dthrust / mass_kg }
 }

@@ -1,7 +1,8 @@
 //! Cortex-M4F firmware for QEMU mps2-an386 (see Cargo.toml). Output lines (semihosting):
-//!   `N <ticks>`: SysTick ticks of the start-up: `RvmMonitor::from_tables` with the
-//!     ground-generated tables of `dauphin_tables.rs` (default), or `RvmMonitor::new_rvm`'s
-//!     boundary search (feature `search`);
+//!   `N <ticks>`: SysTick ticks of the start-up: `CyclicMonitor::from_tables` with the
+//!     ground-generated tables of `dauphin_tables.rs` (default: the 3 000-instruction update,
+//!     criteria on a five-sample cycle), or `RvmMonitor::new_rvm`'s boundary search with the
+//!     per-sample criteria (feature `search`);
 //!   `O <ticks>`: ticks of an empty measurement (subtracted from each update);
 //!   `U <i> <class> <ticks> <level> <nu_2> <nu_3> <margin_caution> <margin_warning>`: one
 //!     update, the floats as hex bit patterns (a missing margin is `none`);
@@ -115,7 +116,11 @@ fn main() -> ! {
 #[cfg(not(feature = "baseline"))]
 #[entry]
 fn main() -> ! {
-    use vrs_monitor::monitor::{MonitorConfig, RvmMonitor};
+    #[cfg(not(feature = "search"))]
+    use vrs_monitor::monitor::CyclicMonitor;
+    use vrs_monitor::monitor::MonitorConfig;
+    #[cfg(feature = "search")]
+    use vrs_monitor::monitor::RvmMonitor;
     let Some(mut cp) = cortex_m::Peripherals::take() else {
         debug::exit(debug::EXIT_FAILURE);
         loop {}
@@ -130,7 +135,7 @@ fn main() -> ! {
     let w0 = WRAPS.load(Ordering::Relaxed);
     let t0 = SYST::get_current();
     #[cfg(not(feature = "search"))]
-    let monitor = RvmMonitor::from_tables(MonitorConfig::DAUPHIN, &dauphin_tables::VRS_BOUNDARY_TABLES);
+    let monitor = CyclicMonitor::from_tables(MonitorConfig::DAUPHIN, &dauphin_tables::VRS_BOUNDARY_TABLES);
     #[cfg(feature = "search")]
     let monitor = RvmMonitor::new_rvm(MonitorConfig::DAUPHIN);
     let t1 = SYST::get_current();

@@ -8,8 +8,8 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use vrs_canned as canned;
+use vrs_monitor::monitor::CyclicMonitor;
 use vrs_monitor::monitor::{MonitorConfig, Thrust};
-use vrs_monitor::RvmMonitor;
 
 #[derive(ClapArgs, Debug)]
 pub struct HeaderArgs {
@@ -129,7 +129,7 @@ pub fn replay_cmd(a: &ReplayArgs) -> Result<u8, String> {
     let c = MonitorConfig::DAUPHIN;
     let model = c.model.rvm().copied().ok_or("RVM")?;
     let tables: &'static _ = Box::leak(Box::new(crate::science::emit_tables::compute(&c.rotor, model, c.ct_range())?));
-    let mut m = RvmMonitor::from_tables(c, tables).map_err(|e| e.to_string())?;
+    let mut m = CyclicMonitor::from_tables(c, tables).map_err(|e| e.to_string())?;
     let (mut lines, mut mismatches) = (0usize, Vec::new());
     for (i, line) in text.lines().enumerate() {
         let (_, dt, s) = canned::sample(i);

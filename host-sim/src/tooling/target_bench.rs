@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vrs_canned as canned;
-use vrs_monitor::monitor::{BoundaryTables, MonitorConfig, RvmMonitor};
+use vrs_monitor::monitor::{BoundaryTables, CyclicMonitor, MonitorConfig, RvmMonitor};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
@@ -19,9 +19,9 @@ pub struct Args {
     /// Exit non-zero when a figure exceeds host-sim/firmware/budgets.toml.
     #[arg(long)]
     pub check_budgets: bool,
-    /// The firmware's start-up: `ground` (`RvmMonitor::from_tables` with the generated
-    /// `host-sim/firmware/src/dauphin_tables.rs`, the default) or `search` (`new_rvm`'s
-    /// boundary search).
+    /// The firmware's monitor: `ground` (`CyclicMonitor::from_tables` with the generated
+    /// `host-sim/firmware/src/dauphin_tables.rs`: the 3 000-instruction update, the default) or
+    /// `search` (`RvmMonitor::new_rvm`: the boundary search at start-up, criteria every sample).
     #[arg(long, value_enum, default_value = "ground")]
     pub image: Image,
     /// Also write the figures as Markdown to this file (CI writes host-sim/figures/TARGET.md
@@ -162,6 +162,9 @@ fn build(firmware: &Path, baseline: bool, image: Image) -> Result<PathBuf, Strin
     Ok(firmware.join(format!("target/{sub}/thumbv7em-none-eabihf/release/vrs-firmware")))
 }
 
+/// The host's monitor of the same type as the image's, as an update function.
+type HostMonitor = Box<dyn FnMut(f32, &vrs_monitor::Inputs) -> vrs_monitor::Outputs>;
+
 /// The firmware's ground tables, recomputed here as `host-sim boundary --emit` computes them
 /// (the freshness check in CI makes the file agree).
 fn ground_tables() -> Result<&'static BoundaryTables, String> {
@@ -213,11 +216,17 @@ pub fn bench(image: Image) -> Result<Out, String> {
         "QEMU run of the firmware",
     )?;
     // Host replay of the same profile, with the same start-up.
-    let mut host = match image {
-        Image::Ground => RvmMonitor::from_tables(MonitorConfig::DAUPHIN, ground_tables()?),
-        Image::Search => RvmMonitor::new_rvm(MonitorConfig::DAUPHIN),
-    }
-    .map_err(|e| e.to_string())?;
+    let mut host: HostMonitor = match image {
+        Image::Ground => {
+            let mut m =
+                CyclicMonitor::from_tables(MonitorConfig::DAUPHIN, ground_tables()?).map_err(|e| e.to_string())?;
+            Box::new(move |dt, i| m.update(dt, i))
+        }
+        Image::Search => {
+            let mut m = RvmMonitor::new_rvm(MonitorConfig::DAUPHIN).map_err(|e| e.to_string())?;
+            Box::new(move |dt, i| m.update(dt, i))
+        }
+    };
     let mut by_class: BTreeMap<usize, Vec<u64>> = BTreeMap::new();
     let mut all = Vec::new();
     let mut mismatches = Vec::new();
@@ -237,7 +246,7 @@ pub fn bench(image: Image) -> Result<Out, String> {
                 by_class.entry(class).or_default().push(insns);
                 all.push(insns);
                 let (_, dt, inputs) = canned::sample(i);
-                let o = host.update(dt, &inputs);
+                let o = host(dt, &inputs);
                 let want = [
                     (o.level as u8).to_string(),
                     format!("{:08x}", o.criteria.warning.nu.to_bits()),
@@ -263,7 +272,11 @@ pub fn bench(image: Image) -> Result<Out, String> {
     let (flash_full, ram_full) = sizes(&elf)?;
     let (flash_base, ram_base) = sizes(&base)?;
     let flash_bytes = flash_full.saturating_sub(flash_base);
-    let ram_bytes = ram_full.saturating_sub(ram_base) + std::mem::size_of::<RvmMonitor>() as u64;
+    let state = match image {
+        Image::Ground => std::mem::size_of::<CyclicMonitor>(),
+        Image::Search => std::mem::size_of::<RvmMonitor>(),
+    };
+    let ram_bytes = ram_full.saturating_sub(ram_base) + state as u64;
     let insns_max = all.iter().copied().max().unwrap_or(0);
     let insns_median = median(&mut all.clone());
     let within_budgets = insns_max <= budgets.insns_max
@@ -324,7 +337,7 @@ fn figures_md(out: &Out) -> String {
         spread,
         least,
         match out.image {
-            Image::Ground => "`RvmMonitor::from_tables` (CRC-32 and checks of the ground tables)",
+            Image::Ground => "`CyclicMonitor::from_tables` (CRC-32 and checks of the ground tables)",
             Image::Search => "`RvmMonitor::new_rvm` (the boundary search)",
         },
         out.insns_new,
