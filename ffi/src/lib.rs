@@ -5,7 +5,7 @@
 //! caller-owned storage (no heap), a configuration struct checked once with an error code and
 //! the field it names, boundary tables generated on the ground (`host-sim boundary --emit c`)
 //! and checked by CRC-32, and an update that takes plain C structs and returns one. The header `include/vrs_monitor.h` is generated
-//! from this file by cbindgen (`cargo run --release -p host-sim -- c-header`).
+//! from this file by cbindgen (`cargo run --release --manifest-path ffi/header/Cargo.toml`).
 //!
 //! Contract: no function panics or allocates; a null pointer is answered with an error code
 //! (`init`) or an `Invalid` output (`update`). `unsafe` is confined to this file: the pointer

@@ -47,8 +47,6 @@ enum Command {
     Callgrind(callgrind::Args),
     /// ν, boundaries and margins as JSON, or their largest change against another build's dump.
     GridDump(grid_dump::Args),
-    /// Write the C ABI's header ffi/include/vrs_monitor.h with cbindgen (--check: compare).
-    CHeader(c_abi::HeaderArgs),
     /// Build the C ABI, compile ffi/tests/replay.c, replay the canned profile, compare with Rust.
     CReplay(c_abi::ReplayArgs),
     /// The callgrind workload (internal).
@@ -102,7 +100,6 @@ fn main() -> ExitCode {
     let code = match &cli.command {
         Command::Replay(a) => Some(replay::run(a)),
         Command::TargetBench(a) => Some(target_bench::run_cmd(a)),
-        Command::CHeader(a) => Some(c_abi::header_cmd(a)),
         Command::CReplay(a) => Some(c_abi::replay_cmd(a)),
         _ => None,
     };
@@ -124,7 +121,7 @@ fn main() -> ExitCode {
         Command::Boundary(a) => boundary_cmd::run(&a),
         Command::BemtBoundary(a) => bemt_boundary::run(&a),
         Command::Validate(a) => validate::run(&a),
-        Command::Replay(_) | Command::TargetBench(_) | Command::CHeader(_) | Command::CReplay(_) => Ok(()),
+        Command::Replay(_) | Command::TargetBench(_) | Command::CReplay(_) => Ok(()),
         Command::Profile(a) => profile::run(&a),
         Command::Dauphin(a) => dauphin::run(&a),
         Command::Report(a) => report::run(&a),

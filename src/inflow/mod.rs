@@ -81,6 +81,9 @@ pub struct CheckedPoint {
 }
 
 impl CheckedPoint {
+    /// Hover at the smallest C_T accepted (a placeholder before the first real point).
+    pub const HOVER: CheckedPoint = CheckedPoint { eta: 0.0, mu_bar: 0.0, ct: limits::CT_MIN, status: Status::OK };
+
     /// η = V_z / V_h, as used.
     pub fn eta(&self) -> f32 {
         self.eta

@@ -156,8 +156,9 @@ impl<T: Tracker> Monitor<T> {
     /// A monitor whose boundary was generated on the ground (`host-sim boundary --emit
     /// rust|c`) instead of searched at start-up: checks the tables' CRC-32 and that they are
     /// for this rotor and these RVM constants and cover [`MonitorConfig::ct_range`]
-    /// ([`ConfigError::Tables`] otherwise). At each sample the boundary is interpolated at the
-    /// sample's C_T.
+    /// ([`ConfigError::Tables`] otherwise). The boundary follows the samples' C_T: the tables
+    /// are blended at it one stage per sample ([`BoundaryTables::blend_stage`]), a lag of up to
+    /// ten samples.
     pub fn from_tables(config: MonitorConfig, tables: &'static BoundaryTables) -> Result<Self, ConfigError> {
         let ct = config.validate()?;
         let Some(constants) = config.model.rvm() else {

@@ -8,7 +8,7 @@ use crate::inflow::models::{ConfiguredModel, Model};
 use crate::inflow::momentum::{self, MomentumSolution};
 use crate::inflow::params::RvmConfig;
 use crate::inflow::rvm::{PartialSum, RingVortexModel};
-use crate::inflow::{CheckedPoint, FlightPoint, InflowSolution, InflowState, RootChoice};
+use crate::inflow::{CheckedPoint, InflowSolution, InflowState, RootChoice};
 use crate::monitor::config::ConfigError;
 use crate::monitor::outputs::Criteria;
 use crate::stability::boundary::RegionTable;
@@ -166,13 +166,10 @@ impl Tracker for CyclicTracker {
         let warning = RingVortexModel::new(RvmConfig { constants, rings: 2, blades })?;
         warning.with_rings(3)?;
         let none = Completed { nu: f32::NAN, nu_eta: f32::NAN, nu_mu: f32::NAN, status: crate::Status::TRACKING };
-        let Ok(point) = (FlightPoint { eta: 0.0, mu_bar: 0.0, ct: 0.005 }).check() else {
-            return Err(ConfigError::ModelNotSupported); // unreachable: a finite point
-        };
         Ok(CyclicTracker {
             model: warning,
             phase: 0,
-            point,
+            point: CheckedPoint::HOVER,
             spacing: 0.0,
             base: MomentumSolution::UNUSABLE,
             axial: MomentumSolution::UNUSABLE,

@@ -1,6 +1,5 @@
-//! The C ABI's tooling (issue #15): `c-header` writes `ffi/include/vrs_monitor.h` with cbindgen
-//! (`--check`: fails when the checked-in header differs, as for the tables), and `c-replay`
-//! builds the static library, compiles `ffi/tests/replay.c` with the host's C compiler, replays
+//! The C ABI's replay test (issue #15; the header is written by the `ffi/header` package):
+//! `c-replay` builds the static library, compiles `ffi/tests/replay.c` with the host's C compiler, replays
 //! the canned profile through it and compares every output with the Rust monitor's, bit for bit.
 
 use clap::Args as ClapArgs;
@@ -12,13 +11,6 @@ use vrs_monitor::monitor::CyclicMonitor;
 use vrs_monitor::monitor::{MonitorConfig, Thrust};
 
 #[derive(ClapArgs, Debug)]
-pub struct HeaderArgs {
-    /// Compare with the checked-in header instead of writing it; exit 1 when it differs.
-    #[arg(long)]
-    pub check: bool,
-}
-
-#[derive(ClapArgs, Debug)]
 pub struct ReplayArgs {
     /// C compiler (default: $CC, else cc).
     #[arg(long)]
@@ -27,40 +19,6 @@ pub struct ReplayArgs {
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-const HEADER: &str = "ffi/include/vrs_monitor.h";
-
-/// The header cbindgen generates from `ffi/src/lib.rs` (and the repr(C) types of vrs-monitor
-/// it uses).
-pub fn header() -> Result<String, String> {
-    let ffi = repo().join("ffi");
-    let config = cbindgen::Config::from_file(ffi.join("cbindgen.toml")).map_err(|e| e.to_string())?;
-    let bindings = cbindgen::Builder::new()
-        .with_crate(&ffi)
-        .with_config(config)
-        .generate()
-        .map_err(|e| format!("cbindgen: {e}"))?;
-    let mut out = Vec::new();
-    bindings.write(&mut out);
-    String::from_utf8(out).map_err(|e| e.to_string())
-}
-
-pub fn header_cmd(a: &HeaderArgs) -> Result<u8, String> {
-    let text = header()?;
-    let path = repo().join(HEADER);
-    if a.check {
-        let old = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {HEADER}: {e}"))?;
-        if old != text {
-            eprintln!("{HEADER} is not what `host-sim c-header` writes: regenerate it");
-            return Ok(1);
-        }
-        println!("ok: {HEADER} is fresh");
-        return Ok(0);
-    }
-    std::fs::write(&path, text).map_err(|e| format!("cannot write {HEADER}: {e}"))?;
-    println!("wrote {HEADER}");
-    Ok(0)
 }
 
 fn run(cmd: &mut Command, what: &str) -> Result<(), String> {

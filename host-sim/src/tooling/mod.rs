@@ -1,7 +1,7 @@
 //! Build and timing tooling, apart from the science: `target-bench` (the firmware image under
-//! QEMU with its budgets), `callgrind` (host instruction counts) and `grid-dump` (bit-level
-//! output dumps to compare two builds), and the C ABI's `c-header` and `c-replay`. The firmware image (`host-sim/firmware`), the link-time
-//! probe (`host-sim/link-check`) and the canned profile they replay (`host-sim/canned`, the
+//! QEMU with its budgets), `callgrind` (host instruction counts), `grid-dump` (bit-level output
+//! dumps to compare two builds) and `c-replay` (the C ABI against Rust). The firmware image
+//! (`host-sim/firmware`), the link-time probe (`host-sim/link-check`) and the canned profile they replay (`host-sim/canned`, the
 //! `vrs-canned` crate) live beside this module.
 
 pub mod c_abi;
