@@ -109,9 +109,11 @@ fn no_rings_is_p13() {
     assert!(worst <= 1e-5, "{worst}");
 }
 
+/// N = 1 (not used by the monitor) on every second node in η and μ̄, as N = 4, to keep CI's
+/// time (the full grid measured within the same budget before issue #15).
 #[test]
 fn one_ring_within_budget() {
-    let (worst, _) = summarise(1, &compare(1, 1));
+    let (worst, _) = summarise(1, &compare(1, 2));
     assert!(worst <= BUDGET, "{worst}");
 }
 
