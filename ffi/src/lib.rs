@@ -350,7 +350,7 @@ fn level(l: AlertLevel) -> VrsLevel {
 }
 
 /// The outputs in C form.
-pub fn outputs(o: &Outputs) -> VrsOutputs {
+fn outputs(o: &Outputs) -> VrsOutputs {
     VrsOutputs {
         level: level(o.level),
         raw_level: level(o.raw_level),
@@ -367,7 +367,7 @@ pub fn outputs(o: &Outputs) -> VrsOutputs {
 }
 
 /// The inputs in the crate's form.
-pub fn inputs(i: &VrsInputs) -> Inputs {
+fn inputs(i: &VrsInputs) -> Inputs {
     let thrust = if i.thrust_n > 0.0 {
         Thrust::Newtons(i.thrust_n)
     } else {

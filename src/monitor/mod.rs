@@ -145,13 +145,6 @@ impl RvmMonitor {
 /// [`Monitor::from_tables`].
 pub type CyclicMonitor = Monitor<CyclicTracker>;
 
-impl CyclicMonitor {
-    /// As [`Monitor::new`], for the RVM only, with the criteria on [`CyclicTracker`]'s cycle.
-    pub fn new_cyclic(config: MonitorConfig) -> Result<CyclicMonitor, ConfigError> {
-        Monitor::build(config)
-    }
-}
-
 impl<T: Tracker> Monitor<T> {
     /// A monitor whose boundary was generated on the ground (`host-sim boundary --emit
     /// rust|c`) instead of searched at start-up: checks the tables' CRC-32 and that they are

@@ -144,9 +144,8 @@ pub struct CyclicTracker {
     /// The N = 2 model (N = 3 is the same with three rings).
     model: RingVortexModel,
     phase: u8,
-    /// The point of the cycle (frozen at its first sample) and its ring spacing.
+    /// The point of the cycle (frozen at its first sample).
     point: CheckedPoint,
-    spacing: f32,
     base: MomentumSolution,
     axial: MomentumSolution,
     /// Start of the step in progress and its ring sum so far.
@@ -170,7 +169,6 @@ impl Tracker for CyclicTracker {
             model: warning,
             phase: 0,
             point: CheckedPoint::HOVER,
-            spacing: 0.0,
             base: MomentumSolution::UNUSABLE,
             axial: MomentumSolution::UNUSABLE,
             x: f32::NAN,
@@ -195,7 +193,7 @@ impl Tracker for CyclicTracker {
             self.point = *point;
         }
         let p = self.point;
-        self.spacing = self.model.spacing(p.ct());
+        let spacing = self.model.spacing(p.ct());
         // One (P13) step: the baseline at (η, μ̄) on even samples, the axial one on odd.
         let aug = momentum::MassFlow::Augmented;
         let even = phase.is_multiple_of(2);
@@ -216,7 +214,7 @@ impl Tracker for CyclicTracker {
             self.x = start;
             self.acc = PartialSum::default();
         }
-        self.model.add_ring(&mut self.acc, m, self.x, &p, self.spacing);
+        self.model.add_ring(&mut self.acc, m, self.x, &p, spacing);
         let s = core::hint::black_box(self.model.finish_step(rings, self.x, &self.acc, &p, &base, &offset));
         if usize::from(rings) == m {
             let c = Completed { nu: s.nu, nu_eta: s.nu_eta, nu_mu: s.nu_mu, status: s.status };
