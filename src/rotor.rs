@@ -74,6 +74,8 @@ impl core::fmt::Display for RotorError {
     }
 }
 
+impl core::error::Error for RotorError {}
+
 fn range(field: RotorField, value: f32, min: f32, max: f32) -> Result<(), RotorError> {
     if value.is_finite() && value >= min && value <= max {
         Ok(())

@@ -1,26 +1,45 @@
-//! Boundary tables generated on the ground (issue #15): the CRC, the checks `from_tables`
-//! makes, and the boundary interpolated across C_T against one computed directly at that C_T.
+//! Boundary tables generated on the ground: their layout and CRC against the documented words
+//! and an independent CRC implementation (the `crc` crate), the checks `Monitor::new` makes
+//! (every single-byte corruption refused; each fault with a valid CRC refused by name), and
+//! the boundary interpolated across C_T against one computed directly at that C_T.
 
-use std::sync::OnceLock;
-use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::params::RvmConfig;
 use vrs_monitor::inflow::rvm::RingVortexModel;
-use vrs_monitor::monitor::{BoundaryTables, ConfigError, Inputs, MonitorConfig, TablesError, Thrust, G};
-use vrs_monitor::rotor::Rotor;
 use vrs_monitor::stability::boundary::RegionTable;
 use vrs_monitor::support::crc::Crc32;
-use vrs_monitor::RvmMonitor;
+use vrs_monitor::{
+    BoundaryTables, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, Rotor, RvmConstants, TablesError,
+    Thrust, G, TABLE_WORDS,
+};
+
+mod monitors;
+mod report;
 
 /// The Dauphin's tables over `MonitorConfig::DAUPHIN`'s C_T range, computed once.
 fn dauphin() -> &'static BoundaryTables {
-    static T: OnceLock<BoundaryTables> = OnceLock::new();
-    T.get_or_init(|| {
-        let c = MonitorConfig::DAUPHIN;
-        BoundaryTables::compute(&c.rotor, RvmConstants::CALIBRATED, c.ct_range()).expect("valid constants")
-    })
+    monitors::tables(&MonitorConfig::DAUPHIN)
 }
 
-fn leak(t: BoundaryTables) -> &'static BoundaryTables {
-    Box::leak(Box::new(t))
+/// CRC-32 (IEEE) of every word but the last, as little-endian bytes, by the `crc` crate.
+fn independent_crc(words: &[u32; TABLE_WORDS]) -> u32 {
+    let crc = crc::Crc::<u32>::new(&crc::CRC_32_ISO_HDLC);
+    let mut d = crc.digest();
+    for w in &words[..TABLE_WORDS - 1] {
+        d.update(&w.to_le_bytes());
+    }
+    d.finalize()
+}
+
+/// The tables with `edit` applied to their words and the CRC made valid again.
+fn edited(edit: impl FnOnce(&mut [u32; TABLE_WORDS])) -> &'static BoundaryTables {
+    let mut w = dauphin().words();
+    edit(&mut w);
+    w[TABLE_WORDS - 1] = independent_crc(&w);
+    Box::leak(Box::new(BoundaryTables::from_words(w)))
+}
+
+fn refuse(t: &'static BoundaryTables) -> ConfigError {
+    Monitor::new(MonitorConfig::DAUPHIN, t).map(|_| ()).unwrap_err()
 }
 
 /// The CRC-32 check value published with the algorithm (IEEE 802.3 / zlib): "123456789" →
@@ -33,59 +52,94 @@ fn crc32_check_value() {
     assert_eq!(Crc32::new().finish(), 0);
 }
 
+/// The words are those the layout documents (vrs_monitor's `BoundaryTables`): the header, the
+/// Dauphin's rotor and the calibrated constants as f32 bits, the C_T nodes uniform in
+/// sqrt(C_T) between the configuration's range (its ends exactly), and the CRC the `crc` crate
+/// computes; `from_words` reads back the same tables.
 #[test]
-fn generated_tables_are_accepted() {
-    let m = RvmMonitor::from_tables(MonitorConfig::DAUPHIN, dauphin());
-    assert!(m.is_ok(), "{m:?}");
+fn the_layout_is_the_documented_one() {
+    let t = dauphin();
+    let w = t.words();
+    assert_eq!(w[..4], [u32::from_le_bytes(*b"VRSB"), 1, 8, 12]);
+    let r = Rotor::DAUPHIN;
+    let rotor = [r.radius_m.to_bits(), 4, r.solidity.to_bits(), 5.73f32.to_bits(), r.twist_rad.to_bits(), 36.65f32.to_bits()];
+    assert_eq!(w[4..10], rotor);
+    let k = RvmConstants::CALIBRATED;
+    let constants =
+        [k.k_gamma, k.nu_peak, k.eta_peak, k.core_radius, k.spacing_factor, k.axial_strength, k.in_plane_age_offset];
+    assert_eq!(w[10..17], constants.map(f32::to_bits));
+    let (lo, hi) = MonitorConfig::DAUPHIN.ct_range();
+    assert_eq!((f32::from_bits(w[17]), f32::from_bits(w[24])), (lo, hi));
+    for k in 1..7 {
+        let s = f64::from(lo).sqrt() + (f64::from(hi).sqrt() - f64::from(lo).sqrt()) * k as f64 / 7.0;
+        let got = f64::from(f32::from_bits(w[17 + k]));
+        // f32 arithmetic in sqrt, the lerp and the square: a few ulps (1e-6 relative).
+        assert!((got - s * s).abs() <= 1e-6 * s * s, "node {k}: {got} vs {}", s * s);
+    }
+    assert_eq!(w[TABLE_WORDS - 1], independent_crc(&w));
+    assert_eq!(t.stored_crc32(), t.checksum());
+    assert_eq!(BoundaryTables::from_words(w), *t);
 }
 
-/// A corrupted or mismatched table is refused with a typed error (each case with a valid CRC
-/// but the one fault, so the check that refuses it is the one named).
+/// Every single-byte corruption of the Dauphin's tables — each byte inverted, and each of its
+/// eight bits flipped, one at a time — is refused with a tables error (CRC-32 detects every
+/// burst of up to 32 bits; a flipped magic, layout or CRC word is refused by its own check).
 #[test]
-fn corrupted_or_mismatched_tables_are_refused() {
+fn every_single_byte_corruption_is_refused() {
+    let good = dauphin().words();
+    let (mut tried, mut refused) = (0usize, 0usize);
+    for byte in 0..4 * TABLE_WORDS {
+        for mask in [0xFFu32, 1, 2, 4, 8, 16, 32, 64, 128] {
+            let mut w = good;
+            w[byte / 4] ^= mask << (8 * (byte % 4));
+            let t = BoundaryTables::from_words(w);
+            tried += 1;
+            match Monitor::new(MonitorConfig::DAUPHIN, &t) {
+                Err(ConfigError::Tables(_)) => refused += 1,
+                other => panic!("byte {byte} ^ {mask:#04x}: {:?}", other.map(|_| ())),
+            }
+        }
+    }
+    assert_eq!((tried, refused), (9 * 4 * TABLE_WORDS, 9 * 4 * TABLE_WORDS));
+    report::report("ground_tables", &format!("{refused} of {tried} single-byte corruptions refused"));
+}
+
+/// A fault with a valid CRC is refused by the check it breaks, naming the word where the
+/// words are malformed.
+#[test]
+fn faults_with_a_valid_crc_are_refused_by_name() {
     let good = *dauphin();
-    let cfg = MonitorConfig::DAUPHIN;
-    let refuse = |t: BoundaryTables| RvmMonitor::from_tables(cfg, leak(t)).map(|_| ()).unwrap_err();
-
-    let mut t = good;
-    t.warning[3].eta_entry[2] += 1e-3; // one value changed, CRC not updated
-    assert!(matches!(refuse(t), ConfigError::Tables(TablesError::Crc { stored, .. }) if stored == good.crc32));
-
-    let mut t = good;
-    t.crc32 ^= 1;
-    assert!(matches!(refuse(t), ConfigError::Tables(TablesError::Crc { .. })));
-
-    let mut t = good;
-    t.rotor = Rotor { radius_m: 5.5, ..t.rotor };
-    t.crc32 = t.checksum();
-    assert_eq!(refuse(t), ConfigError::Tables(TablesError::RotorMismatch));
-
-    let mut t = good;
-    t.constants = RvmConstants::PAPER;
-    t.crc32 = t.checksum();
-    assert_eq!(refuse(t), ConfigError::Tables(TablesError::ModelMismatch));
-
-    let mut t = good;
-    t.ct[7] *= 0.9; // the span no longer reaches the heaviest, thinnest-air C_T
-    t.crc32 = t.checksum();
-    assert!(matches!(refuse(t), ConfigError::Tables(TablesError::CtRange { .. })));
-
-    let mut t = good;
-    t.ct.swap(2, 3);
-    t.crc32 = t.checksum();
-    assert_eq!(refuse(t), ConfigError::Tables(TablesError::Malformed));
-
-    let mut t = good;
-    t.caution[0].eta_exit[5] = f32::NAN;
-    t.crc32 = t.checksum();
-    assert_eq!(refuse(t), ConfigError::Tables(TablesError::Malformed));
-
-    // A comparison model cannot use RVM tables.
-    let c = MonitorConfig { model: vrs_monitor::inflow::models::Model::Young, ..cfg };
+    assert!(Monitor::new(MonitorConfig::DAUPHIN, dauphin()).is_ok());
+    let t = |e: fn(&mut [u32; TABLE_WORDS])| refuse(edited(e));
+    assert!(matches!(t(|w| w[0] = 0), ConfigError::Tables(TablesError::Magic { found: 0 })));
+    assert!(matches!(t(|w| w[1] = 2), ConfigError::Tables(TablesError::Layout { version: 2, .. })));
+    assert!(matches!(t(|w| w[3] = 11), ConfigError::Tables(TablesError::Layout { mu_nodes: 11, .. })));
+    let mut w = good.words();
+    w[30] ^= 1;
+    assert!(matches!(refuse(Box::leak(Box::new(BoundaryTables::from_words(w)))),
+        ConfigError::Tables(TablesError::Crc { stored, .. }) if stored == good.stored_crc32()));
+    let malformed = |word: u16| ConfigError::Tables(TablesError::Malformed { word });
+    assert_eq!(t(|w| w[4] = 0.05f32.to_bits()), malformed(4)); // radius below 0.1 m
+    assert_eq!(t(|w| w[5] = 256), malformed(5)); // blades
+    assert_eq!(t(|w| w[10] = 2.0f32.to_bits()), malformed(10)); // k_gamma
+    assert_eq!(t(|w| w.swap(19, 20)), malformed(20)); // C_T not ascending
+    assert_eq!(t(|w| w[18] = f32::NAN.to_bits()), malformed(18));
+    // Region words: the Warning table at C_T node 0 starts at word 25.
+    assert_eq!(t(|w| w[26] = 4), malformed(26)); // a flag bit that does not exist
+    assert_eq!(t(|w| w[27] = f32::NAN.to_bits()), malformed(27)); // η_entry at μ̄ node 0
+    assert_eq!(t(|w| w[27] = 0.9f32.to_bits()), malformed(27)); // above the search's top (0.5)
+    assert_eq!(t(|w| w[39] = 0.0f32.to_bits()), malformed(39)); // η_exit above η_entry
+    assert_eq!(t(|w| w[25] = 0), malformed(25)); // a region with no μ̄ extent
+    assert_eq!(t(|w| w[26] = 3), malformed(25)); // "no region" with nonzero words
     assert_eq!(
-        RvmMonitor::from_tables(c, dauphin()).map(|_| ()).unwrap_err(),
-        ConfigError::Tables(TablesError::ModelMismatch)
+        t(|w| w[4] = 5.5f32.to_bits()), // a valid radius, another rotor's
+        ConfigError::Tables(TablesError::RotorMismatch)
     );
+    assert_eq!(t(|w| w[11] = 2.5f32.to_bits()), ConfigError::Tables(TablesError::ModelMismatch));
+    assert!(matches!(
+        t(|w| w[24] = (f32::from_bits(w[24]) * 0.9).to_bits()), // the span no longer covers the envelope
+        ConfigError::Tables(TablesError::CtRange { .. })
+    ));
 }
 
 /// The largest |Δη| of entry and exit between two tables at μ̄ = 0, 0.02, … up to 0.02 short
@@ -107,9 +161,9 @@ fn worst_eta(a: &RegionTable, b: &RegionTable) -> f32 {
 }
 
 /// The boundary at a heavy and a light Dauphin and in thin air, interpolated from the tables,
-/// against the boundary computed directly at that C_T: within 0.01 in η (the issue's figure:
-/// about 0.12 m/s of descent rate, a tenth of the 1 m/s the weight moves the entry by), and
-/// the closing μ̄ within 0.02.
+/// against the boundary computed directly at that C_T: within 0.01 in η (about 0.12 m/s of
+/// descent rate, a tenth of the 1 m/s the weight moves the entry by), and the closing μ̄
+/// within 0.02.
 #[test]
 fn interpolated_boundary_matches_a_direct_one() {
     let t = dauphin();
@@ -128,9 +182,12 @@ fn interpolated_boundary_matches_a_direct_one() {
         c.enclose(&w);
         for (name, got, want) in [("Warning", &at.warning, &w), ("Caution", &at.caution, &c)] {
             let d = worst_eta(got, want);
-            println!(
-                "{mass} kg, {rho} kg/m³ (C_T {ct:.5}): {name} |Δη| {d:.4}, closes {:.3} vs {:.3}",
-                got.mu_bar_max, want.mu_bar_max
+            report::report(
+                "ground_tables",
+                &format!(
+                    "{mass} kg, {rho} kg/m³ (C_T {ct:.5}): {name} |Δη| {d:.4}, closes {:.3} vs {:.3}",
+                    got.mu_bar_max, want.mu_bar_max
+                ),
             );
             assert!(d < 0.01, "{mass} kg, {rho} kg/m³: {name} |Δη| = {d}");
             assert!(
@@ -143,13 +200,13 @@ fn interpolated_boundary_matches_a_direct_one() {
     }
 }
 
-/// The monitor with ground tables judges a heavy aircraft against the heavy aircraft's
-/// boundary: at 5250 kg, a descent between the nominal (3500 kg) Caution entry and the heavy
-/// one is Clear for the heavy aircraft, and flagged outside the span only beyond it.
+/// The monitor judges a heavy aircraft against the heavy aircraft's boundary: at 5250 kg, a
+/// descent between the nominal (3500 kg) Caution entry and the heavy one is Clear for the
+/// heavy aircraft, and flagged outside the span only beyond it.
 #[test]
 fn the_verdict_follows_the_weight() {
     let cfg = MonitorConfig::DAUPHIN;
-    let mut ground = RvmMonitor::from_tables(cfg, dauphin()).unwrap();
+    let mut ground = monitors::dauphin();
     let r = cfg.rotor;
     let heavy = 5250.0f32;
     let ct = r.thrust_coefficient(heavy * G, 1.225, r.rotor_speed_rad_s);
@@ -173,8 +230,8 @@ fn the_verdict_follows_the_weight() {
         out = ground.update(0.02, &inputs);
     }
     assert_eq!(out.raw_level, vrs_monitor::AlertLevel::Clear, "{out:?}");
-    assert!(!out.input_flags.contains(vrs_monitor::monitor::InputFlags::CT_OUTSIDE_TABLES));
+    assert!(!out.input_flags.contains(InputFlags::CT_OUTSIDE_TABLES));
     // Beyond the envelope (9000 kg pulling 2.5 g: C_T 0.043 against the span's 0.031): flagged.
     let o = ground.update(0.02, &Inputs { thrust: Thrust::Weight { mass_kg: 9000.0, load_factor: 2.5 }, ..inputs });
-    assert!(o.input_flags.contains(vrs_monitor::monitor::InputFlags::CT_OUTSIDE_TABLES));
+    assert!(o.input_flags.contains(InputFlags::CT_OUTSIDE_TABLES));
 }

@@ -1,21 +1,19 @@
 //! The monitor against the f64 reference's heave stability, the firmware contract (never panics, never a
 //! Clear from an unusable input), hysteresis, margins and the rotor-frame helper.
 
+use monitors::dauphin;
 use proptest::prelude::*;
-use std::sync::OnceLock;
+use vrs_monitor::frames::rotor_airspeed;
 use vrs_monitor::inflow::models::{Johnson2005, Model};
-use vrs_monitor::monitor::frames::rotor_airspeed;
-use vrs_monitor::monitor::{
-    AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, RvmMonitor, Thrust, G,
-};
+use vrs_monitor::{AlertLevel, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, Thrust, Tracking, G};
 
+mod monitors;
 mod reference_model;
 mod report;
 
-/// One configured Dauphin monitor (the boundary search runs once), cloned per test.
-fn dauphin() -> Monitor {
-    static M: OnceLock<Monitor> = OnceLock::new();
-    M.get_or_init(|| Monitor::new(MonitorConfig::DAUPHIN).expect("Dauphin config is valid")).clone()
+/// The Dauphin's tables (every configuration error below is found before they are read).
+fn tables() -> &'static vrs_monitor::BoundaryTables {
+    monitors::tables(&MonitorConfig::DAUPHIN)
 }
 
 const MASS: f32 = 3500.0;
@@ -269,21 +267,22 @@ fn configuration_errors_name_the_field() {
     let mut c = MonitorConfig::DAUPHIN;
     c.hysteresis.entry_s = -1.0;
     assert_eq!(
-        Monitor::new(c).unwrap_err().to_string(),
+        Monitor::new(c, tables()).unwrap_err().to_string(),
         "hysteresis.entry_s = -1 is outside the accepted range [0, 10]"
     );
     let mut c = MonitorConfig::DAUPHIN;
     c.rotor.solidity = 0.9;
-    assert!(matches!(Monitor::new(c), Err(ConfigError::Rotor(_))));
+    assert!(matches!(Monitor::new(c, tables()), Err(ConfigError::Rotor(_))));
     assert_eq!(
-        Monitor::new(c).unwrap_err().to_string(),
+        Monitor::new(c, tables()).unwrap_err().to_string(),
         "rotor: solidity = 0.9 is outside the accepted range [0.01, 0.3]"
     );
     let mut c = MonitorConfig::DAUPHIN;
-    let mut k = vrs_monitor::inflow::params::RvmConstants::CALIBRATED;
-    k.k_gamma = 2.0;
-    c.model = Model::Rvm(k);
-    assert_eq!(Monitor::new(c).unwrap_err().to_string(), "model: k_gamma = 2 is outside the accepted range [0, 1]");
+    c.constants.k_gamma = 2.0;
+    assert_eq!(
+        Monitor::new(c, tables()).unwrap_err().to_string(),
+        "model: k_gamma = 2 is outside the accepted range [0, 1]"
+    );
 }
 
 /// The rotor-frame helper against closed forms: level attitude; 90° yaw; 10° nose-down pitch
@@ -364,9 +363,8 @@ proptest! {
 /// region (μ̄ = 0: −1.5 < η < −0.45), never Caution.
 #[test]
 fn monitor_with_johnson_2005() {
-    let mut c = MonitorConfig::DAUPHIN;
-    c.model = Model::Johnson2005(Johnson2005 { kappa: 1.0, f: 1.0 });
-    let m = Monitor::new(c).unwrap();
+    let model = Model::Johnson2005(Johnson2005 { kappa: 1.0, f: 1.0 });
+    let m = Monitor::with_comparison_model(MonitorConfig::DAUPHIN, model).unwrap();
     assert!(m.boundaries().caution.empty);
     let (e, x) = m.boundaries().warning.interval(0.0).unwrap();
     assert!((e + 0.45).abs() < 2e-3 && (x + 1.5).abs() < 2e-3, "({e}, {x})");
@@ -381,65 +379,60 @@ fn monitor_with_johnson_2005() {
     }
 }
 
-/// The RVM-only monitor (what firmware links) gives bit-identical outputs to the general one
-/// along a descent through both regions, and refuses a comparison model by name.
+/// The comparison-model monitor (ground studies) refuses the RVM, whose monitor is built from
+/// boundary tables, and says so.
 #[test]
-fn rvm_only_monitor_matches_and_refuses_comparison_models() {
-    let mut any = dauphin();
-    let mut rvm = RvmMonitor::new_rvm(MonitorConfig::DAUPHIN).expect("Dauphin config is valid");
-    for k in 0..400 {
-        let i = at(0.1, 0.2 - 0.006 * k as f32);
-        let (a, b) = (any.update(0.05, &i), rvm.update(0.05, &i));
-        assert_eq!(format!("{a:?}"), format!("{b:?}"), "sample {k}");
-    }
-    let c = MonitorConfig { model: Model::Young, ..MonitorConfig::DAUPHIN };
-    assert_eq!(RvmMonitor::new_rvm(c).unwrap_err(), ConfigError::ModelNotSupported);
-    assert!(ConfigError::ModelNotSupported.to_string().contains("RVM only"));
+fn comparison_model_monitor_refuses_the_rvm() {
+    let rvm = Model::Rvm(vrs_monitor::RvmConstants::CALIBRATED);
+    let e = Monitor::with_comparison_model(MonitorConfig::DAUPHIN, rvm).map(|_| ()).unwrap_err();
+    assert_eq!(e, ConfigError::ModelNotSupported);
+    assert!(e.to_string().contains("boundary tables"), "{e}");
 }
 
 /// A sudden thrust change (load factor 1 → 1.5 at a steady −5 m/s descent, V_x 3 m/s, so η
-/// and C_T jump): the tracked criteria carry `TRACKING` until they settle, settle within 8
-/// samples, and then agree with the f64 reference's root at the new point to 5.4e-4 (the
-/// tables' share, ≤ 2.4e-4 by `tests/rvm_reference.rs`, plus the tracker's 1e-4 · ν stop).
+/// and C_T jump), with each tracking: the tracked criteria carry `TRACKING` until they settle,
+/// settle within 8 samples at every sample (8 Newton steps) and within 45 staggered (one step
+/// per count per five samples: 8 cycles, plus the cycle under way at the step), and then agree
+/// with the f64 reference's root at the new point to 5.4e-4 (the tables' share, ≤ 2.4e-4 by
+/// `tests/rvm_reference.rs`, plus the tracker's 1e-4 · ν stop).
 #[test]
 fn tracking_recovers_from_a_thrust_step() {
-    use vrs_monitor::inflow::params::RvmConstants;
     use vrs_monitor::Status;
-    let mut m = dauphin();
-    let input = |n: f32| Inputs {
-        vx_m_s: 3.0,
-        vz_m_s: -5.0,
-        thrust: Thrust::Weight { mass_kg: MASS, load_factor: n },
-        density_kg_m3: RHO,
-        rotor_speed_rad_s: OMEGA,
-    };
-    let mut last = m.update(0.02, &input(1.0));
-    for _ in 0..30 {
-        last = m.update(0.02, &input(1.0));
-    }
-    assert!(!last.criteria.warning.status.contains(Status::TRACKING), "not settled before the step");
-    let mut settled_after = None;
-    for k in 1..=20 {
-        last = m.update(0.02, &input(1.5));
-        let tracking = last.criteria.warning.status.contains(Status::TRACKING)
-            || last.criteria.caution.status.contains(Status::TRACKING);
-        if k == 1 {
-            assert!(tracking, "the first sample after the step must be flagged");
+    for (tracking, bound) in [(Tracking::EverySample, 8), (Tracking::Staggered, 45)] {
+        let mut m = monitors::monitor(MonitorConfig { tracking, ..MonitorConfig::DAUPHIN });
+        let input = |n: f32| Inputs {
+            vx_m_s: 3.0,
+            vz_m_s: -5.0,
+            thrust: Thrust::Weight { mass_kg: MASS, load_factor: n },
+            density_kg_m3: RHO,
+            rotor_speed_rad_s: OMEGA,
+        };
+        let mut last = m.update(0.02, &input(1.0));
+        for _ in 0..150 {
+            last = m.update(0.02, &input(1.0));
         }
-        if !tracking && settled_after.is_none() {
-            settled_after = Some(k);
+        assert!(!last.criteria.warning.status.contains(Status::TRACKING), "{tracking:?}: not settled before the step");
+        let mut settled_after = None;
+        for k in 1..=100 {
+            last = m.update(0.02, &input(1.5));
+            let tracking_flag = last.criteria.warning.status.contains(Status::TRACKING)
+                || last.criteria.caution.status.contains(Status::TRACKING);
+            if !tracking_flag && settled_after.is_none() {
+                settled_after = Some(k);
+            }
         }
+        let n = settled_after.expect("settles");
+        assert!(n > 1, "{tracking:?}: the first sample after the step must be flagged");
+        assert!(n <= bound, "{tracking:?}: settled after {n} samples");
+        for (rings, got) in [(2usize, last.criteria.warning.nu), (3, last.criteria.caution.nu)] {
+            let r = reference_model::reference(vrs_monitor::RvmConstants::CALIBRATED, rings, 4).solve(
+                f64::from(last.eta),
+                f64::from(last.mu_bar),
+                f64::from(last.ct),
+            );
+            let e = r.roots.iter().map(|x| (f64::from(got) - x).abs()).fold(f64::INFINITY, f64::min);
+            assert!(e < 5.4e-4, "{tracking:?} N = {rings}: {got} vs reference roots {:?}", r.roots);
+        }
+        report::report("monitor", &format!("thrust step 1 → 1.5 g, {tracking:?}: criteria settled after {n} samples"));
     }
-    let n = settled_after.expect("settles");
-    assert!(n <= 8, "settled after {n} samples");
-    for (rings, got) in [(2usize, last.criteria.warning.nu), (3, last.criteria.caution.nu)] {
-        let r = reference_model::reference(RvmConstants::CALIBRATED, rings, 4).solve(
-            f64::from(last.eta),
-            f64::from(last.mu_bar),
-            f64::from(last.ct),
-        );
-        let e = r.roots.iter().map(|x| (f64::from(got) - x).abs()).fold(f64::INFINITY, f64::min);
-        assert!(e < 5.4e-4, "N = {rings}: {got} vs reference roots {:?}", r.roots);
-    }
-    report::report("monitor", &format!("thrust step 1 → 1.5 g: criteria settled after {n} samples"));
 }

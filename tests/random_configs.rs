@@ -1,16 +1,14 @@
-//! Issue #11: properties over random valid configurations (rotor, RVM constants, nominal
+//! Properties over random valid configurations (rotor, RVM constants, nominal
 //! mass and density across the accepted ranges): the Warning region lies inside the Caution
 //! region at every node of the Caution table and at points between nodes, and every ν the
 //! full solver returns without `NOT_CONVERGED` solves (M3) by the f64 reference (quadrature,
 //! no tables) within the table budget.
 
 use proptest::prelude::*;
-use vrs_monitor::inflow::models::Model;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::monitor::{ConfigError, Inputs, Monitor, MonitorConfig, Thrust, G};
-use vrs_monitor::rotor::Rotor;
+use vrs_monitor::{BoundaryTables, ConfigError, Inputs, Monitor, MonitorConfig, OperatingRange, Rotor, Thrust, G};
 use vrs_monitor::stability::boundary::BOUNDARY_NODES;
 use vrs_monitor::Status;
 use vrs_tables_gen::reference::p13;
@@ -75,9 +73,17 @@ fn config(c: &Case) -> MonitorConfig {
     let mass = c.ct * c.density * r.disk_area_m2() * tip * tip / G;
     MonitorConfig {
         rotor: c.rotor,
-        model: Model::Rvm(c.constants),
+        constants: c.constants,
         nominal_mass_kg: mass,
         nominal_density_kg_m3: c.density,
+        // An envelope about the nominal condition: ±10 % in mass, the nominal density, level
+        // flight, nominal rotor speed.
+        operating: OperatingRange {
+            mass_kg: (0.9 * mass, 1.1 * mass),
+            density_kg_m3: (c.density, c.density),
+            load_factor: (1.0, 1.0),
+            rotor_speed_fraction: (1.0, 1.0),
+        },
         ..MonitorConfig::DAUPHIN
     }
 }
@@ -107,17 +113,21 @@ where
     checked.into_inner()
 }
 
-/// Warning ⊆ Caution: at each Caution-table node the Caution interval holds the Warning
-/// interval (exactly: the hull is built at those nodes), and at 41 × 9 points of the Warning
-/// region the monitor's Caution criteria say inside. At least 16 of the random configurations
-/// must have a Warning region (else the property says little).
+/// Warning ⊆ Caution: at each C_T node of the tables and each node of its Caution table the
+/// Caution interval holds the Warning interval (exactly: the hull is built at those nodes),
+/// and at 41 × 9 points of the Warning region at the nominal C_T (between C_T nodes, where the
+/// tables are interpolated) the monitor's Caution criteria say inside. At least 16 of the
+/// random configurations must have a Warning region (else the property says little).
 #[test]
 fn warning_lies_inside_caution() {
     let with_region = AtomicUsize::new(0);
     let n = 160;
     let accepted = run(n, case(), |c| {
         let cfg = config(&c);
-        let m = match Monitor::new(cfg) {
+        let Ok(tables) = BoundaryTables::compute(&cfg.rotor, cfg.constants, cfg.ct_range()) else {
+            return Ok(false);
+        };
+        let m = match Monitor::new(cfg, &tables) {
             Ok(m) => m,
             // Refused configurations are the typed errors' business, not this property's.
             Err(
@@ -128,16 +138,19 @@ fn warning_lies_inside_caution() {
             ) => return Ok(false),
             Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
         };
-        let (w, k) = (m.boundaries().warning, m.boundaries().caution);
+        for node in 0..vrs_monitor::CT_NODES {
+            let (w, k) = (tables.node(node).warning, tables.node(node).caution);
+            for i in 0..BOUNDARY_NODES {
+                let mu = k.mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
+                if let Some((e2, x2)) = w.interval(mu) {
+                    let n = (k.eta_entry[i], k.eta_exit[i]);
+                    prop_assert!(n.0 >= e2 && n.1 <= x2, "C_T node {node}, node {i} mu_bar {mu}: N=2 ({e2}, {x2}), caution {n:?}");
+                }
+            }
+        }
+        let w = m.boundaries().warning;
         if !w.empty {
             with_region.fetch_add(1, Relaxed);
-        }
-        for i in 0..BOUNDARY_NODES {
-            let mu = k.mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
-            if let Some((e2, x2)) = w.interval(mu) {
-                let node = (k.eta_entry[i], k.eta_exit[i]);
-                prop_assert!(node.0 >= e2 && node.1 <= x2, "node {i} mu_bar {mu}: N=2 ({e2}, {x2}), caution {node:?}");
-            }
         }
         let vh = cfg.rotor.hover_induced_velocity_m_s(cfg.nominal_mass_kg * G, cfg.nominal_density_kg_m3);
         for i in 0..=40 {

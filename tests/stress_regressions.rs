@@ -1,32 +1,24 @@
-//! Issue #11: each defect the independent stress test reported, as a named test with its
-//! reproducer. The alert-logic rules the tests check are those of docs/monitor.md ("Alert rules")
+//! Each defect an independent stress test reported, as a named test with its reproducer. The alert-logic rules the tests check are those of docs/monitor.md ("Alert rules")
 //! (per-threshold hysteresis, persistence counted from the first sample of the new state in
 //! whole microseconds, unusable samples transparent within the hold, holds bounded).
 
-use std::sync::OnceLock;
+use monitors::dauphin;
 use vrs_monitor::inflow::models::{Leishman, Model};
-use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::params::RvmConfig;
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::monitor::{
-    AlertLevel, ConfigError, Hysteresis, InputFlags, Inputs, Monitor, MonitorConfig, Thrust, G,
+use vrs_monitor::{
+    AlertLevel, ConfigError, Hysteresis, InputFlags, Inputs, Monitor, MonitorConfig, OperatingRange, Rotor,
+    RvmConstants, Status, Thrust, BOUNDARY_NODES, G,
 };
-use vrs_monitor::rotor::Rotor;
-use vrs_monitor::stability::boundary::BOUNDARY_NODES;
-use vrs_monitor::Status;
 
+mod monitors;
 mod reference_model;
 
-fn dauphin() -> Monitor {
-    static M: OnceLock<Monitor> = OnceLock::new();
-    M.get_or_init(|| Monitor::new(MonitorConfig::DAUPHIN).expect("Dauphin config is valid")).clone()
-}
-
 /// A Dauphin monitor with 5 s entry and exit times.
-fn slow_dauphin() -> Monitor {
-    static M: OnceLock<Monitor> = OnceLock::new();
+fn slow_dauphin() -> Monitor<'static> {
     let h = Hysteresis { entry_s: 5.0, exit_s: 5.0, invalid_hold_s: 1.0 };
-    M.get_or_init(|| Monitor::new(MonitorConfig { hysteresis: h, ..MonitorConfig::DAUPHIN }).expect("valid")).clone()
+    monitors::monitor(MonitorConfig { hysteresis: h, ..MonitorConfig::DAUPHIN })
 }
 
 fn vz(v: f32, vx: f32) -> Inputs {
@@ -226,12 +218,18 @@ fn warning_is_inside_caution_for_the_reproducer() {
     };
     let config = MonitorConfig {
         rotor,
-        model: Model::Rvm(constants),
+        constants,
         nominal_mass_kg: 1.1652809,
         nominal_density_kg_m3: 1.028039,
+        operating: OperatingRange {
+            mass_kg: (1.0, 1.3),
+            density_kg_m3: (1.028039, 1.028039),
+            load_factor: (1.0, 1.0),
+            rotor_speed_fraction: (1.0, 1.0),
+        },
         ..MonitorConfig::DAUPHIN
     };
-    let m = Monitor::new(config).expect("valid configuration");
+    let m = monitors::monitor(config);
     let i = |vx: f32, vz: f32| Inputs {
         vx_m_s: vx,
         vz_m_s: vz,
@@ -307,8 +305,8 @@ fn near_returns_a_root_or_says_it_did_not_converge() {
 /// so 1 + ν_η < 0 for −0.05 < η < 0 at every μ̄): the monitor refuses it by name.
 #[test]
 fn a_model_unstable_at_hover_is_refused() {
-    let c = MonitorConfig { model: Model::Leishman(Leishman { kappa: 1.0 }), ..MonitorConfig::DAUPHIN };
-    let e = Monitor::new(c).unwrap_err();
+    let model = Model::Leishman(Leishman { kappa: 1.0 });
+    let e = Monitor::with_comparison_model(MonitorConfig::DAUPHIN, model).map(|_| ()).unwrap_err();
     assert!(matches!(e, ConfigError::UnstableNearHover { .. }), "{e:?}");
     assert!(e.to_string().contains("hover"), "{e}");
 }

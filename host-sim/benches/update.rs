@@ -1,5 +1,5 @@
-//! Desktop benchmarks (criterion): `Monitor::update` per input class of the canned profile,
-//! one RVM solve and one tracked RVM step (the monitor's fixed-cost path), the cheapest possible monitor (momentum theory, no rings), and one k_ring
+//! Desktop benchmarks (criterion): `Monitor::update` per input class of the canned profile
+//! (staggered and every-sample tracking), one RVM solve and one tracked RVM step (the monitor's fixed-cost path), the cheapest possible monitor (momentum theory, no rings), and one k_ring
 //! from the table against the same value computed directly in f32 (elliptic integrals by AGM
 //! and a fixed Gauss–Legendre rule on the 1-D disk-mean integral) — the cost of doing the
 //! steps without tables. `cargo bench -p host-sim`.
@@ -11,7 +11,7 @@ use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rings::k_ring;
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::monitor::{Monitor, MonitorConfig};
+use vrs_monitor::{BoundaryTables, Monitor, MonitorConfig, Tracking};
 
 /// Complete elliptic integrals K, E by AGM in f32 (5 steps: f32 precision for m ≤ 0.999).
 fn ellip_f32(m: f32) -> (f32, f32) {
@@ -84,18 +84,22 @@ pub fn k_ring_direct_f32(x: f32, z: f32, core: f32) -> f32 {
     sum / std::f32::consts::PI
 }
 
-fn monitor(model: Model) -> Monitor {
-    Monitor::new(MonitorConfig { model, ..MonitorConfig::DAUPHIN }).expect("valid")
-}
-
 fn benches(c: &mut Criterion) {
-    let rvm = monitor(Model::Rvm(RvmConstants::CALIBRATED));
-    let mt = monitor(Model::MomentumTheory);
+    let d = MonitorConfig::DAUPHIN;
+    let tables = BoundaryTables::compute(&d.rotor, d.constants, d.ct_range()).expect("valid");
+    let rvm = Monitor::new(d, &tables).expect("valid");
+    let every = Monitor::new(MonitorConfig { tracking: Tracking::EverySample, ..d }, &tables).expect("valid");
+    let mt = Monitor::with_comparison_model(d, Model::MomentumTheory).expect("valid");
     for (k, class) in canned::CLASSES.iter().enumerate() {
         let (_, dt, inputs) = canned::sample(k * canned::PER_CLASS + canned::PER_CLASS / 2);
         let mut m = rvm.clone();
         m.update(dt, &inputs);
         c.bench_function(&format!("update/rvm/{class}"), |b| b.iter(|| m.update(black_box(dt), black_box(&inputs))));
+        let mut m = every.clone();
+        m.update(dt, &inputs);
+        c.bench_function(&format!("update/rvm_every_sample/{class}"), |b| {
+            b.iter(|| m.update(black_box(dt), black_box(&inputs)))
+        });
         let mut m = mt.clone();
         m.update(dt, &inputs);
         c.bench_function(&format!("update/momentum_theory/{class}"), |b| {

@@ -4,6 +4,7 @@
 mod flags;
 mod lines;
 mod model_spec;
+mod monitors;
 mod plot;
 mod presets;
 mod science;

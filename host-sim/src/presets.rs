@@ -3,10 +3,9 @@
 
 use serde::Deserialize;
 use std::path::Path;
-use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
+use vrs_monitor::inflow::params::RvmConfig;
 use vrs_monitor::inflow::rvm::RingVortexModel;
-use vrs_monitor::monitor::G;
-use vrs_monitor::rotor::Rotor;
+use vrs_monitor::{MonitorConfig, OperatingRange, Rotor, RvmConstants, G};
 
 /// The shipped calibrated preset (written by `host-sim calibrate`).
 pub const CALIBRATED_TOML: &str = include_str!("../presets/calibrated.toml");
@@ -40,6 +39,28 @@ impl RotorPreset {
     /// σ a.
     pub fn sigma_a(&self) -> f32 {
         self.rotor.solidity * self.rotor.lift_slope_per_rad
+    }
+
+    /// The operating envelope the boundary tables cover: the Dauphin's
+    /// (`MonitorConfig::DAUPHIN`, 2000–5500 kg about its 3500 kg), with the mass range scaled
+    /// to this rotor's nominal mass.
+    pub fn operating(&self) -> OperatingRange {
+        let d = MonitorConfig::DAUPHIN;
+        let scale = self.mass_kg / d.nominal_mass_kg;
+        OperatingRange { mass_kg: (d.operating.mass_kg.0 * scale, d.operating.mass_kg.1 * scale), ..d.operating }
+    }
+
+    /// The monitor's configuration for this rotor and `constants` (the Dauphin's hysteresis,
+    /// filter and tracking).
+    pub fn monitor_config(&self, constants: RvmConstants) -> MonitorConfig {
+        MonitorConfig {
+            rotor: self.rotor,
+            constants,
+            nominal_mass_kg: self.mass_kg,
+            nominal_density_kg_m3: self.density_kg_m3,
+            operating: self.operating(),
+            ..MonitorConfig::DAUPHIN
+        }
     }
 }
 

@@ -11,15 +11,18 @@
 //! - [`params`]: the RVM's constants and configuration, validated once, with typed errors.
 //! - [`rvm`]: the ring vortex model, the self-consistent ν of (M3) with the strength (M9),
 //!   solved by a bounded, bracketed Newton iteration, and the fixed-cost tracking step.
-//! - [`models`]: the models we compare with (momentum theory, (P13), Johnson 2005 via
-//!   [`johnson2005`], Leishman, Young, Johnson 1980) behind the same interface.
+//! - `models` (feature `comparison-models`): the models we compare with (momentum theory,
+//!   (P13), Johnson 2005 via `johnson2005`, Leishman, Young, Johnson 1980) behind the same
+//!   interface.
 //!
 //! Contract: every evaluation takes any `f32` and returns a value; non-finite inputs give NaN
 //! outputs flagged [`crate::Status::INPUT_NOT_FINITE`], out-of-range inputs are clamped and
 //! flagged. The shared types live here, so the models depend on this module and not on each
 //! other.
 
+#[cfg(feature = "comparison-models")]
 pub mod johnson2005;
+#[cfg(feature = "comparison-models")]
 pub mod models;
 pub mod momentum;
 pub mod params;

@@ -105,7 +105,7 @@ impl MassFlowEquation {
         // Computed for every c, the same work at hover as elsewhere: c = 0 (hover, where
         // `sqrtf` would take its fast exit) is raised to the smallest normal number, whose cap
         // 9e18 never binds, as an infinite one would not.
-        let cap = 1.0 / crate::support::math::sqrt(c.max(f32::MIN_POSITIVE));
+        let cap = 1.0 / crate::support::math::sqrt(crate::support::math::max(c, f32::MIN_POSITIVE));
         if cap < hi {
             hi = cap;
         }

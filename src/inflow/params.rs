@@ -98,9 +98,9 @@ pub enum Field {
     EtaPeak,
     /// [`RvmConstants::core_radius`].
     CoreRadius,
-    /// [`RvmConfig::rings`].
+    /// `RvmConfig::rings`.
     Rings,
-    /// [`RvmConfig::blades`].
+    /// `RvmConfig::blades`.
     Blades,
     /// [`RvmConstants::spacing_factor`].
     SpacingFactor,
@@ -171,6 +171,8 @@ impl core::fmt::Display for ParamError {
         }
     }
 }
+
+impl core::error::Error for ParamError {}
 
 /// Accepted ranges (inclusive).
 pub mod range {

@@ -68,9 +68,13 @@ pub struct Hysteresis {
 /// No run in progress.
 const NO_RUN: u32 = u32::MAX;
 
-/// Seconds to whole microseconds (inputs ≤ 30 s: no overflow; `as` saturates NaN to 0).
+/// Seconds to whole microseconds, rounded half away from zero as `roundf` (inputs ≤ 30 s: no
+/// overflow; `as` saturates NaN and negative values to 0). Truncation, then the exact
+/// remainder: `t as f32` is exact below 2^24 and every f32 from there on is an integer.
 fn micros(s: f32) -> u32 {
-    libm::roundf(s * 1.0e6) as u32
+    let x = s * 1.0e6;
+    let t = x as u32;
+    t + u32::from(x - t as f32 >= 0.5)
 }
 
 /// One threshold: its shown state and the time since the first sample of a run of the other

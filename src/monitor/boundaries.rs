@@ -1,48 +1,106 @@
-//! The monitor's boundary tables (MODEL.md §4): the Warning (N = 2) and Caution (N = 3)
-//! regions, either computed at start-up for the nominal C_T ([`crate::Monitor::new`]) or
-//! generated on the ground across the configuration's C_T range ([`BoundaryTables`],
-//! [`crate::Monitor::from_tables`]), which the monitor interpolates at each sample's C_T so
-//! that the verdict follows weight, altitude and load factor.
+//! The boundary tables the monitor classifies against (MODEL.md §4): the Warning (N = 2) and
+//! Caution (N = 3) regions at [`CT_NODES`] thrust coefficients, generated on the ground
+//! ([`BoundaryTables::compute`], `host-sim boundary --emit rust|c`) and compiled into firmware
+//! as a constant. The monitor interpolates them at each sample's C_T, so the verdict follows
+//! weight, altitude and load factor.
+//!
+//! ## Layout
+//! The tables are a plain array of [`TABLE_WORDS`] 32-bit words (any bit pattern is a value of
+//! the type, so memory handed over by C can be looked at without undefined behaviour), checked
+//! word by word ([`BoundaryTables::check`]) before any field is decoded. Words, in order
+//! (f32 fields as their IEEE-754 bits; the CRC covers the little-endian bytes of every word
+//! before it):
+//!
+//! | words | contents |
+//! |---|---|
+//! | 0–3 | magic [`TABLES_MAGIC`] (`"VRSB"`), layout version [`TABLES_LAYOUT_VERSION`], [`CT_NODES`], [`BOUNDARY_NODES`] |
+//! | 4–9 | the rotor: radius_m, blades (integer), solidity, lift_slope_per_rad, twist_rad, rotor_speed_rad_s |
+//! | 10–16 | the RVM constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset |
+//! | 17–24 | C_T at the nodes, ascending |
+//! | 25– | the Warning tables at each node, then the Caution tables; each [`REGION_WORDS`] words: μ̄ at the last μ̄ node, flags (bit 0: the region closes there; bit 1: no region), η_entry at the μ̄ nodes, η_exit at the μ̄ nodes |
+//! | last | CRC-32 (IEEE) |
 
-use crate::inflow::params::{ParamError, RvmConfig, RvmConstants};
+use crate::inflow::params::{Field as ParamField, ParamError, RvmConfig, RvmConstants};
 use crate::inflow::rvm::RingVortexModel;
 use crate::monitor::outputs::Criteria;
 use crate::rotor::Rotor;
-use crate::stability::boundary::{RegionTable, BOUNDARY_NODES};
+use crate::stability::boundary::{RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX};
 use crate::support::crc::Crc32;
+use crate::support::limits::{CT_MAX, CT_MIN};
+
+use crate::stability::boundary::BOUNDARY_NODES;
 
 /// Stages of [`BoundaryTables::blend_stage`].
-pub const BLEND_STAGES: u8 = 5;
+pub(crate) const BLEND_STAGES: u8 = 5;
 
-/// C_T nodes of ground-generated tables, uniform in sqrt(C_T) (the ring spacing's variable,
-/// (M1)) between the range's ends.
+/// C_T nodes of the tables, uniform in sqrt(C_T) (the ring spacing's variable, (M1)) between
+/// the range's ends.
 pub const CT_NODES: usize = 8;
 
-/// The Warning and Caution tables at [`CT_NODES`] thrust coefficients, for one rotor and one
-/// set of RVM constants, with the CRC-32 of all the rest ([`BoundaryTables::checksum`]).
-/// Written by `host-sim boundary --emit rust|c`; compiled into firmware as a constant.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Words of one region table: μ̄ of the last node, flags, η_entry and η_exit at the
+/// [`BOUNDARY_NODES`] μ̄ nodes.
+pub const REGION_WORDS: usize = 2 + 2 * BOUNDARY_NODES;
+
+const HEADER_WORDS: usize = 4;
+const ROTOR_WORDS: usize = 6;
+const CONSTANTS_WORDS: usize = 7;
+
+/// Words of the tables (the C ABI's `VRS_TABLE_WORDS`).
+pub const TABLE_WORDS: usize =
+    HEADER_WORDS + ROTOR_WORDS + CONSTANTS_WORDS + CT_NODES + 2 * CT_NODES * REGION_WORDS + 1;
+
+/// First word of the tables: `"VRSB"` as little-endian bytes.
+pub const TABLES_MAGIC: u32 = u32::from_le_bytes(*b"VRSB");
+
+/// Second word: the version of the layout described in the module docs.
+pub const TABLES_LAYOUT_VERSION: u32 = 1;
+
+const ROTOR_AT: usize = HEADER_WORDS;
+const CONSTANTS_AT: usize = ROTOR_AT + ROTOR_WORDS;
+const CT_AT: usize = CONSTANTS_AT + CONSTANTS_WORDS;
+const REGIONS_AT: usize = CT_AT + CT_NODES;
+const CRC_AT: usize = TABLE_WORDS - 1;
+
+const FLAG_CLOSES: u32 = 1;
+const FLAG_EMPTY: u32 = 2;
+
+/// The Warning and Caution tables at [`CT_NODES`] thrust coefficients for one rotor and one
+/// set of RVM constants, with a CRC-32 (layout: the module docs). Build them on the ground with
+/// [`BoundaryTables::compute`]; firmware compiles in the file `host-sim boundary --emit rust`
+/// writes (a `static` made with [`BoundaryTables::from_words`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[repr(C)]
 pub struct BoundaryTables {
-    /// The rotor the tables are for.
-    pub rotor: Rotor,
-    /// The RVM constants they are for.
-    pub constants: RvmConstants,
-    /// C_T at the nodes, ascending.
-    pub ct: [f32; CT_NODES],
-    /// Warning (N = 2) table at each node.
-    pub warning: [RegionTable; CT_NODES],
-    /// Caution (N = 3) table at each node, enclosing the Warning table.
-    pub caution: [RegionTable; CT_NODES],
-    /// CRC-32 of every field above ([`BoundaryTables::checksum`]).
-    pub crc32: u32,
+    header: [u32; HEADER_WORDS],
+    rotor: [u32; ROTOR_WORDS],
+    constants: [u32; CONSTANTS_WORDS],
+    ct: [u32; CT_NODES],
+    /// Warning (index 0) and Caution (1) tables at each C_T node.
+    regions: [[[u32; REGION_WORDS]; CT_NODES]; 2],
+    crc32: u32,
 }
 
-/// Why ground-generated tables were refused.
+const _: () = assert!(core::mem::size_of::<BoundaryTables>() == 4 * TABLE_WORDS, "the tables have padding");
+
+/// Why boundary tables were refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum TablesError {
+    /// The first word is not [`TABLES_MAGIC`]: not boundary tables at all.
+    Magic {
+        /// The first word found.
+        found: u32,
+    },
+    /// Tables of another layout version (or of other node counts).
+    Layout {
+        /// The version found.
+        version: u32,
+        /// C_T nodes found.
+        ct_nodes: u32,
+        /// μ̄ nodes found.
+        mu_nodes: u32,
+    },
     /// The stored CRC-32 is not that of the contents (corrupted or edited tables).
     Crc {
         /// Stored.
@@ -50,9 +108,15 @@ pub enum TablesError {
         /// Computed from the contents.
         computed: u32,
     },
+    /// A word holds a value outside its field's range (the CRC matched: the tables were
+    /// written wrongly, not corrupted).
+    Malformed {
+        /// Index of the first offending word (layout: the module docs).
+        word: u16,
+    },
     /// The tables are for another rotor.
     RotorMismatch,
-    /// The tables are for other model constants (or the configuration's model is not the RVM).
+    /// The tables are for other model constants.
     ModelMismatch,
     /// The tables' C_T span [`lo`, `hi`] does not cover the configuration's C_T range
     /// [`need_lo`, `need_hi`].
@@ -66,15 +130,24 @@ pub enum TablesError {
         /// Configuration's highest C_T.
         need_hi: f32,
     },
-    /// C_T nodes not finite and ascending, or a table's numbers not finite.
-    Malformed,
 }
 
 impl core::fmt::Display for TablesError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
+            TablesError::Magic { found } => {
+                write!(f, "boundary tables: first word {found:#010x}, not the magic {TABLES_MAGIC:#010x}")
+            }
+            TablesError::Layout { version, ct_nodes, mu_nodes } => write!(
+                f,
+                "boundary tables: layout version {version} with {ct_nodes} C_T and {mu_nodes} mu_bar nodes; \
+                 this monitor reads version {TABLES_LAYOUT_VERSION} with {CT_NODES} and {BOUNDARY_NODES} (regenerate them)"
+            ),
             TablesError::Crc { stored, computed } => {
                 write!(f, "boundary tables: CRC-32 {stored:#010x} stored, {computed:#010x} computed (corrupted)")
+            }
+            TablesError::Malformed { word } => {
+                write!(f, "boundary tables: word {word} is outside its field's range")
             }
             TablesError::RotorMismatch => f.write_str("boundary tables: generated for another rotor"),
             TablesError::ModelMismatch => f.write_str("boundary tables: generated for other model constants"),
@@ -82,24 +155,105 @@ impl core::fmt::Display for TablesError {
                 f,
                 "boundary tables: C_T span [{lo}, {hi}] does not cover the configuration's [{need_lo}, {need_hi}]"
             ),
-            TablesError::Malformed => f.write_str("boundary tables: C_T nodes not ascending or values not finite"),
         }
     }
 }
 
+impl core::error::Error for TablesError {}
+
+fn bits(v: f32) -> u32 {
+    v.to_bits()
+}
+
+fn float(w: u32) -> f32 {
+    f32::from_bits(w)
+}
+
+/// The words of one region table.
+fn region_words(t: &RegionTable) -> [u32; REGION_WORDS] {
+    let mut w = [0u32; REGION_WORDS];
+    w[0] = bits(t.mu_bar_max);
+    w[1] = if t.closes { FLAG_CLOSES } else { 0 } | if t.empty { FLAG_EMPTY } else { 0 };
+    for n in 0..BOUNDARY_NODES {
+        w[2 + n] = bits(t.eta_entry[n]);
+        w[2 + BOUNDARY_NODES + n] = bits(t.eta_exit[n]);
+    }
+    w
+}
+
+/// A region table decoded from its words (checked words: see [`BoundaryTables::check`]).
+fn region_table(w: &[u32; REGION_WORDS]) -> RegionTable {
+    let mut t = RegionTable {
+        mu_bar_max: float(w[0]),
+        closes: w[1] & FLAG_CLOSES != 0,
+        empty: w[1] & FLAG_EMPTY != 0,
+        ..RegionTable::EMPTY
+    };
+    for n in 0..BOUNDARY_NODES {
+        t.eta_entry[n] = float(w[2 + n]);
+        t.eta_exit[n] = float(w[2 + BOUNDARY_NODES + n]);
+    }
+    t
+}
+
+/// The word, counted from the constants' first, of the constant a [`ParamError`] names.
+fn constant_word(e: &ParamError) -> usize {
+    match e {
+        ParamError::OutOfRange { field, .. } => match field {
+            ParamField::NuPeak => 1,
+            ParamField::EtaPeak => 2,
+            ParamField::CoreRadius => 3,
+            ParamField::SpacingFactor => 4,
+            ParamField::AxialStrength => 5,
+            ParamField::InPlaneAgeOffset => 6,
+            _ => 0,
+        },
+        // The loop gain N k_Γ k_ring(0, δ): k_Γ's word.
+        ParamError::LoopGainTooLarge { .. } => 0,
+    }
+}
+
+/// The first word of `words` (at index `at` of the tables) that fails `ok`, as an error.
+fn each(at: usize, words: &[u32], ok: impl Fn(u32) -> bool) -> Result<(), TablesError> {
+    match words.iter().position(|w| !ok(*w)) {
+        Some(i) => Err(TablesError::Malformed { word: (at + i) as u16 }),
+        None => Ok(()),
+    }
+}
+
 impl BoundaryTables {
-    /// Computes the tables for `rotor` and `constants` at [`CT_NODES`] C_T uniform in sqrt(C_T) over
-    /// [`ct_lo`, `ct_hi`] (ground use: about 10^4 inflow solves per node), with their CRC.
+    /// Computes the tables for `rotor` and `constants` at [`CT_NODES`] C_T uniform in
+    /// sqrt(C_T) over [`ct_lo`, `ct_hi`], with their CRC. Ground or host use: two boundary
+    /// searches per node (about 0.2 s on a desktop, some 2 × 10^9 instructions on a
+    /// Cortex-M4F); firmware compiles in the tables this writes instead (`host-sim boundary
+    /// --emit rust|c`).
     pub fn compute(rotor: &Rotor, constants: RvmConstants, (ct_lo, ct_hi): (f32, f32)) -> Result<Self, ParamError> {
         let model = |rings| RingVortexModel::new(RvmConfig { constants, rings, blades: rotor.blades });
         let (m2, m3) = (model(2)?, model(3)?);
         let sigma_a = rotor.disk().sigma_a;
+        let r = rotor;
+        let c = &constants;
         let mut t = BoundaryTables {
-            rotor: *rotor,
-            constants,
-            ct: [0.0; CT_NODES],
-            warning: [RegionTable::EMPTY; CT_NODES],
-            caution: [RegionTable::EMPTY; CT_NODES],
+            header: [TABLES_MAGIC, TABLES_LAYOUT_VERSION, CT_NODES as u32, BOUNDARY_NODES as u32],
+            rotor: [
+                bits(r.radius_m),
+                u32::from(r.blades),
+                bits(r.solidity),
+                bits(r.lift_slope_per_rad),
+                bits(r.twist_rad),
+                bits(r.rotor_speed_rad_s),
+            ],
+            constants: [
+                bits(c.k_gamma),
+                bits(c.nu_peak),
+                bits(c.eta_peak),
+                bits(c.core_radius),
+                bits(c.spacing_factor),
+                bits(c.axial_strength),
+                bits(c.in_plane_age_offset),
+            ],
+            ct: [0; CT_NODES],
+            regions: [[[0; REGION_WORDS]; CT_NODES]; 2],
             crc32: 0,
         };
         let (s_lo, s_hi) = (crate::support::math::sqrt(ct_lo), crate::support::math::sqrt(ct_hi));
@@ -115,81 +269,199 @@ impl BoundaryTables {
             let warning = RegionTable::compute(&m2, sigma_a, ct);
             let mut caution = RegionTable::compute(&m3, sigma_a, ct);
             caution.enclose(&warning);
-            (t.ct[k], t.warning[k], t.caution[k]) = (ct, warning, caution);
+            t.ct[k] = bits(ct);
+            t.regions[0][k] = region_words(&warning);
+            t.regions[1][k] = region_words(&caution);
         }
         t.crc32 = t.checksum();
         Ok(t)
     }
 
-    /// Every field but the CRC, as little-endian bytes in declaration order (rotor, constants,
-    /// C_T nodes, Warning then Caution tables, each table as μ̄_max, closes, empty, η_entry,
-    /// η_exit), fed to `f`: what [`BoundaryTables::checksum`] covers.
-    pub fn for_each_byte(&self, mut f: impl FnMut(&[u8])) {
-        let r = &self.rotor;
-        for v in [r.radius_m, r.solidity, r.lift_slope_per_rad, r.twist_rad, r.rotor_speed_rad_s] {
-            f(&v.to_le_bytes());
-        }
-        f(&[r.blades]);
-        let c = &self.constants;
-        for v in
-            [c.k_gamma, c.nu_peak, c.eta_peak, c.core_radius, c.spacing_factor, c.axial_strength, c.in_plane_age_offset]
-        {
-            f(&v.to_le_bytes());
-        }
-        for v in self.ct {
-            f(&v.to_le_bytes());
-        }
-        for t in self.warning.iter().chain(self.caution.iter()) {
-            f(&t.mu_bar_max.to_le_bytes());
-            f(&[u8::from(t.closes), u8::from(t.empty)]);
-            for v in t.eta_entry.iter().chain(t.eta_exit.iter()) {
-                f(&v.to_le_bytes());
+    /// The tables from their [`TABLE_WORDS`] words (what `host-sim boundary --emit rust`
+    /// writes). Nothing is checked here: [`crate::Monitor::new`] checks them.
+    pub const fn from_words(words: [u32; TABLE_WORDS]) -> BoundaryTables {
+        let mut t = BoundaryTables {
+            header: [0; HEADER_WORDS],
+            rotor: [0; ROTOR_WORDS],
+            constants: [0; CONSTANTS_WORDS],
+            ct: [0; CT_NODES],
+            regions: [[[0; REGION_WORDS]; CT_NODES]; 2],
+            crc32: words[CRC_AT],
+        };
+        let mut i = 0;
+        while i < CRC_AT {
+            let w = words[i];
+            if i < ROTOR_AT {
+                t.header[i] = w;
+            } else if i < CONSTANTS_AT {
+                t.rotor[i - ROTOR_AT] = w;
+            } else if i < CT_AT {
+                t.constants[i - CONSTANTS_AT] = w;
+            } else if i < REGIONS_AT {
+                t.ct[i - CT_AT] = w;
+            } else {
+                let r = i - REGIONS_AT;
+                let (table, rest) = (r / (CT_NODES * REGION_WORDS), r % (CT_NODES * REGION_WORDS));
+                t.regions[table][rest / REGION_WORDS][rest % REGION_WORDS] = w;
             }
+            i += 1;
         }
+        t
     }
 
-    /// CRC-32 (IEEE) of [`BoundaryTables::for_each_byte`].
+    /// Every word in layout order (the module docs).
+    fn each_word(&self) -> impl Iterator<Item = &u32> {
+        self.header
+            .iter()
+            .chain(self.rotor.iter())
+            .chain(self.constants.iter())
+            .chain(self.ct.iter())
+            .chain(self.regions.iter().flatten().flatten())
+            .chain(core::iter::once(&self.crc32))
+    }
+
+    /// Every word in layout order (the module docs): what `host-sim boundary --emit` writes
+    /// and [`BoundaryTables::from_words`] reads.
+    pub fn words(&self) -> [u32; TABLE_WORDS] {
+        let mut out = [0u32; TABLE_WORDS];
+        for (o, w) in out.iter_mut().zip(self.each_word()) {
+            *o = *w;
+        }
+        out
+    }
+
+    /// CRC-32 (IEEE) of the little-endian bytes of every word but the last.
     pub fn checksum(&self) -> u32 {
         let mut crc = Crc32::new();
-        self.for_each_byte(|b| crc.update(b));
+        for w in self.each_word().take(CRC_AT) {
+            crc.update(&w.to_le_bytes());
+        }
         crc.finish()
     }
 
-    /// Checks the CRC and the contents' form, and that the tables are for `rotor` and
-    /// `constants` and cover C_T ∈ [`ct_lo`, `ct_hi`].
+    /// The CRC-32 stored in the last word.
+    pub fn stored_crc32(&self) -> u32 {
+        self.crc32
+    }
+
+    /// The rotor the tables were generated for (checked tables only).
+    pub fn rotor(&self) -> Rotor {
+        let r = &self.rotor;
+        Rotor {
+            radius_m: float(r[0]),
+            blades: r[1].min(u32::from(u8::MAX)) as u8,
+            solidity: float(r[2]),
+            lift_slope_per_rad: float(r[3]),
+            twist_rad: float(r[4]),
+            rotor_speed_rad_s: float(r[5]),
+        }
+    }
+
+    /// The RVM constants the tables were generated for (checked tables only).
+    pub fn constants(&self) -> RvmConstants {
+        let c = &self.constants;
+        RvmConstants {
+            k_gamma: float(c[0]),
+            nu_peak: float(c[1]),
+            eta_peak: float(c[2]),
+            core_radius: float(c[3]),
+            spacing_factor: float(c[4]),
+            axial_strength: float(c[5]),
+            in_plane_age_offset: float(c[6]),
+        }
+    }
+
+    /// C_T at the nodes (checked tables only).
+    pub fn ct_nodes(&self) -> [f32; CT_NODES] {
+        self.ct.map(float)
+    }
+
+    /// Checks the words, in this order: the magic, the layout (version and node counts), the
+    /// CRC-32, every field's range (rotor and constants as [`Rotor::validate`] and the RVM
+    /// accept them, C_T finite, ascending, inside the model's range, each region's flags 0 or 1
+    /// with no other bit, its μ̄ and η finite and inside the boundary search's ranges, entry
+    /// above exit at every node, an empty region all zeros); then that they are for `rotor`
+    /// and `constants` and cover C_T ∈ [`ct_lo`, `ct_hi`]. Only checked tables are decoded.
     pub fn check(
         &self,
         rotor: &Rotor,
         constants: &RvmConstants,
         (ct_lo, ct_hi): (f32, f32),
     ) -> Result<(), TablesError> {
-        let computed = self.checksum();
-        if computed != self.crc32 {
-            return Err(TablesError::Crc { stored: self.crc32, computed });
-        }
-        let finite = |t: &RegionTable| {
-            t.mu_bar_max.is_finite() && t.eta_entry.iter().chain(t.eta_exit.iter()).all(|v| v.is_finite())
-        };
-        let ascending = self.ct.windows(2).all(|w| w[0] < w[1]) && self.ct.iter().all(|c| c.is_finite() && *c > 0.0);
-        if !ascending || !self.warning.iter().chain(self.caution.iter()).all(finite) {
-            return Err(TablesError::Malformed);
-        }
-        if self.rotor != *rotor {
+        self.check_words()?;
+        if self.rotor() != *rotor {
             return Err(TablesError::RotorMismatch);
         }
-        if self.constants != *constants {
+        if self.constants() != *constants {
             return Err(TablesError::ModelMismatch);
         }
-        let (lo, hi) = (self.ct[0], self.ct[CT_NODES - 1]);
+        let (lo, hi) = (float(self.ct[0]), float(self.ct[CT_NODES - 1]));
         if lo > ct_lo || hi < ct_hi {
             return Err(TablesError::CtRange { lo, hi, need_lo: ct_lo, need_hi: ct_hi });
         }
         Ok(())
     }
 
+    /// The format checks of [`BoundaryTables::check`] (everything but the identity and span).
+    #[inline(never)]
+    fn check_words(&self) -> Result<(), TablesError> {
+        let [magic, version, ct_nodes, mu_nodes] = self.header;
+        if magic != TABLES_MAGIC {
+            return Err(TablesError::Magic { found: magic });
+        }
+        if version != TABLES_LAYOUT_VERSION || ct_nodes != CT_NODES as u32 || mu_nodes != BOUNDARY_NODES as u32 {
+            return Err(TablesError::Layout { version, ct_nodes, mu_nodes });
+        }
+        let computed = self.checksum();
+        if computed != self.crc32 {
+            return Err(TablesError::Crc { stored: self.crc32, computed });
+        }
+        // The rotor and the constants as the configuration accepts them (word of the field).
+        let bad = |i: usize| TablesError::Malformed { word: i as u16 };
+        self.rotor().validate().map_err(|e| bad(ROTOR_AT + e.field as usize))?;
+        if self.rotor[1] > u32::from(u8::MAX) {
+            return Err(bad(ROTOR_AT + 1));
+        }
+        let constants = self.constants();
+        for rings in [2, 3] {
+            RvmConfig { constants, rings, blades: self.rotor().blades }
+                .validate()
+                .map_err(|e| bad(CONSTANTS_AT + constant_word(&e)))?;
+        }
+        each(CT_AT, &self.ct, |w| (CT_MIN..=CT_MAX).contains(&float(w)))?;
+        for k in 1..CT_NODES {
+            if float(self.ct[k - 1]) >= float(self.ct[k]) {
+                return Err(bad(CT_AT + k));
+            }
+        }
+        let eta_ok = |w: u32| (ETA_BOTTOM..=ETA_TOP).contains(&float(w));
+        for (table, nodes) in self.regions.iter().enumerate() {
+            for (k, w) in nodes.iter().enumerate() {
+                let at = REGIONS_AT + (table * CT_NODES + k) * REGION_WORDS;
+                if w[1] & !(FLAG_CLOSES | FLAG_EMPTY) != 0 {
+                    return Err(bad(at + 1));
+                }
+                if w[1] & FLAG_EMPTY != 0 {
+                    // No region: μ̄ and η all zero, as the search writes an empty table.
+                    each(at, &w[..1], |v| v == 0)?;
+                    each(at + 2, &w[2..], |v| v == 0)?;
+                    continue;
+                }
+                each(at, &w[..1], |v| float(v) > 0.0 && float(v) <= MU_BAR_SCAN_MAX)?;
+                each(at + 2, &w[2..], eta_ok)?;
+                for n in 0..BOUNDARY_NODES {
+                    if float(w[2 + n]) < float(w[2 + BOUNDARY_NODES + n]) {
+                        return Err(bad(at + 2 + BOUNDARY_NODES + n));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Whether `ct` lies outside the tables' span.
-    pub fn outside(&self, ct: f32) -> bool {
-        !(ct >= self.ct[0] && ct <= self.ct[CT_NODES - 1])
+    pub(crate) fn outside(&self, ct: f32) -> bool {
+        !(ct >= float(self.ct[0]) && ct <= float(self.ct[CT_NODES - 1]))
     }
 
     /// The node interval around `ct` (the last node ≤ `ct`; 0 below the span, NaN → 0) and the
@@ -197,12 +469,12 @@ impl BoundaryTables {
     fn interval(&self, ct: f32) -> (usize, f32) {
         let mut i = 0;
         for k in 1..CT_NODES - 1 {
-            if self.ct[k] <= ct {
+            if float(self.ct[k]) <= ct {
                 i = k;
             }
         }
-        let a = self.ct.get(i).copied().unwrap_or(f32::NAN);
-        let b = self.ct.get(i + 1).copied().unwrap_or(a);
+        let a = float(self.ct[i]);
+        let b = float(self.ct[(i + 1).min(CT_NODES - 1)]);
         let f = crate::support::limits::clamp((ct - a) / (b - a), 0.0, 1.0);
         (i, if f.is_nan() { 0.0 } else { f })
     }
@@ -211,36 +483,41 @@ impl BoundaryTables {
     /// `current`: stage 0 the Warning η_entry nodes, 1 its η_exit, 2 and 3 the Caution's, 4 the
     /// ranges and flags. The monitor runs one stage per sample, so the boundary follows C_T
     /// with a lag of up to two cycles and each sample does the same work. Fixed cost.
-    pub fn blend_stage(&self, ct: f32, stage: u8, current: &mut Criteria<RegionTable>) {
+    pub(crate) fn blend_stage(&self, ct: f32, stage: u8, current: &mut Criteria<RegionTable>) {
         let (i, f) = self.interval(ct);
-        let pick = |t: &[RegionTable; CT_NODES]| (t[i], t[(i + 1).min(CT_NODES - 1)]);
-        let ((pw, qw), (pc, qc)) = (pick(&self.warning), pick(&self.caution));
-        let lerp = |p: &RegionTable, q: &RegionTable, a: &[f32; BOUNDARY_NODES], b: &[f32; BOUNDARY_NODES]| {
-            let nearer = if f < 0.5 { a } else { b };
-            let blended: [f32; BOUNDARY_NODES] = core::array::from_fn(|n| a[n] + (b[n] - a[n]) * f);
-            if p.empty || q.empty {
-                *nearer
-            } else {
-                blended
+        let j = (i + 1).min(CT_NODES - 1);
+        let i = i.min(CT_NODES - 1);
+        let nearer = |p: f32, q: f32| if f < 0.5 { p } else { q };
+        let empty = |w: &[u32; REGION_WORDS]| w[1] & FLAG_EMPTY != 0;
+        // η nodes `from` .. `from` + BOUNDARY_NODES of table `t` into `into`.
+        let lerp = |t: usize, from: usize, into: &mut [f32; BOUNDARY_NODES]| {
+            let (p, q) = (&self.regions[t][i], &self.regions[t][j]);
+            let either_empty = empty(p) | empty(q);
+            for n in 0..BOUNDARY_NODES {
+                let (a, b) = (float(p[from + n]), float(q[from + n]));
+                into[n] = if either_empty { nearer(a, b) } else { a + (b - a) * f };
             }
         };
-        let scalars = |p: &RegionTable, q: &RegionTable, into: &mut RegionTable| {
-            let nearer = if f < 0.5 { p } else { q };
-            if p.empty || q.empty {
-                (into.mu_bar_max, into.closes, into.empty) = (nearer.mu_bar_max, nearer.closes, nearer.empty);
+        let scalars = |t: usize, into: &mut RegionTable| {
+            let (p, q) = (&self.regions[t][i], &self.regions[t][j]);
+            let (pm, qm) = (float(p[0]), float(q[0]));
+            if empty(p) | empty(q) {
+                let flags = if f < 0.5 { p[1] } else { q[1] };
+                into.mu_bar_max = nearer(pm, qm);
+                (into.closes, into.empty) = (flags & FLAG_CLOSES != 0, flags & FLAG_EMPTY != 0);
             } else {
-                into.mu_bar_max = p.mu_bar_max + (q.mu_bar_max - p.mu_bar_max) * f;
-                (into.closes, into.empty) = (p.closes && q.closes, false);
+                into.mu_bar_max = pm + (qm - pm) * f;
+                (into.closes, into.empty) = (p[1] & q[1] & FLAG_CLOSES != 0, false);
             }
         };
         match stage {
-            0 => current.warning.eta_entry = lerp(&pw, &qw, &pw.eta_entry, &qw.eta_entry),
-            1 => current.warning.eta_exit = lerp(&pw, &qw, &pw.eta_exit, &qw.eta_exit),
-            2 => current.caution.eta_entry = lerp(&pc, &qc, &pc.eta_entry, &qc.eta_entry),
-            3 => current.caution.eta_exit = lerp(&pc, &qc, &pc.eta_exit, &qc.eta_exit),
+            0 => lerp(0, 2, &mut current.warning.eta_entry),
+            1 => lerp(0, 2 + BOUNDARY_NODES, &mut current.warning.eta_exit),
+            2 => lerp(1, 2, &mut current.caution.eta_entry),
+            3 => lerp(1, 2 + BOUNDARY_NODES, &mut current.caution.eta_exit),
             _ => {
-                scalars(&pw, &qw, &mut current.warning);
-                scalars(&pc, &qc, &mut current.caution);
+                scalars(0, &mut current.warning);
+                scalars(1, &mut current.caution);
             }
         }
     }
@@ -248,13 +525,30 @@ impl BoundaryTables {
     /// The Warning and Caution tables at `ct`, interpolated linearly in C_T between the two
     /// nodes around it, node by node (each table's nodes sit at the same fractions of its μ̄
     /// range, so the blend moves the closing point too); clamped to the end nodes outside the
-    /// span (the second value says so). A region empty at either node is taken from the nearer
-    /// node.
-    pub fn at(&self, ct: f32) -> (Criteria<RegionTable>, bool) {
+    /// span. A region empty at either node is taken from the nearer node.
+    pub(crate) fn blended(&self, ct: f32) -> Criteria<RegionTable> {
         let mut t = Criteria { warning: RegionTable::EMPTY, caution: RegionTable::EMPTY };
         for stage in 0..BLEND_STAGES {
             self.blend_stage(ct, stage, &mut t);
         }
-        (t, self.outside(ct))
+        t
+    }
+
+    /// The Warning and Caution tables the monitor uses at `ct` (interpolated between the C_T
+    /// nodes) and whether `ct` lies outside the tables' span (then the nearer end's).
+    #[cfg(feature = "model-api")]
+    pub fn at(&self, ct: f32) -> (Criteria<RegionTable>, bool) {
+        (self.blended(ct), self.outside(ct))
+    }
+
+    /// The Warning and Caution tables at C_T node `k` (the last node for a larger `k`).
+    #[cfg(feature = "model-api")]
+    pub fn node(&self, k: usize) -> Criteria<RegionTable> {
+        Criteria { warning: self.node_table(0, k), caution: self.node_table(1, k) }
+    }
+
+    /// Table `t` (0 Warning, 1 Caution) at C_T node `k` (the last node for a larger `k`).
+    pub(crate) fn node_table(&self, t: usize, k: usize) -> RegionTable {
+        region_table(&self.regions[t.min(1)][k.min(CT_NODES - 1)])
     }
 }

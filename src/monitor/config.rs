@@ -1,10 +1,10 @@
 //! What the monitor is configured with, and why a configuration is refused (MODEL.md §4).
 //! Validated once, at [`crate::Monitor::new`]; each error names the field and its range.
 
-use crate::inflow::models::Model;
 use crate::inflow::params::{ParamError, RvmConstants};
 use crate::monitor::alert::Hysteresis;
 use crate::monitor::boundaries::TablesError;
+use crate::monitor::tracker::Tracking;
 use crate::monitor::G;
 use crate::rotor::{Rotor, RotorError};
 use crate::stability::boundary::{RegionTable, BOUNDARY_NODES};
@@ -22,11 +22,12 @@ pub const HOVER_CLEARANCE_ETA: f32 = -0.1;
 pub struct MonitorConfig {
     /// The main rotor.
     pub rotor: Rotor,
-    /// The inflow model (the RVM with [`RvmConstants::CALIBRATED`] by default). The RVM gives
-    /// Warning inside its N = 2 region and Caution inside N = 3; a comparison model gives
-    /// Warning inside its own heave-unstable region and, having no advance warning, never
-    /// Caution.
-    pub model: Model,
+    /// The RVM's constants ([`RvmConstants::CALIBRATED`] by default): Warning inside the
+    /// N = 2 region, Caution inside N = 3. The boundary tables must be generated for them.
+    pub constants: RvmConstants,
+    /// When the inflow criteria are advanced ([`Tracking`]: staggered over five samples, the
+    /// update under 3 000 instructions, or every sample).
+    pub tracking: Tracking,
     /// Nominal mass, kg (0.1 ..= 1e5): sets the boundary's C_T, and Z_w when only thrust is
     /// measured.
     pub nominal_mass_kg: f32,
@@ -58,11 +59,14 @@ pub struct OperatingRange {
 }
 
 impl MonitorConfig {
-    /// The Dauphin SA 365N (MODEL.md §8) at 3500 kg, sea level, calibrated constants,
-    /// 1 s entry / 2 s exit hysteresis, 1 s invalid hold, 1 s acceleration filter.
+    /// The Dauphin SA 365N (MODEL.md §8) at 3500 kg, sea level, calibrated constants, the
+    /// staggered tracking, 1 s entry / 2 s exit hysteresis, 1 s invalid hold, 1 s acceleration
+    /// filter, an envelope of 2000–5500 kg, 0.7–1.4 kg/m³, load factor 0.8–1.5 and rotor speed
+    /// ±5 %.
     pub const DAUPHIN: MonitorConfig = MonitorConfig {
         rotor: Rotor::DAUPHIN,
-        model: Model::Rvm(RvmConstants::CALIBRATED),
+        constants: RvmConstants::CALIBRATED,
+        tracking: Tracking::Staggered,
         nominal_mass_kg: 3500.0,
         nominal_density_kg_m3: 1.225,
         hysteresis: Hysteresis { entry_s: 1.0, exit_s: 2.0, invalid_hold_s: 1.0 },
@@ -87,8 +91,8 @@ impl MonitorConfig {
         )
     }
 
-    /// Checks every field but the model's (the monitor checks those when it builds the model)
-    /// and returns the nominal C_T the boundary is computed at.
+    /// Checks every field but the model constants (the monitor checks those when it builds the
+    /// model) and returns the nominal C_T.
     pub fn validate(&self) -> Result<f32, ConfigError> {
         self.rotor.validate().map_err(ConfigError::Rotor)?;
         check("nominal_mass_kg", self.nominal_mass_kg, 0.1, 1.0e5)?;
@@ -107,6 +111,9 @@ impl MonitorConfig {
         let r = &self.rotor;
         let ct = r.thrust_coefficient(self.nominal_mass_kg * G, self.nominal_density_kg_m3, r.rotor_speed_rad_s);
         check("nominal C_T (from mass, density, rotor)", ct, limits::CT_MIN, limits::CT_MAX)?;
+        let (lo, hi) = self.ct_range();
+        check("operating C_T, lowest", lo, limits::CT_MIN, limits::CT_MAX)?;
+        check("operating C_T, highest", hi, limits::CT_MIN, limits::CT_MAX)?;
         Ok(ct)
     }
 }
@@ -119,9 +126,10 @@ pub enum ConfigError {
     Rotor(RotorError),
     /// A model constant.
     Model(ParamError),
-    /// Ground-generated boundary tables refused ([`crate::Monitor::from_tables`]).
+    /// Boundary tables refused ([`crate::Monitor::new`]).
     Tables(TablesError),
-    /// The monitor type does not take this model ([`crate::RvmMonitor`] takes the RVM only).
+    /// A comparison-model monitor was asked for the RVM (with the `comparison-models`
+    /// feature; the RVM's monitor is [`crate::Monitor::new`], with boundary tables).
     ModelNotSupported,
     /// The model's heave-unstable region reaches up to η = `eta_entry` > [`HOVER_CLEARANCE_ETA`]
     /// (at μ̄ = `mu_bar`): a model that calls hover or a near-hover descent unstable gives no
@@ -158,7 +166,9 @@ impl core::fmt::Display for ConfigError {
             ConfigError::Rotor(e) => write!(f, "rotor: {e}"),
             ConfigError::Model(e) => write!(f, "model: {e}"),
             ConfigError::Tables(e) => write!(f, "{e}"),
-            ConfigError::ModelNotSupported => f.write_str("model: this monitor type takes the RVM only"),
+            ConfigError::ModelNotSupported => {
+                f.write_str("model: the RVM's monitor is built from boundary tables (Monitor::new)")
+            }
             ConfigError::UnstableNearHover { eta_entry, mu_bar } => write!(
                 f,
                 "model: heave unstable near hover (region entry at V_z/V_h = {eta_entry} at V_x/V_h = {mu_bar}, \
@@ -170,6 +180,8 @@ impl core::fmt::Display for ConfigError {
         }
     }
 }
+
+impl core::error::Error for ConfigError {}
 
 fn check(name: &'static str, value: f32, min: f32, max: f32) -> Result<(), ConfigError> {
     if value.is_finite() && value >= min && value <= max {

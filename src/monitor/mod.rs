@@ -1,18 +1,20 @@
 //! # The monitor: what firmware calls (MODEL.md §4)
 //!
-//! Configured and validated once ([`MonitorConfig`] → [`Monitor`] or [`RvmMonitor`], typed
-//! [`ConfigError`]s), then [`Monitor::update`] checks each sample's [`Inputs`] once, classifies
-//! the sample against the Warning (N = 2) and Caution (N = 3) heave-stability boundaries, and
-//! feeds the alert logic ([`alert`]) the time step; the verdict comes back beside the
-//! [`Criteria`] it rests on (margins, Z_w, ν). `update` never panics, never allocates, never
-//! reports `Clear` for an unusable input, and costs the same for every valid sample: the inflow
-//! roots are tracked from sample to sample by a fixed number of Newton steps ([`tracker`]), and
-//! the verdict comes from the boundary tables alone. [`frames`] turns navigation data into the
-//! rotor-frame airspeed the monitor takes.
+//! Configured and validated once ([`MonitorConfig`] and [`BoundaryTables`] → [`Monitor`],
+//! typed [`ConfigError`]s), then [`Monitor::update`] checks each sample's [`Inputs`] once,
+//! classifies the sample against the Warning (N = 2) and Caution (N = 3) heave-stability
+//! boundaries at the sample's C_T, and feeds the alert logic ([`alert`]) the time step; the
+//! verdict comes back beside the [`Criteria`] it rests on (margins, Z_w, ν). `update` never
+//! panics, never allocates, never reports `Clear` for an unusable input, and costs the same for
+//! every valid sample: the inflow roots are tracked from sample to sample by a fixed number of
+//! Newton steps ([`tracker`], on the schedule [`Tracking`] chooses), and the verdict comes from
+//! the boundary tables alone. [`frames`] turns navigation data into the rotor-frame airspeed
+//! the monitor takes.
 //!
 //! - [`config`]: [`MonitorConfig`], [`ConfigError`].
+//! - [`boundaries`]: [`BoundaryTables`], their layout and checks, [`TablesError`].
 //! - [`inputs`]: [`Inputs`], their ranges, [`InputFlags`].
-//! - [`tracker`]: the model strategy, derived from the one model choice.
+//! - [`tracker`]: the inflow tracking and its schedule.
 //! - [`alert`]: the time hysteresis, a pure state machine fed the time step.
 //! - [`outputs`]: [`Outputs`] and the per-threshold [`Criteria`].
 
@@ -29,33 +31,39 @@ pub use crate::monitor::boundaries::{BoundaryTables, TablesError};
 pub use crate::monitor::config::{ConfigError, MonitorConfig, OperatingRange, HOVER_CLEARANCE_ETA};
 pub use crate::monitor::inputs::{input_range, InputFlags, Inputs, Thrust};
 pub use crate::monitor::outputs::{Criteria, Criterion, Outputs};
-pub use crate::monitor::tracker::{AnyTracker, CyclicTracker, RvmTracker, Tracker};
+pub use crate::monitor::tracker::Tracking;
 
 use crate::inflow::{FlightPoint, InflowState};
 use crate::monitor::alert::AlertLogic;
 use crate::monitor::config::check_clear_of_hover;
+use crate::monitor::tracker::{RvmTracker, Tracker};
 use crate::rotor::Disk;
 use crate::stability::boundary::RegionTable;
 use crate::stability::heave_stability_with;
-use crate::support::limits::{CT_MAX, CT_MIN};
 use crate::Status;
 
 /// Standard gravity, m/s².
 pub const G: f32 = 9.80665;
-/// Budget of the monitor's state, bytes (issue #3); checked at compile time below.
+/// Most bytes of monitor state; checked at compile time below (the firmware budget,
+/// host-sim/firmware/budgets.toml, is tighter).
 pub const STATE_BUDGET_BYTES: usize = 512;
 
-/// The monitor: the few configuration values a sample needs, the rotor's per-sample
-/// constants, the tracker, the boundary (two tables, or a reference to the ground tables), and
-/// the filter and hysteresis state. `T` chooses the models it accepts (see
-/// [`tracker`]).
+/// The VRS monitor: configured once from a [`MonitorConfig`] and the [`BoundaryTables`]
+/// generated on the ground for it, then [`Monitor::update`] at every control cycle.
+///
+/// It holds the few configuration values a sample needs, the rotor's per-sample constants,
+/// the inflow tracker, a reference to the tables (`'t`: in firmware a `static` in flash) with
+/// the blend in use, and the filter and hysteresis state: at most [`STATE_BUDGET_BYTES`], no
+/// heap. [`MonitorConfig::tracking`] chooses when the inflow criteria advance
+/// ([`Tracking::Staggered`], the update under 3 000 instructions on a Cortex-M4F, or
+/// [`Tracking::EverySample`]); the verdict is the same either way.
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Monitor<T: Tracker = AnyTracker> {
+pub struct Monitor<'t> {
     run: RunConstants,
     disk: Disk,
-    tracker: T,
-    boundaries: Boundaries,
+    tracker: Tracker,
+    boundaries: Boundaries<'t>,
     alert: AlertLogic,
     prev_vz: f32,
     vz_rate: f32,
@@ -78,15 +86,12 @@ struct RunConstants {
 /// Where the boundary comes from.
 #[derive(Clone, Copy, Debug)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-enum Boundaries {
-    /// Computed at start-up for the nominal C_T.
-    Nominal(Criteria<RegionTable>),
-    /// Generated on the ground across C_T (in flash), blended at the samples' C_T one stage
-    /// per sample ([`BoundaryTables::blend_stage`]): `current` at the C_T `ct` taken at
-    /// stage 0.
+enum Boundaries<'t> {
+    /// Generated on the ground across C_T, blended at the samples' C_T one stage per sample
+    /// ([`BoundaryTables::blend_stage`]): `current` at the C_T `ct` taken at stage 0.
     Ground {
         /// The tables.
-        tables: &'static BoundaryTables,
+        tables: &'t BoundaryTables,
         /// The blend in use.
         current: Criteria<RegionTable>,
         /// C_T of the blend in progress.
@@ -94,14 +99,16 @@ enum Boundaries {
         /// Next stage.
         stage: u8,
     },
+    /// A comparison model's region, searched at start-up for the nominal C_T.
+    #[cfg(feature = "comparison-models")]
+    Nominal(Criteria<RegionTable>),
 }
 
-impl Boundaries {
-    /// This sample's boundary: the nominal tables, or one more stage of the ground tables'
-    /// blend at the samples' C_T (and whether `ct` lies outside their span).
+impl Boundaries<'_> {
+    /// This sample's boundary: one more stage of the ground tables' blend at the samples' C_T
+    /// (and whether `ct` lies outside their span), or the nominal tables.
     fn step(&mut self, ct: f32) -> (&Criteria<RegionTable>, bool) {
         match self {
-            Boundaries::Nominal(b) => (b, false),
             Boundaries::Ground { tables, current, ct: blend_ct, stage } => {
                 if *stage == 0 {
                     *blend_ct = ct;
@@ -110,79 +117,58 @@ impl Boundaries {
                 *stage = (*stage + 1) % boundaries::BLEND_STAGES;
                 (current, tables.outside(ct))
             }
+            #[cfg(feature = "comparison-models")]
+            Boundaries::Nominal(b) => (b, false),
         }
     }
 }
 
 const _: () = assert!(core::mem::size_of::<Monitor>() <= STATE_BUDGET_BYTES, "Monitor exceeds its 512-byte budget");
-const _: () =
-    assert!(core::mem::size_of::<RvmMonitor>() <= STATE_BUDGET_BYTES, "RvmMonitor exceeds its 512-byte budget");
-const _: () =
-    assert!(core::mem::size_of::<CyclicMonitor>() <= STATE_BUDGET_BYTES, "CyclicMonitor exceeds its 512-byte budget");
 
-impl Monitor {
-    /// Validates `config` (each error names the field and its range) and builds the N = 2 and
-    /// N = 3 boundary tables at the nominal C_T (about 10^4 inflow solves; see
-    /// docs/timing-and-memory.md for the measured cost).
-    pub fn new(config: MonitorConfig) -> Result<Monitor, ConfigError> {
-        Monitor::build(config)
-    }
-}
-
-/// A monitor that takes the RVM only and links no comparison model (for firmware).
-pub type RvmMonitor = Monitor<RvmTracker>;
-
-impl RvmMonitor {
-    /// As [`Monitor::new`], for the RVM only: a comparison model is refused with
-    /// [`ConfigError::ModelNotSupported`].
-    pub fn new_rvm(config: MonitorConfig) -> Result<RvmMonitor, ConfigError> {
-        Monitor::build(config)
-    }
-}
-
-/// The RVM monitor of the 3 000-instruction update: the criteria on a five-sample cycle
-/// ([`CyclicTracker`]; the verdict every sample as with the others). For firmware, with
-/// [`Monitor::from_tables`].
-pub type CyclicMonitor = Monitor<CyclicTracker>;
-
-impl<T: Tracker> Monitor<T> {
-    /// A monitor whose boundary was generated on the ground (`host-sim boundary --emit
-    /// rust|c`) instead of searched at start-up: checks the tables' CRC-32 and that they are
-    /// for this rotor and these RVM constants and cover [`MonitorConfig::ct_range`]
-    /// ([`ConfigError::Tables`] otherwise). The boundary follows the samples' C_T: the tables
-    /// are blended at it one stage per sample ([`BoundaryTables::blend_stage`]), a lag of up to
-    /// ten samples.
-    pub fn from_tables(config: MonitorConfig, tables: &'static BoundaryTables) -> Result<Self, ConfigError> {
+impl<'t> Monitor<'t> {
+    /// Validates `config` (each error names the field and its range) and `tables` (the checks
+    /// of [`BoundaryTables::check`]: format, CRC-32, generated for this rotor and these
+    /// constants, covering [`MonitorConfig::ct_range`]), and builds the monitor. The tables
+    /// are read, never copied: they must outlive the monitor (a `static` in firmware). On the
+    /// ground or a host, [`BoundaryTables::compute`] makes them from the configuration.
+    pub fn new(config: MonitorConfig, tables: &'t BoundaryTables) -> Result<Self, ConfigError> {
         let ct = config.validate()?;
-        let Some(constants) = config.model.rvm() else {
-            return Err(ConfigError::Tables(TablesError::ModelMismatch));
-        };
-        let (lo, hi) = config.ct_range();
-        for (name, ct) in [("operating C_T, lowest", lo), ("operating C_T, highest", hi)] {
-            if !(CT_MIN..=CT_MAX).contains(&ct) {
-                return Err(ConfigError::OutOfRange { name, value: ct, min: CT_MIN, max: CT_MAX });
-            }
+        let tracker = RvmTracker::new(config.constants, config.rotor.blades, config.tracking)?;
+        tables.check(&config.rotor, &config.constants, config.ct_range()).map_err(ConfigError::Tables)?;
+        let current = tables.blended(ct);
+        for k in 0..boundaries::CT_NODES {
+            // The nodes' tables as the blend reads them (interpolation keeps the bound).
+            let (w, c) = (tables.node_table(0, k), tables.node_table(1, k));
+            check_clear_of_hover(&w)?;
+            check_clear_of_hover(&c)?;
         }
-        tables.check(&config.rotor, constants, (lo, hi)).map_err(ConfigError::Tables)?;
-        for (w, c) in tables.warning.iter().zip(tables.caution.iter()) {
-            check_clear_of_hover(w)?;
-            check_clear_of_hover(c)?;
-        }
-        let tracker = T::new(&config.model, config.rotor.blades)?;
-        let current = tables.at(ct).0;
-        Ok(Monitor::assemble(&config, ct, tracker, Boundaries::Ground { tables, current, ct, stage: 0 }))
+        let boundaries = Boundaries::Ground { tables, current, ct, stage: 0 };
+        Ok(Monitor::assemble(&config, ct, Tracker::Rvm(tracker), boundaries))
     }
 
-    fn build(config: MonitorConfig) -> Result<Self, ConfigError> {
+    /// A monitor whose verdict comes from a comparison model (ground studies, with the
+    /// `comparison-models` feature): its heave-unstable region, searched at start-up for the
+    /// nominal C_T (about 10^4 inflow solves), is the Warning region; it has no Caution region.
+    /// `config.constants` is not used. The RVM is refused ([`ConfigError::ModelNotSupported`]):
+    /// its monitor is [`Monitor::new`].
+    #[cfg(feature = "comparison-models")]
+    pub fn with_comparison_model(
+        config: MonitorConfig,
+        model: crate::inflow::models::Model,
+    ) -> Result<Monitor<'static>, ConfigError> {
         let ct = config.validate()?;
-        let tracker = T::new(&config.model, config.rotor.blades)?;
-        let boundaries = tracker.boundaries(config.rotor.disk().sigma_a, ct)?;
-        check_clear_of_hover(&boundaries.warning)?;
-        check_clear_of_hover(&boundaries.caution)?;
-        Ok(Monitor::assemble(&config, ct, tracker, Boundaries::Nominal(boundaries)))
+        if model.rvm().is_some() {
+            return Err(ConfigError::ModelNotSupported);
+        }
+        let configured = model.configure(0, config.rotor.blades)?;
+        let warning = RegionTable::compute(&configured, config.rotor.disk().sigma_a, ct);
+        check_clear_of_hover(&warning)?;
+        let boundaries = Boundaries::Nominal(Criteria { warning, caution: RegionTable::EMPTY });
+        let tracker = Tracker::Comparison(tracker::ComparisonTracker::new(configured));
+        Ok(Monitor::assemble(&config, ct, tracker, boundaries))
     }
 
-    fn assemble(config: &MonitorConfig, nominal_ct: f32, tracker: T, boundaries: Boundaries) -> Self {
+    fn assemble(config: &MonitorConfig, nominal_ct: f32, tracker: Tracker, boundaries: Boundaries<'t>) -> Self {
         Self {
             run: RunConstants {
                 rotor_speed_rad_s: config.rotor.rotor_speed_rad_s,
@@ -199,29 +185,27 @@ impl<T: Tracker> Monitor<T> {
         }
     }
 
-    /// The Warning and Caution boundary tables at C_T = `ct` (the nominal tables whatever `ct`
-    /// is when they were computed at start-up) and whether `ct` lies outside the ground
-    /// tables' span (then the nearer end's tables).
+    /// The Warning and Caution boundary tables at C_T = `ct` (a comparison model's: its
+    /// nominal tables whatever `ct` is) and whether `ct` lies outside the tables' span.
+    #[cfg(feature = "model-api")]
     pub fn boundaries_at(&self, ct: f32) -> (Criteria<RegionTable>, bool) {
         match self.boundaries {
-            Boundaries::Nominal(b) => (b, false),
             Boundaries::Ground { tables, .. } => tables.at(ct),
+            #[cfg(feature = "comparison-models")]
+            Boundaries::Nominal(b) => (b, false),
         }
     }
 
     /// The Warning (N = 2) and Caution (N = 3) boundary tables at the nominal C_T (from the
     /// configuration's nominal mass and density).
+    #[cfg(feature = "model-api")]
     pub fn boundaries(&self) -> Criteria<RegionTable> {
         self.boundaries_at(self.run.nominal_ct).0
     }
 
-    /// The level currently shown.
-    pub fn level(&self) -> AlertLevel {
-        self.alert.level()
-    }
-
-    /// The level of (μ̄, η) by the boundary tables alone: Warning inside N = 2, Caution inside
-    /// N = 3, else Clear.
+    /// The level of (μ̄, η) at the nominal C_T by the boundary tables alone: Warning inside
+    /// N = 2, Caution inside N = 3, else Clear.
+    #[cfg(feature = "model-api")]
     pub fn classify(&self, mu_bar: f32, eta: f32) -> AlertLevel {
         let b = self.boundaries();
         if b.warning.contains(mu_bar, eta) {
@@ -233,8 +217,13 @@ impl<T: Tracker> Monitor<T> {
         }
     }
 
+    /// The level currently shown.
+    pub fn level(&self) -> AlertLevel {
+        self.alert.level()
+    }
+
     /// Processes one sample taken `dt_s` seconds after the previous one. Never panics. The
-    /// level shown follows the alert rules of [`crate::monitor::alert`] (per-threshold hysteresis;
+    /// level shown follows the alert rules (docs/monitor.md "Alert rules": per-threshold hysteresis;
     /// an unusable sample holds a Caution or Warning for at most `invalid_hold_s` and never
     /// yields `Clear`; `Invalid` before the first usable sample).
     pub fn update(&mut self, dt_s: f32, inputs: &Inputs) -> Outputs {
@@ -263,9 +252,10 @@ impl<T: Tracker> Monitor<T> {
         flags.set(InputFlags::CT_OUTSIDE_TABLES, ct_outside);
         let (area, tip, sigma_a) = (self.disk.area_m2, self.disk.tip_speed_m_s(omega), self.disk.sigma_a);
         // The verdict and the margins at this sample's point; the inflow criteria from the
-        // tracker's solution (a few samples old with `CyclicTracker`).
+        // tracker's solution (a few samples old with the staggered tracking).
         let (eta, mu_bar) = (point.eta(), point.mu_bar());
-        let root_2ct = crate::support::math::sqrt(2.0 * ct);
+        // sqrt(2 C_T) = 2 V_h / (Ω R): C_T = T / (ρ A (Ω R)²) and V_h² = T / (2 ρ A).
+        let root_2ct = 2.0 * v_h / tip;
         let criterion = |s: &InflowState, table: &RegionTable| {
             let h = heave_stability_with(rho, area, tip, sigma_a, root_2ct, mass, s);
             // One interval lookup gives the verdict and both margins.

@@ -65,10 +65,10 @@ impl Criterion {
         // With NaN for a missing value and the same work whatever is present: the smaller
         // margin of those present (`min` ignores one NaN), the larger exit speed if both exist.
         let nan = |v: Option<f32>| v.unwrap_or(f32::NAN);
-        let margin = nan(self.descent_margin_m_s).min(nan(inner.descent_margin_m_s));
+        let margin = crate::support::math::min(nan(self.descent_margin_m_s), nan(inner.descent_margin_m_s));
         self.descent_margin_m_s = (!margin.is_nan()).then_some(margin);
         let (a, b) = (nan(self.forward_speed_to_exit_m_s), nan(inner.forward_speed_to_exit_m_s));
-        let exit = (!(a.is_nan() | b.is_nan())).then_some(a.max(b));
+        let exit = (!(a.is_nan() | b.is_nan())).then_some(crate::support::math::max(a, b));
         let open = self.status.with_if(Status::REGION_OPEN, inner.status.contains(Status::REGION_OPEN));
         let i = inner.inside;
         self.forward_speed_to_exit_m_s = if i { exit } else { self.forward_speed_to_exit_m_s };

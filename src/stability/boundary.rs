@@ -306,15 +306,27 @@ impl RegionTable {
         let at_mu = interval.unwrap_or((eta, eta));
         let inside = interval.is_some() & (eta < at_mu.0) & (eta > at_mu.1);
         let h = self.mu_bar_max / (BOUNDARY_NODES - 1) as f32;
-        // First node k ≥ 1 past μ̄ with a margin ≤ 0 (none: the region reaches the table's end).
-        let mut k = BOUNDARY_NODES;
-        for i in (1..BOUNDARY_NODES).rev() {
-            let (e, x) = (self.eta_entry[i], self.eta_exit[i]);
-            // Non-short-circuit `&`, `|`: the same work at every node.
-            if (h * i as f32 > mu) & ((e <= eta) | (x >= eta)) {
-                k = i;
-            }
+        // First node k ≥ 1 past μ̄ (h k > μ̄) with a margin ≤ 0, i.e. not strictly inside (none:
+        // the region reaches the table's end): the nodes past μ̄ from `first`, the nodes not
+        // inside as a bit mask, the lowest bit of both. The same work at every point.
+        let last = (BOUNDARY_NODES - 1) as f32;
+        let u = if h > 0.0 { mu / h } else { last };
+        // u ≥ 0 (NaN → 0): truncation is the floor, then corrected to the exact h k > μ̄.
+        let mut first = (if u < last { u } else { last }) as usize + 1;
+        if h * (first - 1) as f32 > mu {
+            first -= 1;
         }
+        if h * first as f32 <= mu {
+            first += 1;
+        }
+        let mut outside = 0u32;
+        for i in 1..BOUNDARY_NODES {
+            let (e, x) = (self.eta_entry[i], self.eta_exit[i]);
+            // Non-short-circuit `&`: the same work at every node.
+            outside |= u32::from(!((e > eta) & (x < eta))) << i;
+        }
+        let past = outside & (u32::MAX << first.min(BOUNDARY_NODES));
+        let k = if past == 0 { BOUNDARY_NODES } else { past.trailing_zeros() as usize };
         let found = k < BOUNDARY_NODES;
         // k ∈ [1, N − 1]; the `get`s cannot miss (they keep the path free of panics).
         let k = if found { k } else { BOUNDARY_NODES - 1 };
@@ -330,7 +342,7 @@ impl RegionTable {
         let (g1a, g1b) = (entry0 - eta, node(&self.eta_entry, k) - eta);
         let (g2a, g2b) = (eta - exit0, eta - node(&self.eta_exit, k));
         let zero = |ga: f32, gb: f32| if gb <= 0.0 && ga > gb { m0 + (m1 - m0) * ga / (ga - gb) } else { m1 };
-        let z = zero(g1a, g1b).min(zero(g2a, g2b));
+        let z = crate::support::math::min(zero(g1a, g1b), zero(g2a, g2b));
         let leave = if !found {
             // Left at the last node if the region closes there; never if it is open.
             self.closes.then_some(self.mu_bar_max)

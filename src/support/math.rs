@@ -23,3 +23,24 @@ pub fn sqrt(x: f32) -> f32 {
     y = 0.5 * (y + x / y);
     0.5 * (y + x / y)
 }
+
+/// The larger of `a` and `b`, a NaN operand ignored (as `f32::max`), by comparisons: on an FPU
+/// without a max instruction (the Cortex-M4F's) `f32::max` is a call into libm.
+#[inline]
+pub fn max(a: f32, b: f32) -> f32 {
+    if a.is_nan() || a < b {
+        b
+    } else {
+        a
+    }
+}
+
+/// The smaller of `a` and `b`, a NaN operand ignored (as `f32::min`); see [`max`].
+#[inline]
+pub fn min(a: f32, b: f32) -> f32 {
+    if a.is_nan() || b < a {
+        b
+    } else {
+        a
+    }
+}

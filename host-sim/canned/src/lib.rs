@@ -5,7 +5,7 @@
 #![no_std]
 #![forbid(unsafe_code)]
 
-use vrs_monitor::monitor::{Inputs, Thrust};
+use vrs_monitor::{Inputs, Thrust};
 
 /// Input classes, in profile order.
 pub const CLASSES: [&str; 7] = ["hover", "climb", "vrs_entry", "deep_vrs", "windmill_brake", "high_speed", "invalid"];

@@ -1,13 +1,15 @@
-//! Cortex-M4F firmware for QEMU mps2-an386 (see Cargo.toml). Output lines (semihosting):
-//!   `N <ticks>`: SysTick ticks of the start-up: `CyclicMonitor::from_tables` with the
-//!     ground-generated tables of `dauphin_tables.rs` (default: the 3 000-instruction update,
-//!     criteria on a five-sample cycle), or `RvmMonitor::new_rvm`'s boundary search with the
-//!     per-sample criteria (feature `search`);
+//! Cortex-M4F firmware for QEMU mps2-an386 (see Cargo.toml): the Dauphin monitor
+//! (`Monitor::new` with the ground-generated tables of `dauphin_tables.rs`) replaying the canned
+//! profile, once with the configuration's staggered tracking (the budgeted update) and once
+//! with every-sample tracking. Output lines (semihosting):
+//!   `N <ticks>`: SysTick ticks of the start-up (`Monitor::new`: the tables' checks);
 //!   `O <ticks>`: ticks of an empty measurement (subtracted from each update);
 //!   `U <i> <class> <ticks> <level> <nu_2> <nu_3> <margin_caution> <margin_warning>`: one
-//!     update, the floats as hex bit patterns (a missing margin is `none`);
-//!   `S <bytes>`: stack used by `update` (below the caller's SP; the updates' records are
-//!     buffered and printed afterwards, so formatting is not counted);
+//!     update with staggered tracking, the floats as hex bit patterns (a missing margin is
+//!     `none`); `V ...`: the same with every-sample tracking;
+//!   `S <bytes>`, `SV <bytes>`: stack used by `update` (below the caller's SP; the updates'
+//!     records are buffered and printed afterwards, so formatting is not counted), staggered
+//!     and every sample;
 //!   `SN <bytes>`: stack used by `Monitor::new` below its caller's SP; `E`: end. Exits through
 //!   semihosting (status 0).
 //! SysTick runs on the 25 MHz core clock; under `-icount shift=10` one instruction is 1024 ns
@@ -20,7 +22,6 @@ use vrs_canned as canned;
 /// The Dauphin's boundary tables, generated on the ground (`host-sim boundary --rotor dauphin
 /// --preset calibrated --emit rust --out host-sim/firmware/src/dauphin_tables.rs`; CI checks
 /// the file is what that command writes).
-#[cfg(not(feature = "search"))]
 mod dauphin_tables;
 
 use core::sync::atomic::{AtomicU32, Ordering};
@@ -103,64 +104,48 @@ struct Record {
     warning: Option<u32>,
 }
 
+/// The same image without the monitor: the same output code and canned profile, so that the
+/// difference in size is the library's (and its tables').
 #[cfg(feature = "baseline")]
 #[entry]
 fn main() -> ! {
-    let mut cp = cortex_m::Peripherals::take().unwrap_or_else(|| loop {});
-    cp.SYST.set_clock_source(SystClkSource::Core);
-    hprintln!("baseline");
-    debug::exit(debug::EXIT_SUCCESS);
-    loop {}
-}
-
-#[cfg(not(feature = "baseline"))]
-#[entry]
-fn main() -> ! {
-    #[cfg(not(feature = "search"))]
-    use vrs_monitor::monitor::CyclicMonitor;
-    use vrs_monitor::monitor::MonitorConfig;
-    #[cfg(feature = "search")]
-    use vrs_monitor::monitor::RvmMonitor;
-    let Some(mut cp) = cortex_m::Peripherals::take() else {
-        debug::exit(debug::EXIT_FAILURE);
-        loop {}
-    };
-    let sp_new = paint_stack();
-    cp.SYST.set_clock_source(SystClkSource::Core);
-    cp.SYST.set_reload(RELOAD);
-    cp.SYST.clear_current();
-    cp.SYST.enable_interrupt();
-    cp.SYST.enable_counter();
-
-    let w0 = WRAPS.load(Ordering::Relaxed);
-    let t0 = SYST::get_current();
-    #[cfg(not(feature = "search"))]
-    let monitor = CyclicMonitor::from_tables(MonitorConfig::DAUPHIN, &dauphin_tables::VRS_BOUNDARY_TABLES);
-    #[cfg(feature = "search")]
-    let monitor = RvmMonitor::new_rvm(MonitorConfig::DAUPHIN);
-    let t1 = SYST::get_current();
-    let w1 = WRAPS.load(Ordering::Relaxed);
-    let Ok(mut m) = monitor else {
-        hprintln!("CONFIG ERROR");
-        debug::exit(debug::EXIT_FAILURE);
-        loop {}
-    };
-    hprintln!("N {}", elapsed(t0, t1, w1 - w0));
-    cp.SYST.disable_interrupt();
-
-    let a = SYST::get_current();
-    let b = SYST::get_current();
-    let overhead = ticks24(a, b);
-    hprintln!("O {}", overhead);
-
-    let stack_new = sp_new.saturating_sub(lowest_touched());
     let empty = Record { class: 0, ticks: 0, level: 0, nu_2: 0, nu_3: 0, caution: None, warning: None };
     let mut records = [empty; canned::LEN];
     let sp = paint_stack();
     for (i, r) in records.iter_mut().enumerate() {
-        let (class, dt, inputs) = canned::sample(i);
+        let (class, dt, inputs) = core::hint::black_box(canned::sample(i));
+        r.class = class;
+        r.ticks = core::hint::black_box(dt.to_bits() ^ inputs.vz_m_s.to_bits());
+    }
+    let stack = sp.saturating_sub(lowest_touched());
+    let n = core::hint::black_box(0u64);
+    hprintln!("N {}", elapsed(0, 0, core::hint::black_box(0)) + n);
+    hprintln!("O {}", ticks24(0, 0));
+    print("U", &records);
+    print("V", &records);
+    hprintln!("S {}", stack);
+    hprintln!("SV {}", stack);
+    hprintln!("SN {}", stack);
+    hprintln!("E");
+    debug::exit(debug::EXIT_SUCCESS);
+    loop {}
+}
+
+/// One update as a control loop calls it: out of line, so that the count is the update's own
+/// code and not a copy inlined into this harness (and the same whichever tracking it runs).
+#[inline(never)]
+fn update(m: &mut vrs_monitor::Monitor<'_>, dt: f32, inputs: &vrs_monitor::Inputs) -> vrs_monitor::Outputs {
+    m.update(dt, inputs)
+}
+
+/// Replays the canned profile through `m`; returns the stack `update` used.
+fn replay(m: &mut vrs_monitor::Monitor<'_>, overhead: u32, records: &mut [Record; canned::LEN]) -> usize {
+    let sp = paint_stack();
+    for (i, r) in records.iter_mut().enumerate() {
+        // Opaque inputs, so that the update cannot be specialised to the canned values.
+        let (class, dt, inputs) = core::hint::black_box(canned::sample(i));
         let a = SYST::get_current();
-        let o = core::hint::black_box(m.update(dt, core::hint::black_box(&inputs)));
+        let o = update(m, dt, &inputs);
         let b = SYST::get_current();
         let bits = |v: Option<f32>| v.map(f32::to_bits);
         *r = Record {
@@ -173,10 +158,14 @@ fn main() -> ! {
             warning: bits(o.criteria.warning.descent_margin_m_s),
         };
     }
-    let stack_update = sp.saturating_sub(lowest_touched());
+    sp.saturating_sub(lowest_touched())
+}
+
+fn print(tag: &str, records: &[Record; canned::LEN]) {
     for (i, r) in records.iter().enumerate() {
         hprintln!(
-            "U {} {} {} {} {:08x} {:08x} {} {}",
+            "{} {} {} {} {} {:08x} {:08x} {} {}",
+            tag,
             i,
             r.class,
             r.ticks,
@@ -187,7 +176,52 @@ fn main() -> ! {
             Hex(r.warning)
         );
     }
+}
+
+#[cfg(not(feature = "baseline"))]
+#[entry]
+fn main() -> ! {
+    use vrs_monitor::{Monitor, MonitorConfig, Tracking};
+    let Some(mut cp) = cortex_m::Peripherals::take() else {
+        debug::exit(debug::EXIT_FAILURE);
+        loop {}
+    };
+    let sp_new = paint_stack();
+    cp.SYST.set_clock_source(SystClkSource::Core);
+    cp.SYST.set_reload(RELOAD);
+    cp.SYST.clear_current();
+    cp.SYST.enable_interrupt();
+    cp.SYST.enable_counter();
+
+    let tables = &dauphin_tables::VRS_BOUNDARY_TABLES;
+    let w0 = WRAPS.load(Ordering::Relaxed);
+    let t0 = SYST::get_current();
+    let monitor = Monitor::new(MonitorConfig::DAUPHIN, tables);
+    let t1 = SYST::get_current();
+    let w1 = WRAPS.load(Ordering::Relaxed);
+    let stack_new = sp_new.saturating_sub(lowest_touched());
+    let every = Monitor::new(MonitorConfig { tracking: Tracking::EverySample, ..MonitorConfig::DAUPHIN }, tables);
+    let (Ok(mut m), Ok(mut every)) = (monitor, every) else {
+        hprintln!("CONFIG ERROR");
+        debug::exit(debug::EXIT_FAILURE);
+        loop {}
+    };
+    hprintln!("N {}", elapsed(t0, t1, w1 - w0));
+    cp.SYST.disable_interrupt();
+
+    let a = SYST::get_current();
+    let b = SYST::get_current();
+    let overhead = ticks24(a, b);
+    hprintln!("O {}", overhead);
+
+    let empty = Record { class: 0, ticks: 0, level: 0, nu_2: 0, nu_3: 0, caution: None, warning: None };
+    let mut records = [empty; canned::LEN];
+    let stack_update = replay(&mut m, overhead, &mut records);
+    print("U", &records);
+    let stack_every = replay(&mut every, overhead, &mut records);
+    print("V", &records);
     hprintln!("S {}", stack_update);
+    hprintln!("SV {}", stack_every);
     hprintln!("SN {}", stack_new);
     hprintln!("E");
     debug::exit(debug::EXIT_SUCCESS);

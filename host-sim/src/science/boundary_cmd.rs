@@ -175,12 +175,12 @@ fn emit(a: &Args, lang: emit_tables::Language) -> Result<(), String> {
         ),
         ("rotor", r.name.clone()),
         ("preset", p.name.clone()),
-        ("C_T range", format!("{} .. {} ({} nodes, uniform in sqrt(C_T))", range.0, range.1, t.ct.len())),
+        ("C_T range", format!("{} .. {} ({} nodes, uniform in sqrt(C_T))", range.0, range.1, vrs_monitor::CT_NODES)),
         ("generator", format!("host-sim {}", env!("CARGO_PKG_VERSION"))),
     ];
     let text = emit_tables::emit(lang, &a.name, &t, &provenance);
     std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    println!("wrote {} (CRC-32 {:#010x})", path.display(), t.crc32);
+    println!("wrote {} (CRC-32 {:#010x})", path.display(), t.stored_crc32());
     Ok(())
 }
 

@@ -10,7 +10,6 @@ use crate::plot::{line_plot, palette, region_plot_with_markers, Markers, Region,
 use crate::presets;
 use crate::science::boundary_cmd;
 use crate::science::profile::{self, Kind};
-use crate::science::replay::monitor_for;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -93,7 +92,7 @@ pub struct Out {
 }
 
 /// Replays one constant-V_x descent through a clone of `monitor`.
-fn descent(monitor: &Monitor, rotor: &presets::RotorPreset, vx_over_vh: f64) -> DescentOut {
+fn descent(monitor: &Monitor<'static>, rotor: &presets::RotorPreset, vx_over_vh: f64) -> DescentOut {
     let mut m = monitor.clone();
     let v_h = f64::from(rotor.v_h_m_s());
     let kind = Kind::ConstantVx { vx_over_vh, hold_s: 5.0, ramp_m_s2: RAMP_M_S2, max_descent_m_s: 25.0 };
@@ -131,7 +130,7 @@ fn descent(monitor: &Monitor, rotor: &presets::RotorPreset, vx_over_vh: f64) -> 
 
 /// Scores points against the monitor's tables. Positives: `vrs`, `entry`, `exit` (entry and
 /// exit points lie on the observed boundary, inside VRS); negatives: `no_vrs`.
-pub fn score(monitor: &Monitor, text: &str, file: &str) -> Result<PointsOut, String> {
+pub fn score(monitor: &Monitor<'static>, text: &str, file: &str) -> Result<PointsOut, String> {
     let mut warning = Score::default();
     let mut caution = Score::default();
     let mut rejected = Vec::new();
@@ -248,7 +247,7 @@ pub fn compute(a: &Args) -> Result<Out, String> {
         "paper" => "rvm-paper".to_string(),
         path => format!("rvm:{path}"),
     };
-    let monitor = monitor_for(&rotor, &spec)?;
+    let monitor = crate::monitors::for_name(&rotor, &spec)?;
     // The points first: a file that cannot be scored stops the command before anything is
     // written.
     let points = match &a.points {

@@ -6,7 +6,7 @@
 use serde_json::Value;
 use std::fmt::Write as _;
 use std::path::Path;
-use vrs_monitor::{Monitor, MonitorConfig};
+use vrs_monitor::MonitorConfig;
 
 fn read(path: &Path) -> Result<Value, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
@@ -26,7 +26,7 @@ pub fn write(out: &Path) -> Result<(), String> {
          command reproduces this file). The docs quote these figures from here.\n\n",
     );
     // The Dauphin monitor's boundary tables (calibrated constants, 3500 kg, sea level).
-    let m = Monitor::new(MonitorConfig::DAUPHIN).map_err(|e| e.to_string())?;
+    let m = crate::monitors::rvm(MonitorConfig::DAUPHIN)?;
     let b = m.boundaries();
     md.push_str(
         "## Dauphin boundary (calibrated constants, `MonitorConfig::DAUPHIN`)\n\n\

@@ -8,14 +8,13 @@
 //! 1 the file could not be read at all or has no data rows.
 
 use crate::lines::{quote, split_fields, Line, PhysicalLines};
-use crate::model_spec::ModelSpec;
 use crate::presets::{self, RotorPreset};
 use clap::Args as ClapArgs;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, MonitorConfig, Outputs, Thrust};
+use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, Outputs, Thrust};
 use vrs_monitor::Status;
 
 #[derive(ClapArgs, Debug)]
@@ -279,8 +278,8 @@ struct Row {
 /// The replay's running state: the monitor (and a fresh copy for a new time segment), the
 /// writer and the summary.
 struct Replayer<'w> {
-    fresh: Monitor,
-    monitor: Monitor,
+    fresh: Monitor<'static>,
+    monitor: Monitor<'static>,
     writer: Option<csv::Writer<&'w mut dyn Write>>,
     threshold: f32,
     s: Summary,
@@ -350,7 +349,7 @@ fn time_step_fault(t: f64, prev: f64) -> Option<String> {
 pub fn replay(
     path: &Path,
     rotor: &RotorPreset,
-    monitor: Monitor,
+    monitor: Monitor<'static>,
     out: Option<&mut dyn Write>,
     threshold: f32,
     progress: &ProgressBar,
@@ -462,23 +461,10 @@ fn reject(s: &mut Summary, b: BadRow, on_bad: &mut impl FnMut(&BadRow)) {
     }
 }
 
-/// A monitor for `rotor` and `model`.
-pub fn monitor_for(rotor: &RotorPreset, model: &str) -> Result<Monitor, String> {
-    let spec = ModelSpec::parse(model)?;
-    let config = MonitorConfig {
-        rotor: rotor.rotor,
-        model: spec.model,
-        nominal_mass_kg: rotor.mass_kg,
-        nominal_density_kg_m3: rotor.density_kg_m3,
-        ..MonitorConfig::DAUPHIN
-    };
-    Monitor::new(config).map_err(|e| format!("monitor configuration: {e}"))
-}
-
 /// Runs the command; returns the exit code.
 pub fn run(a: &Args) -> Result<u8, String> {
     let rotor = presets::rotor(&a.rotor)?;
-    let monitor = monitor_for(&rotor, &a.model)?;
+    let monitor = crate::monitors::for_name(&rotor, &a.model)?;
     let size = std::fs::metadata(&a.file).map(|m| m.len()).unwrap_or(0);
     let progress = ProgressBar::new(size);
     progress.set_style(

@@ -16,7 +16,7 @@ use vrs_monitor::inflow::models::ConfiguredModel;
 use vrs_monitor::inflow::InflowModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::monitor::G;
-use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, MonitorConfig, Thrust};
+use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, Thrust};
 use vrs_tables_gen::reference;
 
 /// Integration step, s. 0.01 s is not converged near the fold of the RVM's inflow curve (the
@@ -209,7 +209,7 @@ impl<'a> Heave<'a> {
         steps: &[(f64, f64)],
         duration_s: f64,
         h: f64,
-        mut monitor: Option<Monitor>,
+        mut monitor: Option<Monitor<'static>>,
     ) -> Trajectory {
         let (theta_trim, mut vz, mut vi) = self.trim(eta_trim);
         let mut out = Trajectory {
@@ -423,13 +423,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let blades = rotor.rotor.blades;
     let monitor = || {
-        Monitor::new(MonitorConfig {
-            rotor: rotor.rotor,
-            nominal_mass_kg: rotor.mass_kg,
-            nominal_density_kg_m3: rotor.density_kg_m3,
-            ..MonitorConfig::DAUPHIN
-        })
-        .map_err(|e| e.to_string())
+        crate::monitors::rvm(rotor.monitor_config(vrs_monitor::RvmConstants::CALIBRATED))
     };
     let mut cases: Vec<Case> = Vec::new();
     let hover = vec![(0.0, 0.0)];

@@ -9,7 +9,6 @@ use std::collections::BTreeMap;
 use std::process::Command;
 use vrs_canned as canned;
 use vrs_monitor::inflow::models::Model;
-use vrs_monitor::monitor::{Monitor, MonitorConfig};
 
 /// Updates in the long run.
 pub const COUNT: u32 = 50;
@@ -36,12 +35,8 @@ pub struct LoopArgs {
 
 /// The workload: configure, one update, then `count` more of the same class sample.
 pub fn bench_loop(a: &LoopArgs) -> Result<(), String> {
-    let model = if a.momentum {
-        Model::MomentumTheory
-    } else {
-        Model::Rvm(vrs_monitor::inflow::params::RvmConstants::CALIBRATED)
-    };
-    let mut m = Monitor::new(MonitorConfig { model, ..MonitorConfig::DAUPHIN }).map_err(|e| e.to_string())?;
+    let model = if a.momentum { Model::MomentumTheory } else { Model::Rvm(vrs_monitor::RvmConstants::CALIBRATED) };
+    let mut m = crate::monitors::for_model(&crate::presets::rotor("dauphin")?, &model)?;
     let (_, dt, inputs) = canned::sample(a.class * canned::PER_CLASS + canned::PER_CLASS / 2);
     let mut acc = m.update(dt, &inputs).level as u32;
     for _ in 0..a.count {

@@ -11,7 +11,7 @@ use vrs_canned as canned;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::monitor::{Monitor, MonitorConfig};
+use vrs_monitor::MonitorConfig;
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
@@ -47,7 +47,7 @@ pub fn dump() -> Result<Dump, String> {
             nu_3.push(m3.solve(p, RootChoice::HoverSide).nu);
         }
     }
-    let mut mon = Monitor::new(MonitorConfig::DAUPHIN).map_err(|e| e.to_string())?;
+    let mut mon = crate::monitors::rvm(MonitorConfig::DAUPHIN)?;
     let (w, c) = (mon.boundaries().warning, mon.boundaries().caution);
     let boundary_eta = [w.eta_entry, w.eta_exit, c.eta_entry, c.eta_exit].concat();
     let mut margins_m_s = Vec::new();

@@ -1,43 +1,34 @@
-//! `host-sim target-bench`: builds the firmware image (host-sim/firmware), runs it under QEMU
-//! (mps2-an386, Cortex-M4F, `-icount shift=10`), parses its per-update instruction counts and
-//! outputs, replays the same canned profile on the host and compares them update by update,
-//! and reports instructions per input class, stack, flash and RAM against the budgets.
+//! `host-sim target-bench`: builds the two firmware images — the Rust one (host-sim/firmware)
+//! and the C one (ffi/firmware: a C `main` built with Debian's gcc-arm-none-eabi and newlib,
+//! linking the C ABI's static library) — runs each under QEMU (mps2-an386, Cortex-M4F,
+//! `-icount shift=10`), parses the per-update instruction counts and outputs, replays the same
+//! canned profile on the host and compares them update by update, and reports instructions
+//! per input class, stack, flash and RAM against the budgets.
 
 use clap::Args as ClapArgs;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vrs_canned as canned;
-use vrs_monitor::monitor::{BoundaryTables, CyclicMonitor, MonitorConfig, RvmMonitor};
+use vrs_monitor::{Monitor, MonitorConfig, Outputs, Thrust, Tracking};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
-    /// Exit non-zero when a figure exceeds host-sim/firmware/budgets.toml.
+    /// Exit non-zero when a budgeted figure exceeds host-sim/firmware/budgets.toml.
     #[arg(long)]
     pub check_budgets: bool,
-    /// The firmware's monitor: `ground` (`CyclicMonitor::from_tables` with the generated
-    /// `host-sim/firmware/src/dauphin_tables.rs`: the 3 000-instruction update, the default) or
-    /// `search` (`RvmMonitor::new_rvm`: the boundary search at start-up, criteria every sample).
-    #[arg(long, value_enum, default_value = "ground")]
-    pub image: Image,
     /// Also write the figures as Markdown to this file (CI writes host-sim/figures/TARGET.md
     /// and checks it is unchanged: the counts are deterministic under -icount).
     #[arg(long)]
     pub figures: Option<PathBuf>,
-}
-
-/// Which start-up the firmware image uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Image {
-    /// Ground-generated tables (`from_tables`).
-    Ground,
-    /// The boundary search at start-up (`new_rvm`).
-    Search,
+    /// C cross-compiler for the C image.
+    #[arg(long, default_value = "arm-none-eabi-gcc")]
+    pub arm_cc: String,
 }
 
 /// SysTick period (25 MHz core clock) and the virtual time of one instruction under
@@ -61,29 +52,47 @@ pub struct ClassStats {
     pub updates: usize,
 }
 
+/// One replay of the canned profile on the target.
 #[derive(Serialize, Debug)]
-pub struct Out {
+pub struct Run {
+    /// The monitor's tracking.
+    pub tracking: String,
     pub insns_max: u64,
     pub insns_median: u64,
     pub insns_by_class: BTreeMap<String, ClassStats>,
-    /// The image's start-up (`from_tables` or `new_rvm`).
-    pub image: Image,
-    /// Instructions of the start-up (once at configuration): `from_tables` (the CRC and
-    /// checks) or `new_rvm` (the boundary search).
-    pub insns_new: u64,
-    /// Stack used by `update` below its caller's SP, bytes (the budgeted figure).
+    /// Stack used by `update` below its caller's SP, bytes.
     pub stack_bytes: u64,
-    /// Stack used by the start-up (once, at configuration) below its caller's SP, bytes.
-    pub stack_new_bytes: u64,
-    pub flash_bytes: u64,
-    pub ram_bytes: u64,
     pub outputs_match: bool,
-    /// How outputs compare: levels equal, ν and margins bit-identical.
-    pub comparison: String,
     pub mismatches: Vec<String>,
-    pub budgets: Budgets,
-    pub within_budgets: bool,
     pub updates: usize,
+}
+
+/// One firmware image.
+#[derive(Serialize, Debug)]
+pub struct Image {
+    pub name: String,
+    /// Instructions of the start-up (once at configuration: the tables' checks).
+    pub insns_init: u64,
+    /// Stack used by the start-up below its caller's SP, bytes.
+    pub stack_init_bytes: u64,
+    /// The library's share of the image (the image minus the same image without the monitor).
+    pub flash_bytes: u64,
+    /// The library's static RAM plus the monitor's state, bytes.
+    pub ram_bytes: u64,
+    pub runs: Vec<Run>,
+    /// Whether the budgeted run (staggered tracking) and the image's sizes are inside the
+    /// budgets.
+    pub within_budgets: bool,
+}
+
+#[derive(Serialize, Debug)]
+pub struct Out {
+    pub images: Vec<Image>,
+    pub budgets: Budgets,
+    /// How outputs compare.
+    pub comparison: String,
+    pub within_budgets: bool,
+    pub outputs_match: bool,
 }
 
 fn repo() -> PathBuf {
@@ -122,7 +131,8 @@ fn tool(name: &str) -> Result<PathBuf, String> {
     }
 }
 
-/// (flash = .text + .rodata + .vector_table, ram = .data + .bss) of an ELF, bytes.
+/// (flash = code, constants, vectors and the load image of .data; ram = .data + .bss) of an
+/// ELF, bytes.
 fn sizes(elf: &Path) -> Result<(u64, u64), String> {
     let out = run(Command::new(tool("llvm-size")?).arg("-A").arg(elf), "llvm-size")?;
     let (mut flash, mut ram) = (0, 0);
@@ -133,69 +143,93 @@ fn sizes(elf: &Path) -> Result<(u64, u64), String> {
         }
         let size: u64 = f[1].parse().unwrap_or(0);
         match f[0] {
-            ".vector_table" | ".text" | ".rodata" => flash += size,
-            ".data" | ".bss" | ".uninit" => ram += size,
+            ".vector_table" | ".vectors" | ".text" | ".rodata" | ".ARM.exidx" => flash += size,
+            ".data" => {
+                flash += size;
+                ram += size;
+            }
+            ".bss" | ".uninit" => ram += size,
             _ => {}
         }
     }
     Ok((flash, ram))
 }
 
-fn build(firmware: &Path, baseline: bool, image: Image) -> Result<PathBuf, String> {
+/// Builds the Rust image (host-sim/firmware), full or baseline.
+fn build_rust(baseline: bool) -> Result<PathBuf, String> {
+    let firmware = repo().join("host-sim/firmware");
     let mut c = Command::new("cargo");
-    c.current_dir(firmware).args(["build", "--release", "--quiet"]);
+    c.current_dir(&firmware).args(["build", "--release", "--quiet"]);
     let fast = cfg!(feature = "fast-math");
-    let search = image == Image::Search && !baseline;
-    let sub = format!(
-        "{}{}{}",
-        if baseline { "baseline" } else { "full" },
-        if search { "-search" } else { "" },
-        if fast { "-fast-math" } else { "" }
-    );
+    let sub = format!("{}{}", if baseline { "baseline" } else { "full" }, if fast { "-fast-math" } else { "" });
     c.args(["--target-dir", &format!("target/{sub}")]);
-    let features: Vec<&str> =
-        [(baseline, "baseline"), (search, "search"), (fast, "fast-math")].iter().filter(|f| f.0).map(|f| f.1).collect();
+    let features: Vec<&str> = [(baseline, "baseline"), (fast, "fast-math")].iter().filter(|f| f.0).map(|f| f.1).collect();
     if !features.is_empty() {
         c.args(["--features", &features.join(",")]);
     }
-    run(&mut c, &format!("building the firmware ({sub})"))?;
+    run(&mut c, &format!("building the Rust firmware ({sub})"))?;
     Ok(firmware.join(format!("target/{sub}/thumbv7em-none-eabihf/release/vrs-firmware")))
 }
 
-/// The host's monitor of the same type as the image's, as an update function.
-type HostMonitor = Box<dyn FnMut(f32, &vrs_monitor::Inputs) -> vrs_monitor::Outputs>;
-
-/// The firmware's ground tables, recomputed here as `host-sim boundary --emit` computes them
-/// (the freshness check in CI makes the file agree).
-fn ground_tables() -> Result<&'static BoundaryTables, String> {
-    let c = MonitorConfig::DAUPHIN;
-    let model = c.model.rvm().copied().ok_or("the Dauphin configuration's model is the RVM")?;
-    let t = crate::science::emit_tables::compute(&c.rotor, model, c.ct_range())?;
-    Ok(Box::leak(Box::new(t)))
+/// The canned profile as a C header for the C image: per sample the class and the words dt,
+/// vx, vz, thrust (0: from the weight), mass, load factor, density, rotor speed.
+fn canned_header() -> String {
+    let mut s = String::from(
+        "/* The canned profile (crate vrs-canned), written by host-sim target-bench; do not edit. */\n\
+         #include <stdint.h>\n",
+    );
+    writeln!(s, "#define VRS_CANNED_LEN {}", canned::LEN).ok();
+    s.push_str("static const struct {\n    uint32_t cls;\n    uint32_t words[8];\n} vrs_canned[VRS_CANNED_LEN] = {\n");
+    for i in 0..canned::LEN {
+        let (class, dt, x) = canned::sample(i);
+        let (thrust, mass, lf) = match x.thrust {
+            Thrust::Newtons(t) => (t, 0.0, 0.0),
+            Thrust::Weight { mass_kg, load_factor } => (0.0, mass_kg, load_factor),
+        };
+        let w = [dt, x.vx_m_s, x.vz_m_s, thrust, mass, lf, x.density_kg_m3, x.rotor_speed_rad_s];
+        let words: Vec<String> = w.iter().map(|v| format!("0x{:08x}u", v.to_bits())).collect();
+        writeln!(s, "    {{{class}u, {{{}}}}},", words.join(", ")).ok();
+    }
+    s.push_str("};\n");
+    s
 }
 
-fn median(v: &mut [u64]) -> u64 {
-    v.sort_unstable();
-    v.get(v.len() / 2).copied().unwrap_or(0)
+/// Builds the C image (ffi/firmware) with `cc`, full or baseline.
+fn build_c(cc: &str, baseline: bool) -> Result<PathBuf, String> {
+    let root = repo();
+    let ffi = root.join("ffi");
+    let out = root.join("target/tmp/c-firmware");
+    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    std::fs::write(out.join("canned_profile.h"), canned_header()).map_err(|e| e.to_string())?;
+    let elf = out.join(if baseline { "baseline.elf" } else { "image.elf" });
+    let mut c = Command::new(cc);
+    c.args(["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"])
+        .args(["-std=c17", "-O2", "-g", "-Wall", "-Wextra", "-Werror", "-ffunction-sections", "-fdata-sections"])
+        .arg("-I")
+        .arg(ffi.join("include"))
+        .arg("-I")
+        .arg(&out)
+        .arg(ffi.join("firmware/main.c"))
+        .arg(ffi.join("firmware/startup.c"));
+    if baseline {
+        c.arg("-DVRS_BASELINE");
+    } else {
+        c.arg(ffi.join("tests/dauphin_tables.c"))
+            .arg(ffi.join("target/thumbv7em-none-eabihf/release/libvrs_monitor_ffi.a"));
+    }
+    c.arg("-T")
+        .arg(ffi.join("firmware/mps2-an386.ld"))
+        .args(["-nostartfiles", "--specs=nano.specs", "--specs=rdimon.specs", "-Wl,--gc-sections", "-lm", "-o"])
+        .arg(&elf);
+    run(&mut c, &format!("building the C firmware with {cc}{}", if baseline { " (baseline)" } else { "" }))?;
+    Ok(elf)
 }
 
-fn to_insns(ticks: u64) -> u64 {
-    (ticks as f64 * TICK_NS / INSN_NS).round() as u64
-}
-
-pub fn bench(image: Image) -> Result<Out, String> {
-    let firmware = repo().join("host-sim/firmware");
-    let budgets: Budgets = toml::from_str(
-        &std::fs::read_to_string(firmware.join("budgets.toml"))
-            .map_err(|e| format!("cannot read budgets.toml: {e}"))?,
-    )
-    .map_err(|e| format!("budgets.toml: {e}"))?;
-    let elf = build(&firmware, false, image)?;
-    let base = build(&firmware, true, image)?;
-    let q = qemu()?;
-    let text = run(
+/// Runs an image under QEMU; its semihosting output.
+fn qemu_run(q: &str, elf: &Path) -> Result<String, String> {
+    run(
         Command::new("timeout")
-            .args(["300", &q])
+            .args(["300", q])
             .args([
                 "-machine",
                 "mps2-an386",
@@ -212,78 +246,65 @@ pub fn bench(image: Image) -> Result<Out, String> {
                 "shift=10",
                 "-kernel",
             ])
-            .arg(&elf),
-        "QEMU run of the firmware",
-    )?;
-    // Host replay of the same profile, with the same start-up.
-    let mut host: HostMonitor = match image {
-        Image::Ground => {
-            let mut m =
-                CyclicMonitor::from_tables(MonitorConfig::DAUPHIN, ground_tables()?).map_err(|e| e.to_string())?;
-            Box::new(move |dt, i| m.update(dt, i))
-        }
-        Image::Search => {
-            let mut m = RvmMonitor::new_rvm(MonitorConfig::DAUPHIN).map_err(|e| e.to_string())?;
-            Box::new(move |dt, i| m.update(dt, i))
-        }
-    };
+            .arg(elf),
+        &format!("QEMU run of {}", elf.display()),
+    )
+}
+
+fn median(v: &mut [u64]) -> u64 {
+    v.sort_unstable();
+    v.get(v.len() / 2).copied().unwrap_or(0)
+}
+
+fn to_insns(ticks: u64) -> u64 {
+    (ticks as f64 * TICK_NS / INSN_NS).round() as u64
+}
+
+/// The Dauphin monitor on the host, with `tracking`.
+fn host(tracking: Tracking) -> Result<Monitor<'static>, String> {
+    crate::monitors::rvm(MonitorConfig { tracking, ..MonitorConfig::DAUPHIN })
+}
+
+/// The `tag` lines of `text` (one per update) against the host's monitor.
+fn parse_run(text: &str, tag: &str, tracking: Tracking, stack_bytes: u64) -> Result<Run, String> {
+    let mut m = host(tracking)?;
     let mut by_class: BTreeMap<usize, Vec<u64>> = BTreeMap::new();
-    let mut all = Vec::new();
-    let mut mismatches = Vec::new();
-    let (mut new_ticks, mut stack, mut stack_new, mut seen, mut ended) = (0u64, 0u64, 0u64, 0usize, false);
+    let (mut all, mut mismatches, mut seen) = (Vec::new(), Vec::new(), 0usize);
     let hex = |v: Option<f32>| v.map_or("none".to_string(), |x| format!("{:08x}", x.to_bits()));
     for line in text.lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
-        match f.first().copied() {
-            Some("N") => new_ticks = f.get(1).and_then(|v| v.parse().ok()).unwrap_or(0),
-            Some("S") => stack = f.get(1).and_then(|v| v.parse().ok()).unwrap_or(0),
-            Some("SN") => stack_new = f.get(1).and_then(|v| v.parse().ok()).unwrap_or(0),
-            Some("E") => ended = true,
-            Some("U") if f.len() == 9 => {
-                let i: usize = f[1].parse().map_err(|_| format!("bad line `{line}`"))?;
-                let class: usize = f[2].parse().map_err(|_| format!("bad line `{line}`"))?;
-                let insns = to_insns(f[3].parse().map_err(|_| format!("bad line `{line}`"))?);
-                by_class.entry(class).or_default().push(insns);
-                all.push(insns);
-                let (_, dt, inputs) = canned::sample(i);
-                let o = host(dt, &inputs);
-                let want = [
-                    (o.level as u8).to_string(),
-                    format!("{:08x}", o.criteria.warning.nu.to_bits()),
-                    format!("{:08x}", o.criteria.caution.nu.to_bits()),
-                    hex(o.criteria.caution.descent_margin_m_s),
-                    hex(o.criteria.warning.descent_margin_m_s),
-                ];
-                for (k, (got, w)) in f[4..].iter().zip(want.iter()).enumerate() {
-                    if *got != w {
-                        let name = ["level", "nu_2", "nu_3", "margin_caution", "margin_warning"][k];
-                        mismatches
-                            .push(format!("update {i} ({}): {name} target {got}, host {w}", canned::CLASSES[class]));
-                    }
-                }
-                seen += 1;
-            }
-            _ => {}
+        if f.first() != Some(&tag) || f.len() != 9 {
+            continue;
         }
+        let i: usize = f[1].parse().map_err(|_| format!("bad line `{line}`"))?;
+        let class: usize = f[2].parse().map_err(|_| format!("bad line `{line}`"))?;
+        let insns = to_insns(f[3].parse().map_err(|_| format!("bad line `{line}`"))?);
+        by_class.entry(class).or_default().push(insns);
+        all.push(insns);
+        let (_, dt, inputs) = canned::sample(i);
+        let o: Outputs = m.update(dt, &inputs);
+        let want = [
+            (o.level as u8).to_string(),
+            format!("{:08x}", o.criteria.warning.nu.to_bits()),
+            format!("{:08x}", o.criteria.caution.nu.to_bits()),
+            hex(o.criteria.caution.descent_margin_m_s),
+            hex(o.criteria.warning.descent_margin_m_s),
+        ];
+        for (k, (got, w)) in f[4..].iter().zip(want.iter()).enumerate() {
+            if *got != w {
+                let name = ["level", "nu_2", "nu_3", "margin_caution", "margin_warning"][k];
+                mismatches.push(format!("update {i} ({}): {name} target {got}, host {w}", canned::CLASSES[class]));
+            }
+        }
+        seen += 1;
     }
-    if !ended || seen != canned::LEN {
-        return Err(format!("the firmware printed {seen} of {} updates (ended: {ended}):\n{text}", canned::LEN));
+    if seen != canned::LEN {
+        return Err(format!("the firmware printed {seen} of {} `{tag}` updates:\n{text}", canned::LEN));
     }
-    let (flash_full, ram_full) = sizes(&elf)?;
-    let (flash_base, ram_base) = sizes(&base)?;
-    let flash_bytes = flash_full.saturating_sub(flash_base);
-    let state = match image {
-        Image::Ground => std::mem::size_of::<CyclicMonitor>(),
-        Image::Search => std::mem::size_of::<RvmMonitor>(),
-    };
-    let ram_bytes = ram_full.saturating_sub(ram_base) + state as u64;
     let insns_max = all.iter().copied().max().unwrap_or(0);
-    let insns_median = median(&mut all.clone());
-    let within_budgets = insns_max <= budgets.insns_max
-        && stack <= budgets.stack_bytes
-        && flash_bytes <= budgets.flash_bytes
-        && ram_bytes <= budgets.ram_bytes;
-    Ok(Out {
+    let insns_median = median(&mut all);
+    Ok(Run {
+        tracking: format!("{tracking:?}"),
         insns_max,
         insns_median,
         insns_by_class: by_class
@@ -294,69 +315,149 @@ pub fn bench(image: Image) -> Result<Out, String> {
                 (canned::CLASSES[c].to_string(), ClassStats { min: v[0], median: med, max: v[n - 1], updates: n })
             })
             .collect(),
-        image,
-        insns_new: to_insns(new_ticks),
-        stack_bytes: stack,
-        stack_new_bytes: stack_new,
+        stack_bytes,
+        outputs_match: mismatches.is_empty(),
+        mismatches,
+        updates: seen,
+    })
+}
+
+/// The value of the line `KEY <n>`.
+fn value(text: &str, key: &str) -> u64 {
+    text.lines()
+        .find_map(|l| l.strip_prefix(key).and_then(|v| v.strip_prefix(' ')).and_then(|v| v.trim().parse().ok()))
+        .unwrap_or(0)
+}
+
+/// An image's figures from its full and baseline ELFs and its output.
+fn image(name: &str, full: &Path, base: &Path, text: &str, runs: Vec<Run>, budgets: &Budgets) -> Result<Image, String> {
+    if !text.lines().any(|l| l.trim() == "E") {
+        return Err(format!("the {name} image did not finish:\n{text}"));
+    }
+    let (flash_full, ram_full) = sizes(full)?;
+    let (flash_base, ram_base) = sizes(base)?;
+    let flash_bytes = flash_full.saturating_sub(flash_base);
+    let ram_bytes = ram_full.saturating_sub(ram_base)
+        + if name == "Rust" { std::mem::size_of::<Monitor<'static>>() as u64 } else { 0 };
+    let budgeted = &runs[0];
+    let within_budgets = budgeted.insns_max <= budgets.insns_max
+        && budgeted.stack_bytes <= budgets.stack_bytes
+        && flash_bytes <= budgets.flash_bytes
+        && ram_bytes <= budgets.ram_bytes;
+    Ok(Image {
+        name: name.to_string(),
+        insns_init: to_insns(value(text, "N")),
+        stack_init_bytes: value(text, "SN"),
         flash_bytes,
         ram_bytes,
-        outputs_match: mismatches.is_empty(),
-        comparison: "levels equal; ν and descent margins bit-identical (both sides are IEEE-754 single precision with the same operation order; libm's sqrtf is correctly rounded on both)".into(),
-        mismatches,
-        budgets,
+        runs,
         within_budgets,
-        updates: seen,
+    })
+}
+
+pub fn bench(arm_cc: &str) -> Result<Out, String> {
+    let budgets: Budgets = toml::from_str(
+        &std::fs::read_to_string(repo().join("host-sim/firmware/budgets.toml"))
+            .map_err(|e| format!("cannot read budgets.toml: {e}"))?,
+    )
+    .map_err(|e| format!("budgets.toml: {e}"))?;
+    let q = qemu()?;
+    // The Rust image: staggered (budgeted), then every sample.
+    let (full, base) = (build_rust(false)?, build_rust(true)?);
+    let text = qemu_run(&q, &full)?;
+    let runs = vec![
+        parse_run(&text, "U", Tracking::Staggered, value(&text, "S"))?,
+        parse_run(&text, "V", Tracking::EverySample, value(&text, "SV"))?,
+    ];
+    let rust = image("Rust", &full, &base, &text, runs, &budgets)?;
+    // The C image: the C ABI's library for the target, then the C program.
+    let mut lib = Command::new("cargo");
+    lib.current_dir(repo().join("ffi")).args(["build", "--release", "--quiet", "--target", "thumbv7em-none-eabihf"]);
+    if cfg!(feature = "fast-math") {
+        lib.args(["--features", "fast-math"]);
+    }
+    run(&mut lib, "building the C ABI for thumbv7em-none-eabihf")?;
+    let (full, base) = (build_c(arm_cc, false)?, build_c(arm_cc, true)?);
+    let text = qemu_run(&q, &full)?;
+    let runs = vec![parse_run(&text, "U", Tracking::Staggered, value(&text, "S"))?];
+    let c = image("C", &full, &base, &text, runs, &budgets)?;
+    let images = vec![rust, c];
+    let within_budgets = images.iter().all(|i| i.within_budgets);
+    let outputs_match = images.iter().flat_map(|i| &i.runs).all(|r| r.outputs_match);
+    Ok(Out {
+        images,
+        budgets,
+        comparison: "levels equal; ν and descent margins bit-identical (both sides are IEEE-754 single precision \
+                     with the same operation order; libm's sqrtf is correctly rounded on both)"
+            .into(),
+        within_budgets,
+        outputs_match,
     })
 }
 
 /// The figures as Markdown (`--figures`).
 fn figures_md(out: &Out) -> String {
-    let valid: Vec<&ClassStats> = out.insns_by_class.iter().filter(|(c, _)| *c != "invalid").map(|(_, s)| s).collect();
-    let least = valid.iter().map(|s| s.min).min().unwrap_or(0);
-    let spread = if out.insns_max > 0 { 100.0 * (out.insns_max - least) as f64 / out.insns_max as f64 } else { 0.0 };
     let mut md = String::from(
         "# Emulated Cortex-M4F figures\n\n\
          Generated by `host-sim target-bench --figures host-sim/figures/TARGET.md` (do not edit; CI\n\
-         checks that the command reproduces this file). QEMU mps2-an386, `-icount shift=10`, the\n\
-         firmware image `host-sim/firmware` (`RvmMonitor`, Dauphin, calibrated constants; its\n\
-         start-up below) replaying the canned profile.\n\n| class | min | median | max |\n|---|---|---|---|\n",
+         checks that the command reproduces this file). QEMU mps2-an386, `-icount shift=10`; two\n\
+         firmware images of the Dauphin monitor (`vrs_monitor::Monitor`, `MonitorConfig::DAUPHIN`,\n\
+         calibrated constants, started with `Monitor::new` from the ground-generated tables)\n\
+         replaying the canned profile: the Rust image `host-sim/firmware`, and the C image\n\
+         `ffi/firmware` (a C `main` built with gcc-arm-none-eabi and newlib, linking\n\
+         `libvrs_monitor_ffi.a` and `ffi/tests/dauphin_tables.c`). The budgets\n\
+         (`host-sim/firmware/budgets.toml`) hold for the staggered tracking, the configuration's.\n",
     );
-    for (c, s) in &out.insns_by_class {
-        md.push_str(&format!("| {c} | {} | {} | {} |\n", s.min, s.median, s.max));
+    for img in &out.images {
+        for r in &img.runs {
+            writeln!(md, "\n## {} image, {} tracking\n\n| class | min | median | max |\n|---|---|---|---|", img.name, r.tracking.to_lowercase().replace("everysample", "every-sample")).ok();
+            for (c, s) in &r.insns_by_class {
+                writeln!(md, "| {c} | {} | {} | {} |", s.min, s.median, s.max).ok();
+            }
+            let valid: Vec<&ClassStats> =
+                r.insns_by_class.iter().filter(|(c, _)| *c != "invalid").map(|(_, s)| s).collect();
+            let least = valid.iter().map(|s| s.min).min().unwrap_or(0);
+            let spread = if r.insns_max > 0 { 100.0 * (r.insns_max - least) as f64 / r.insns_max as f64 } else { 0.0 };
+            writeln!(
+                md,
+                "\n- Instructions per update: median {}, worst {}{}; every valid class within {spread:.1} % of the \
+                 worst (least valid {least}).\n- Stack: update {} B below its caller's SP{}.\n\
+                 - Outputs against the x86 host over {} updates: {}.",
+                r.insns_median,
+                r.insns_max,
+                if r.tracking == "Staggered" { format!(" (budget {})", out.budgets.insns_max) } else { String::new() },
+                r.stack_bytes,
+                if r.tracking == "Staggered" { format!(" (budget {})", out.budgets.stack_bytes) } else { String::new() },
+                r.updates,
+                if r.outputs_match { "match" } else { "DIFFER" }
+            )
+            .ok();
+        }
+        writeln!(
+            md,
+            "\n{} image: start-up (once, the tables' checks) {} instructions, {} B of stack; the library's \
+             share of the image {} B of flash (budget {}), {} B of RAM (budget {}{}).",
+            img.name,
+            img.insns_init,
+            img.stack_init_bytes,
+            img.flash_bytes,
+            out.budgets.flash_bytes,
+            img.ram_bytes,
+            out.budgets.ram_bytes,
+            if img.name == "Rust" {
+                ": static data and the monitor's state"
+            } else {
+                ": static data and the caller's `VrsMonitor` storage"
+            }
+        )
+        .ok();
     }
-    md.push_str(&format!(
-        "\n- Instructions per `update`: median {}, worst {} (budget {}); every valid class within {:.1} % \
-         of the worst (least valid {}).\n\
-         - Start-up (once), {}: {} instructions.\n\
-         - Stack: `update` {} B below its caller's SP (budget {}), start-up {} B.\n\
-         - Library share of the image: {} B of flash (budget {}), {} B of RAM (budget {}).\n\
-         - Outputs against the x86 host over {} updates: {} ({}).\n",
-        out.insns_median,
-        out.insns_max,
-        out.budgets.insns_max,
-        spread,
-        least,
-        match out.image {
-            Image::Ground => "`CyclicMonitor::from_tables` (CRC-32 and checks of the ground tables)",
-            Image::Search => "`RvmMonitor::new_rvm` (the boundary search)",
-        },
-        out.insns_new,
-        out.stack_bytes,
-        out.budgets.stack_bytes,
-        out.stack_new_bytes,
-        out.flash_bytes,
-        out.budgets.flash_bytes,
-        out.ram_bytes,
-        out.budgets.ram_bytes,
-        out.updates,
-        if out.outputs_match { "match" } else { "DIFFER" },
-        out.comparison
-    ));
+    writeln!(md, "\nComparison: {}.", out.comparison).ok();
     md
 }
 
 pub fn run_cmd(a: &Args) -> Result<u8, String> {
-    let out = bench(a.image)?;
+    let out = bench(&a.arm_cc)?;
     if let Some(path) = &a.figures {
         std::fs::write(path, figures_md(&out)).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
@@ -364,7 +465,7 @@ pub fn run_cmd(a: &Args) -> Result<u8, String> {
         println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
     } else {
         print!("{}", figures_md(&out));
-        for m in out.mismatches.iter().take(10) {
+        for m in out.images.iter().flat_map(|i| &i.runs).flat_map(|r| &r.mismatches).take(10) {
             println!("    {m}");
         }
     }

@@ -1,0 +1,37 @@
+//! Shared by the integration tests: monitors built as firmware builds them, from boundary
+//! tables generated for their configuration (`BoundaryTables::compute`, as `host-sim boundary
+//! --emit` does), each configuration's tables computed once per test binary and kept.
+#![allow(dead_code)]
+
+use std::sync::Mutex;
+use vrs_monitor::{BoundaryTables, Monitor, MonitorConfig, Tracking};
+
+/// The tables of `config` (its rotor, constants and operating C_T range), computed once.
+pub fn tables(config: &MonitorConfig) -> &'static BoundaryTables {
+    type Key = (vrs_monitor::Rotor, vrs_monitor::RvmConstants, (f32, f32));
+    static CACHE: Mutex<Vec<(Key, &'static BoundaryTables)>> = Mutex::new(Vec::new());
+    let key = (config.rotor, config.constants, config.ct_range());
+    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, t)) = cache.iter().find(|(k, _)| *k == key) {
+        return t;
+    }
+    let t = BoundaryTables::compute(&key.0, key.1, key.2).expect("valid constants");
+    let t: &'static BoundaryTables = Box::leak(Box::new(t));
+    cache.push((key, t));
+    t
+}
+
+/// The monitor of `config` with its tables.
+pub fn monitor(config: MonitorConfig) -> Monitor<'static> {
+    Monitor::new(config, tables(&config)).expect("valid configuration")
+}
+
+/// `MonitorConfig::DAUPHIN`'s monitor.
+pub fn dauphin() -> Monitor<'static> {
+    monitor(MonitorConfig::DAUPHIN)
+}
+
+/// The Dauphin's monitor with the criteria tracked at every sample.
+pub fn dauphin_every_sample() -> Monitor<'static> {
+    monitor(MonitorConfig { tracking: Tracking::EverySample, ..MonitorConfig::DAUPHIN })
+}
