@@ -10,6 +10,13 @@
 #     __float{,un}{si,di}df __powidf2
 #  2. No panicking path is reachable: the probe's panic handler calls the undefined symbol
 #     vrs_monitor_panic_path_is_reachable, which survives only if something can panic.
+#  3. The firmware builds carry only what flies: the C ABI and the firmware image build
+#     vrs-monitor with its default features (no model-api, comparison-models, blade-element),
+#     and no name of the comparison models or the blade-element model is in their code or
+#     (the image) its debug information; the probe built with `ground-models` shows the names
+#     are found when the code is there.
+# The probe is checked three ways: the firmware's façade (default), with `model-api`, and with
+# `ground-models` (the whole ground API); $VRS_LINK_CHECK_FEATURES adds features to each.
 # Usage: .ci/check-link.sh [--expect-panic]  (the flag inverts check 2, to demonstrate it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,11 +54,59 @@ check_lib() {
 }
 pattern='^(__aeabi_(d(add|sub|rsub|mul|div|cmp[a-z]+|2[a-z]+)|(f|i|ui|l|ul)2d)|__(add|sub|mul|div)df3|__(eq|ne|lt|le|gt|ge|unord)df2|__extendsfdf2|__truncdfsf2|__fix(uns)?df[sd]i|__float(un)?[sd]idf|__powidf2)$'
 status=0
-(cd host-sim/link-check && cargo build --quiet --release --target thumbv7em-none-eabihf ${VRS_LINK_CHECK_FEATURES:+--features "$VRS_LINK_CHECK_FEATURES"})
-check_lib host-sim/link-check target/thumbv7em-none-eabihf/release/libvrs_link_check.a vrs_link_check- "probe" || status=1
+extra=${VRS_LINK_CHECK_FEATURES:-}
+for set in "" model-api ground-models; do
+  features=$(printf '%s,%s' "$set" "$extra" | sed 's/^,//; s/,$//')
+  (cd host-sim/link-check && cargo build --quiet --release --target thumbv7em-none-eabihf ${features:+--features "$features"})
+  check_lib host-sim/link-check target/thumbv7em-none-eabihf/release/libvrs_link_check.a vrs_link_check- "probe${features:+, $features}" || status=1
+  [ $expect_panic = 1 ] && break
+done
 # The C ABI (ffi/), as firmware links it; not with the probe's deliberate faults.
 if [ $expect_panic = 0 ]; then
-  (cd ffi && cargo build --quiet --release --target thumbv7em-none-eabihf ${VRS_LINK_CHECK_FEATURES:+--features "$VRS_LINK_CHECK_FEATURES"})
+  cfeatures=$(printf '%s' "$extra" | sed 's/demo-faults//; s/^,//; s/,$//')
+  (cd ffi && cargo build --quiet --release --target thumbv7em-none-eabihf ${cfeatures:+--features "$cfeatures"})
   check_lib ffi target/thumbv7em-none-eabihf/release/libvrs_monitor_ffi.a vrs_monitor_ffi- "C ABI" || status=1
+
+  # 3. Only what flies.
+  ground='(inflow[^ ]*models|bemt|johnson2005|Johnson2005|Leishman|Young|Johnson1980|finite_state)'
+  for dir in ffi host-sim/firmware; do
+    if (cd $dir && cargo tree -e features -i vrs-monitor --target thumbv7em-none-eabihf --prefix none) | grep -E 'feature "(model-api|comparison-models|blade-element)"'; then
+      echo "FAIL ($dir): vrs-monitor is built with a ground-study feature"; status=1
+    else
+      echo "ok ($dir): vrs-monitor built with its default (firmware) features"
+    fi
+  done
+  work=$(mktemp -d)
+  member=$("$bin/llvm-ar" t ffi/target/thumbv7em-none-eabihf/release/libvrs_monitor_ffi.a | grep '^vrs_monitor_ffi-' | head -n 1)
+  (cd "$work" && "$bin/llvm-ar" x "$OLDPWD/ffi/target/thumbv7em-none-eabihf/release/libvrs_monitor_ffi.a" "$member")
+  if "$bin/llvm-nm" --demangle "$work/$member" | grep -E "$ground"; then
+    echo "FAIL (C ABI): ground-study code in the library"; status=1
+  else
+    echo "ok (C ABI): no comparison-model or blade-element code in the library"
+  fi
+  rm -rf "$work"
+  (cd host-sim/firmware && cargo build --quiet --release --target-dir target/full)
+  elf=host-sim/firmware/target/full/thumbv7em-none-eabihf/release/vrs-firmware
+  work=$(mktemp -d)
+  "$bin/llvm-objcopy" --dump-section .debug_str="$work/debug_str" "$elf" "$work/elf"
+  if tr '\0' '\n' < "$work/debug_str" | grep -E "$ground" | head -3 | grep .; then
+    echo "FAIL (firmware image): ground-study code in the image's debug information"; status=1
+  elif ! tr '\0' '\n' < "$work/debug_str" | grep "vrs_monitor" > /dev/null; then
+    echo "FAIL (firmware image): no debug information to check"; status=1
+  else
+    echo "ok (firmware image): no comparison-model or blade-element name in its debug information"
+  fi
+  rm -rf "$work"
+  # The same searches find the names where the code is: the probe with ground-models.
+  work=$(mktemp -d)
+  (cd host-sim/link-check && cargo build --quiet --release --target thumbv7em-none-eabihf --features ground-models)
+  member=$("$bin/llvm-ar" t host-sim/link-check/target/thumbv7em-none-eabihf/release/libvrs_link_check.a | grep '^vrs_link_check-' | head -n 1)
+  (cd "$work" && "$bin/llvm-ar" x "$OLDPWD/host-sim/link-check/target/thumbv7em-none-eabihf/release/libvrs_link_check.a" "$member")
+  if "$bin/llvm-nm" --demangle "$work/$member" | grep -E "$ground" > /dev/null; then
+    echo "ok (control): the search finds the ground-study code in the probe built with it"
+  else
+    echo "FAIL (control): the search did not find the ground-study code in the probe built with it"; status=1
+  fi
+  rm -rf "$work"
 fi
 exit $status

@@ -104,3 +104,8 @@ pub const BOUNDARY_NODES: usize = stability::boundary::BOUNDARY_NODES;
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
+
+/// docs/monitor.md's Rust examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/monitor.md")]
+pub struct MonitorDocDoctests;

@@ -8,8 +8,8 @@ use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::stability::boundary::RegionTable;
 use vrs_monitor::support::crc::Crc32;
 use vrs_monitor::{
-    BoundaryTables, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, Rotor, RvmConstants, TablesError,
-    Thrust, G, TABLE_WORDS,
+    BoundaryTables, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, Rotor, RvmConstants, TablesError, Thrust,
+    G, TABLE_WORDS,
 };
 
 mod monitors;
@@ -62,7 +62,8 @@ fn the_layout_is_the_documented_one() {
     let w = t.words();
     assert_eq!(w[..4], [u32::from_le_bytes(*b"VRSB"), 1, 8, 12]);
     let r = Rotor::DAUPHIN;
-    let rotor = [r.radius_m.to_bits(), 4, r.solidity.to_bits(), 5.73f32.to_bits(), r.twist_rad.to_bits(), 36.65f32.to_bits()];
+    let rotor =
+        [r.radius_m.to_bits(), 4, r.solidity.to_bits(), 5.73f32.to_bits(), r.twist_rad.to_bits(), 36.65f32.to_bits()];
     assert_eq!(w[4..10], rotor);
     let k = RvmConstants::CALIBRATED;
     let constants =

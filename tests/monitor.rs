@@ -422,7 +422,12 @@ fn tracking_recovers_from_a_thrust_step() {
             }
         }
         let n = settled_after.expect("settles");
-        assert!(n > 1, "{tracking:?}: the first sample after the step must be flagged");
+        // Every sample: the criteria are this sample's, flagged until settled. Staggered: until a
+        // step at the new point completes the criteria are the last completed step's, at the
+        // old point, with that step's flags.
+        if tracking == Tracking::EverySample {
+            assert!(n > 1, "{tracking:?}: the first sample after the step must be flagged");
+        }
         assert!(n <= bound, "{tracking:?}: settled after {n} samples");
         for (rings, got) in [(2usize, last.criteria.warning.nu), (3, last.criteria.caution.nu)] {
             let r = reference_model::reference(vrs_monitor::RvmConstants::CALIBRATED, rings, 4).solve(

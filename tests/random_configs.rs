@@ -8,9 +8,9 @@ use proptest::prelude::*;
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
 use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
-use vrs_monitor::{BoundaryTables, ConfigError, Inputs, Monitor, MonitorConfig, OperatingRange, Rotor, Thrust, G};
 use vrs_monitor::stability::boundary::BOUNDARY_NODES;
 use vrs_monitor::Status;
+use vrs_monitor::{BoundaryTables, ConfigError, Inputs, Monitor, MonitorConfig, OperatingRange, Rotor, Thrust, G};
 use vrs_tables_gen::reference::p13;
 
 mod reference_model;
@@ -144,7 +144,10 @@ fn warning_lies_inside_caution() {
                 let mu = k.mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
                 if let Some((e2, x2)) = w.interval(mu) {
                     let n = (k.eta_entry[i], k.eta_exit[i]);
-                    prop_assert!(n.0 >= e2 && n.1 <= x2, "C_T node {node}, node {i} mu_bar {mu}: N=2 ({e2}, {x2}), caution {n:?}");
+                    prop_assert!(
+                        n.0 >= e2 && n.1 <= x2,
+                        "C_T node {node}, node {i} mu_bar {mu}: N=2 ({e2}, {x2}), caution {n:?}"
+                    );
                 }
             }
         }

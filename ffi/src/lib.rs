@@ -280,6 +280,8 @@ pub struct VrsInitError {
 }
 
 impl VrsInitError {
+    /// Out of line: one copy for every refusal (init only).
+    #[inline(never)]
     fn new(field: &str, value: f32, min: f32, max: f32) -> VrsInitError {
         let mut e = VrsInitError { field: [0; 48], value, min, max };
         for (d, s) in e.field.iter_mut().zip(field.bytes().take(47)) {

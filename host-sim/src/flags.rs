@@ -1,4 +1,4 @@
-//! One range check for every numeric flag (issue #13): a clap value parser that accepts a
+//! One range check for every numeric flag: a clap value parser that accepts a
 //! finite number inside the flag's stated range and otherwise names the range, so that
 //! `--ct=nan` or `--vx-over-vh 50` is refused before anything runs. The ranges are stated in
 //! each flag's help by [`in_range`]'s caller.

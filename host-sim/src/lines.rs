@@ -1,5 +1,5 @@
 //! Physical lines of a text file, whatever the line ending (LF, CRLF or a lone CR), numbered
-//! from 1 as an editor numbers them, in bounded memory (issue #13). The replay format has no
+//! from 1 as an editor numbers them, in bounded memory. The replay format has no
 //! quoting: a line is one record, its fields split at commas, so a stray `"` spoils only its
 //! own line.
 

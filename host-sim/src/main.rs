@@ -75,7 +75,7 @@ enum Command {
     BemtBoundary(bemt_boundary::Args),
     /// Fit the RVM constants to the Castles & Gray data and to Johnson's zero-damping region.
     Calibrate(calibrate::Args),
-    /// Why the reduced model's VRS regions close where they do in forward flight (issue #12)
+    /// Why the reduced model's VRS regions close where they do in forward flight, mechanism by mechanism
     ClosureStudy(closure_study::Args),
 }
 

@@ -9,8 +9,9 @@ use vrs_monitor::{MonitorConfig, OperatingRange, Rotor, RvmConstants, G};
 
 /// The shipped calibrated preset (written by `host-sim calibrate`).
 pub const CALIBRATED_TOML: &str = include_str!("../presets/calibrated.toml");
-/// The calibrated preset as shipped before issue 12 (for comparison figures).
-pub const BEFORE_ISSUE_12_TOML: &str = include_str!("../presets/before-issue-12.toml");
+/// The model without (M9) and (M10), (P8) strength and (M1) sweep, calibrated to the same targets
+/// (for comparison figures).
+pub const CALIBRATED_P8_M1_TOML: &str = include_str!("../presets/calibrated-p8-m1.toml");
 
 /// A rotor with the nominal flight condition the boundary is computed for.
 #[derive(Clone, Debug)]
@@ -175,7 +176,7 @@ pub fn model(spec: &str) -> Result<ModelPreset, String> {
     match spec {
         "paper" => Ok(ModelPreset { name: "paper".into(), constants: RvmConstants::PAPER }),
         "calibrated" => parse_model("calibrated", CALIBRATED_TOML),
-        "before-issue-12" => parse_model("before-issue-12", BEFORE_ISSUE_12_TOML),
+        "calibrated-p8-m1" => parse_model("calibrated-p8-m1", CALIBRATED_P8_M1_TOML),
         path => {
             let text = std::fs::read_to_string(path)
                 .map_err(|e| format!("cannot read model preset {path}: {e} (or use paper, calibrated)"))?;

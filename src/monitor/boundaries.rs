@@ -213,8 +213,9 @@ fn constant_word(e: &ParamError) -> usize {
     }
 }
 
-/// The first word of `words` (at index `at` of the tables) that fails `ok`, as an error.
-fn each(at: usize, words: &[u32], ok: impl Fn(u32) -> bool) -> Result<(), TablesError> {
+/// The first word of `words` (at index `at` of the tables) that fails `ok`, as an error (a
+/// function pointer, not a generic: one copy in a firmware image).
+fn each(at: usize, words: &[u32], ok: fn(u32) -> bool) -> Result<(), TablesError> {
     match words.iter().position(|w| !ok(*w)) {
         Some(i) => Err(TablesError::Malformed { word: (at + i) as u16 }),
         None => Ok(()),
@@ -434,7 +435,7 @@ impl BoundaryTables {
                 return Err(bad(CT_AT + k));
             }
         }
-        let eta_ok = |w: u32| (ETA_BOTTOM..=ETA_TOP).contains(&float(w));
+        let eta_ok: fn(u32) -> bool = |w| (ETA_BOTTOM..=ETA_TOP).contains(&float(w));
         for (table, nodes) in self.regions.iter().enumerate() {
             for (k, w) in nodes.iter().enumerate() {
                 let at = REGIONS_AT + (table * CT_NODES + k) * REGION_WORDS;
@@ -489,17 +490,18 @@ impl BoundaryTables {
         let i = i.min(CT_NODES - 1);
         let nearer = |p: f32, q: f32| if f < 0.5 { p } else { q };
         let empty = |w: &[u32; REGION_WORDS]| w[1] & FLAG_EMPTY != 0;
-        // η nodes `from` .. `from` + BOUNDARY_NODES of table `t` into `into`.
-        let lerp = |t: usize, from: usize, into: &mut [f32; BOUNDARY_NODES]| {
-            let (p, q) = (&self.regions[t][i], &self.regions[t][j]);
+        // The η_entry (or, `exit`, η_exit) nodes of one table's two C_T nodes into `into`.
+        // (References and a flag rather than indices: every index is then provably in range.)
+        type Node = [u32; REGION_WORDS];
+        let lerp = |(p, q): (&Node, &Node), exit: bool, into: &mut [f32; BOUNDARY_NODES]| {
             let either_empty = empty(p) | empty(q);
-            for n in 0..BOUNDARY_NODES {
-                let (a, b) = (float(p[from + n]), float(q[from + n]));
-                into[n] = if either_empty { nearer(a, b) } else { a + (b - a) * f };
+            for (n, out) in into.iter_mut().enumerate() {
+                let w = if exit { 2 + BOUNDARY_NODES + n } else { 2 + n };
+                let (a, b) = (float(p[w]), float(q[w]));
+                *out = if either_empty { nearer(a, b) } else { a + (b - a) * f };
             }
         };
-        let scalars = |t: usize, into: &mut RegionTable| {
-            let (p, q) = (&self.regions[t][i], &self.regions[t][j]);
+        let scalars = |(p, q): (&Node, &Node), into: &mut RegionTable| {
             let (pm, qm) = (float(p[0]), float(q[0]));
             if empty(p) | empty(q) {
                 let flags = if f < 0.5 { p[1] } else { q[1] };
@@ -510,14 +512,16 @@ impl BoundaryTables {
                 (into.closes, into.empty) = (p[1] & q[1] & FLAG_CLOSES != 0, false);
             }
         };
+        let [w, c] = &self.regions;
+        let (warning, caution) = ((&w[i], &w[j]), (&c[i], &c[j]));
         match stage {
-            0 => lerp(0, 2, &mut current.warning.eta_entry),
-            1 => lerp(0, 2 + BOUNDARY_NODES, &mut current.warning.eta_exit),
-            2 => lerp(1, 2, &mut current.caution.eta_entry),
-            3 => lerp(1, 2 + BOUNDARY_NODES, &mut current.caution.eta_exit),
+            0 => lerp(warning, false, &mut current.warning.eta_entry),
+            1 => lerp(warning, true, &mut current.warning.eta_exit),
+            2 => lerp(caution, false, &mut current.caution.eta_entry),
+            3 => lerp(caution, true, &mut current.caution.eta_exit),
             _ => {
-                scalars(0, &mut current.warning);
-                scalars(1, &mut current.caution);
+                scalars(warning, &mut current.warning);
+                scalars(caution, &mut current.caution);
             }
         }
     }

@@ -5,7 +5,7 @@
 //! and Johnson's 2005 zero-damping points at the same μ̄.
 //!
 //! Two criteria on an η grid, each trimmed to the rotor's nominal C_T:
-//! - the issue's: 1 + ν_η < 0 with ν_η the central difference of the trimmed mean ν(η) — the
+//! - the reduced model's: 1 + ν_η < 0 with ν_η the central difference of the trimmed mean ν(η) — the
 //!   factor of (M7) that carries the sign of Z_w;
 //! - the direct one: ∂C_T/∂μ_z > 0 at the trimmed controls (central difference of the
 //!   blade-element thrust at fixed θ0 and θ1s) — the quasi-steady heave derivative itself.
@@ -100,7 +100,7 @@ pub fn blade(rotor: &str) -> Result<Blade, String> {
 /// First stable → unstable and next unstable → stable change of the indicator `g` (negative =
 /// unstable) along the grid `eta` (descending), interpolated linearly between grid points. A
 /// NaN value (a point that rests on a trim that did not converge) is unknown: it is skipped,
-/// so an edge only ever lies between two known points (issue #13).
+/// so an edge only ever lies between two known points.
 fn interval(eta: &[f32], g: &[f32]) -> Option<Interval> {
     let known: Vec<(f32, f32)> = eta.iter().zip(g).filter(|(_, g)| g.is_finite()).map(|(e, g)| (*e, *g)).collect();
     let cross = |i: usize| {

@@ -1,5 +1,5 @@
-//! `host-sim closure-study`: why the reduced model's VRS regions close where they do in μ̄
-//! (issue #12, item 1), on the Dauphin rotor. Three tables:
+//! `host-sim closure-study`: why the reduced model's VRS regions close where they do in μ̄, on
+//! the Dauphin rotor. Three tables:
 //! 1. **Mechanisms, each recalibrated**: the crate's model with or without (M9) (ring strength
 //!    tied to the axial-flight inflow, p fitted) and (M10) (in-plane sweep at the ring's mean
 //!    age), every variant fitted by `host-sim calibrate`'s own problem (Castles & Gray plus
@@ -79,7 +79,7 @@ const VARIANTS: [Variant; 4] = [
 /// The recalibrated mechanisms of table 1.
 const MECHANISMS: [(&str, Mechanism); 4] = [
     (
-        "(P8) strength, (M1) sweep: the model before issue 12",
+        "(P8) strength, (M1) sweep: the model without (M9), (M10)",
         Mechanism { fit_axial_strength: false, in_plane_age_offset: 0.0 },
     ),
     ("(M9) axial-flight strength, p fitted", Mechanism { fit_axial_strength: true, in_plane_age_offset: 0.0 }),

@@ -283,11 +283,12 @@ pub fn compute(a: &Args) -> Result<Out, String> {
             color: plotters::style::RGBColor(200, 0, 0),
         },
     ];
-    // The boundary before issue 12's forward-flight terms, dashed, beside today's and Johnson's.
-    let before = boundary_cmd::compute("dauphin", "before-issue-12", &[2, 3])?;
+    // The boundary of the model without (M9) and (M10), dashed, beside the calibrated one and
+    // Johnson's.
+    let before = boundary_cmd::compute("dauphin", "calibrated-p8-m1", &[2, 3])?;
     let mut regions = boundary_cmd::regions(&b);
     regions.extend(before.boundaries.iter().filter(|t| !t.empty).map(|t| Region {
-        label: format!("RVM, {} rings (before issue 12)", t.rings),
+        label: format!("RVM, {} rings, without (M9), (M10)", t.rings),
         outline: boundary_cmd::outline(&t.points),
         color: palette(usize::from(t.rings)),
         dashed: true,

@@ -61,7 +61,10 @@ pub fn emit(lang: Language, name: &str, t: &BoundaryTables, provenance: &[(&str,
     let (rotor_at, constants_at, ct_at, regions_at) = (4, 10, 17, 25);
     // (comment, words) groups in layout order.
     let mut groups: Vec<(String, &[u32])> = vec![
-        (format!("header: magic \"VRSB\", layout version {}, {} C_T nodes, {} mu_bar nodes", w[1], w[2], w[3]), &w[..4]),
+        (
+            format!("header: magic \"VRSB\", layout version {}, {} C_T nodes, {} mu_bar nodes", w[1], w[2], w[3]),
+            &w[..4],
+        ),
         (
             format!(
                 "rotor: radius_m {}, blades {}, solidity {}, lift_slope_per_rad {}, twist_rad {}, rotor_speed_rad_s {}",

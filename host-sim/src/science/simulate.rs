@@ -422,9 +422,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let rotor = presets::rotor(&a.rotor)?;
     std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let blades = rotor.rotor.blades;
-    let monitor = || {
-        crate::monitors::rvm(rotor.monitor_config(vrs_monitor::RvmConstants::CALIBRATED))
-    };
+    let monitor = || crate::monitors::rvm(rotor.monitor_config(vrs_monitor::RvmConstants::CALIBRATED));
     let mut cases: Vec<Case> = Vec::new();
     let hover = vec![(0.0, 0.0)];
     match a.scenario {
@@ -581,7 +579,7 @@ mod tests {
         )
     }
 
-    /// Issue #6: hover trim holds to 1e-6 m/s over 60 s with no input (trim is exact by
+    /// Hover trim holds to 1e-6 m/s over 60 s with no input (trim is exact by
     /// construction: T = m g and V_i = V_i,ss at the same f32 model evaluation).
     #[test]
     fn hover_trim_holds() {
@@ -593,11 +591,11 @@ mod tests {
         }
     }
 
-    /// Issue #6: the step is converged: halving it twice changes the final η of the
+    /// The step is converged: halving it twice changes the final η of the
     /// calibrated RVM's runaway after the third collective step (the most sensitive case) by
     /// less than 3e-3 (36 mm/s of V_z on the Dauphin). The changes do not shrink with the step:
-    /// with the issue-12 calibration −1.55671, −1.55882, −1.55963 at h, h/2, h/4 and −1.55963,
-    /// −1.56061 at h/8 (differences 2.1e-3, 0.8e-3, 1.0e-3), with issue 13's ±2e-4: they are not
+    /// with the calibrated constants −1.55671, −1.55882, −1.55963 at h, h/2, h/4 and −1.55963,
+    /// −1.56061 at h/8 (differences 2.1e-3, 0.8e-3, 1.0e-3), ±2e-4 between builds: they are not
     /// RK4's error but the steady inflow's f32 root solve (tolerance 1e-6 relative) amplified by
     /// the runaway through the fold of (M3), more so with the new constants; 3e-3 bounds it.
     #[test]

@@ -64,12 +64,7 @@ fn replay(exe: &Path, input: &str) -> Result<String, String> {
     child.stdin.take().ok_or("no stdin")?.write_all(input.as_bytes()).map_err(|e| e.to_string())?;
     let out = child.wait_with_output().map_err(|e| e.to_string())?;
     if !out.status.success() {
-        return Err(format!(
-            "{} failed ({}): {}",
-            exe.display(),
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
-        ));
+        return Err(format!("{} failed ({}): {}", exe.display(), out.status, String::from_utf8_lossy(&out.stderr)));
     }
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
@@ -135,7 +130,10 @@ pub fn replay_cmd(a: &ReplayArgs) -> Result<u8, String> {
         })
         .collect();
     let mut failed = false;
-    for (exe, what) in [(&c_exe, format!("C17 ({cc}, ffi/tests/replay.c)")), (&cpp_exe, format!("C++17 ({cxx}, ffi/tests/replay.cpp)"))] {
+    for (exe, what) in [
+        (&c_exe, format!("C17 ({cc}, ffi/tests/replay.c)")),
+        (&cpp_exe, format!("C++17 ({cxx}, ffi/tests/replay.cpp)")),
+    ] {
         let text = replay(exe, &input)?;
         let mut lines = text.lines().peekable();
         // replay.c first reports the corruption test: every corrupted table refused.

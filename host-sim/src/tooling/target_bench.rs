@@ -163,7 +163,8 @@ fn build_rust(baseline: bool) -> Result<PathBuf, String> {
     let fast = cfg!(feature = "fast-math");
     let sub = format!("{}{}", if baseline { "baseline" } else { "full" }, if fast { "-fast-math" } else { "" });
     c.args(["--target-dir", &format!("target/{sub}")]);
-    let features: Vec<&str> = [(baseline, "baseline"), (fast, "fast-math")].iter().filter(|f| f.0).map(|f| f.1).collect();
+    let features: Vec<&str> =
+        [(baseline, "baseline"), (fast, "fast-math")].iter().filter(|f| f.0).map(|f| f.1).collect();
     if !features.is_empty() {
         c.args(["--features", &features.join(",")]);
     }
@@ -403,14 +404,22 @@ fn figures_md(out: &Out) -> String {
          checks that the command reproduces this file). QEMU mps2-an386, `-icount shift=10`; two\n\
          firmware images of the Dauphin monitor (`vrs_monitor::Monitor`, `MonitorConfig::DAUPHIN`,\n\
          calibrated constants, started with `Monitor::new` from the ground-generated tables)\n\
-         replaying the canned profile: the Rust image `host-sim/firmware`, and the C image\n\
-         `ffi/firmware` (a C `main` built with gcc-arm-none-eabi and newlib, linking\n\
-         `libvrs_monitor_ffi.a` and `ffi/tests/dauphin_tables.c`). The budgets\n\
+         replaying the canned profile: the Rust image `host-sim/firmware` (built with\n\
+         `-C target-cpu=cortex-m4`), and the C image `ffi/firmware` (a C `main` built with\n\
+         gcc-arm-none-eabi and newlib, linking `libvrs_monitor_ffi.a`, built for any\n\
+         `thumbv7em-none-eabihf` core, and `ffi/tests/dauphin_tables.c`). Each update is an\n\
+         out-of-line call, timed by SysTick reads around it. The budgets\n\
          (`host-sim/firmware/budgets.toml`) hold for the staggered tracking, the configuration's.\n",
     );
     for img in &out.images {
         for r in &img.runs {
-            writeln!(md, "\n## {} image, {} tracking\n\n| class | min | median | max |\n|---|---|---|---|", img.name, r.tracking.to_lowercase().replace("everysample", "every-sample")).ok();
+            writeln!(
+                md,
+                "\n## {} image, {} tracking\n\n| class | min | median | max |\n|---|---|---|---|",
+                img.name,
+                r.tracking.to_lowercase().replace("everysample", "every-sample")
+            )
+            .ok();
             for (c, s) in &r.insns_by_class {
                 writeln!(md, "| {c} | {} | {} | {} |", s.min, s.median, s.max).ok();
             }
@@ -427,7 +436,11 @@ fn figures_md(out: &Out) -> String {
                 r.insns_max,
                 if r.tracking == "Staggered" { format!(" (budget {})", out.budgets.insns_max) } else { String::new() },
                 r.stack_bytes,
-                if r.tracking == "Staggered" { format!(" (budget {})", out.budgets.stack_bytes) } else { String::new() },
+                if r.tracking == "Staggered" {
+                    format!(" (budget {})", out.budgets.stack_bytes)
+                } else {
+                    String::new()
+                },
                 r.updates,
                 if r.outputs_match { "match" } else { "DIFFER" }
             )
