@@ -110,7 +110,10 @@ const _: () = assert!(8 + 8 * VRS_MONITOR_STORAGE_WORDS == VRS_MONITOR_SIZE);
 const MAGIC: u64 = 0x5652_534D_4F4E_0000 | VRS_ABI_VERSION as u64; // "VRSMON", ABI version
 const _: () = assert!(size_of::<VrsMonitor>() == VRS_MONITOR_SIZE);
 const _: () = assert!(align_of::<VrsMonitor>() == VRS_MONITOR_ALIGN);
-const _: () = assert!(size_of::<Monitor<'static>>() <= 8 * VRS_MONITOR_STORAGE_WORDS, "storage too small: raise VRS_MONITOR_SIZE (and VRS_ABI_VERSION)");
+const _: () = assert!(
+    size_of::<Monitor<'static>>() <= 8 * VRS_MONITOR_STORAGE_WORDS,
+    "storage too small: raise VRS_MONITOR_SIZE (and VRS_ABI_VERSION)"
+);
 const _: () = assert!(align_of::<Monitor<'static>>() <= VRS_MONITOR_ALIGN, "storage under-aligned");
 
 /// The boundary tables: [`VRS_TABLE_WORDS`] 32-bit words written by `host-sim boundary --emit

@@ -38,3 +38,15 @@ pub fn sample(i: usize) -> (usize, f32, Inputs) {
     };
     (class, DT_S, inputs)
 }
+
+/// Sample `i` as the C ABI takes it (`VrsInputs`, ffi/include/vrs_monitor.h), with its dt first:
+/// dt, vx, vz, thrust (0: not measured, from the weight), mass, load factor, density, rotor
+/// speed.
+pub fn c_abi_row(i: usize) -> [f32; 8] {
+    let (_, dt, x) = sample(i);
+    let (thrust, mass, load_factor) = match x.thrust {
+        Thrust::Newtons(t) => (t, 0.0, 0.0),
+        Thrust::Weight { mass_kg, load_factor } => (0.0, mass_kg, load_factor),
+    };
+    [dt, x.vx_m_s, x.vz_m_s, thrust, mass, load_factor, x.density_kg_m3, x.rotor_speed_rad_s]
+}

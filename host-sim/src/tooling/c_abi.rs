@@ -10,7 +10,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use vrs_canned as canned;
-use vrs_monitor::{MonitorConfig, Thrust};
+use vrs_monitor::MonitorConfig;
 
 #[derive(ClapArgs, Debug)]
 pub struct ReplayArgs {
@@ -100,13 +100,7 @@ pub fn replay_cmd(a: &ReplayArgs) -> Result<u8, String> {
     // with thrust 0 ("not measured").
     let mut input = String::new();
     for i in 0..canned::LEN {
-        let (_, dt, s) = canned::sample(i);
-        let (thrust, mass, lf) = match s.thrust {
-            Thrust::Newtons(t) => (t, 0.0, 0.0),
-            Thrust::Weight { mass_kg, load_factor } => (0.0, mass_kg, load_factor),
-        };
-        let row = [dt, s.vx_m_s, s.vz_m_s, thrust, mass, lf, s.density_kg_m3, s.rotor_speed_rad_s];
-        input.push_str(&row.iter().map(|v| hex(*v)).collect::<Vec<_>>().join(" "));
+        input.push_str(&canned::c_abi_row(i).iter().map(|v| hex(*v)).collect::<Vec<_>>().join(" "));
         input.push('\n');
     }
     // The Rust monitor's lines.

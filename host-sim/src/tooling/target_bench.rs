@@ -12,7 +12,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vrs_canned as canned;
-use vrs_monitor::{Monitor, MonitorConfig, Outputs, Thrust, Tracking};
+use vrs_monitor::{Monitor, MonitorConfig, Outputs, Tracking};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
@@ -182,13 +182,8 @@ fn canned_header() -> String {
     writeln!(s, "#define VRS_CANNED_LEN {}", canned::LEN).ok();
     s.push_str("static const struct {\n    uint32_t cls;\n    uint32_t words[8];\n} vrs_canned[VRS_CANNED_LEN] = {\n");
     for i in 0..canned::LEN {
-        let (class, dt, x) = canned::sample(i);
-        let (thrust, mass, lf) = match x.thrust {
-            Thrust::Newtons(t) => (t, 0.0, 0.0),
-            Thrust::Weight { mass_kg, load_factor } => (0.0, mass_kg, load_factor),
-        };
-        let w = [dt, x.vx_m_s, x.vz_m_s, thrust, mass, lf, x.density_kg_m3, x.rotor_speed_rad_s];
-        let words: Vec<String> = w.iter().map(|v| format!("0x{:08x}u", v.to_bits())).collect();
+        let class = canned::sample(i).0;
+        let words: Vec<String> = canned::c_abi_row(i).iter().map(|v| format!("0x{:08x}u", v.to_bits())).collect();
         writeln!(s, "    {{{class}u, {{{}}}}},", words.join(", ")).ok();
     }
     s.push_str("};\n");
