@@ -1,4 +1,4 @@
-//! The blade-element rotor (issue #7, first part) against (M6), momentum theory and closed
+//! The blade-element rotor against (M6), momentum theory and closed
 //! forms.
 
 use vrs_monitor::bemt::{Airfoil, Blade, Inflow, INFLOW_ITERATIONS, STATIONS};

@@ -141,7 +141,7 @@ fn warning_lies_inside_caution() {
         for node in 0..vrs_monitor::CT_NODES {
             let (w, k) = (tables.node(node).warning, tables.node(node).caution);
             for i in 0..BOUNDARY_NODES {
-                let mu = k.mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
+                let mu = k.node_mu_bar(i);
                 if let Some((e2, x2)) = w.interval(mu) {
                     let n = (k.eta_entry[i], k.eta_exit[i]);
                     prop_assert!(

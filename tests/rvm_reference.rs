@@ -1,5 +1,5 @@
 //! The f32 ring vortex model against the f64 reference (direct quadrature, no tables) on the
-//! dense grid of issue #2: η ∈ [−4, 2], μ̄ ∈ [0, 3], C_T ∈ {0.002, 0.006, 0.012},
+//! dense grid: η ∈ [−4, 2], μ̄ ∈ [0, 3], C_T ∈ {0.002, 0.006, 0.012},
 //! N_b ∈ {2, 3, 4, 5, 7}, N = 0..=4, paper constants.
 
 use vrs_monitor::inflow::params::{RvmConfig, RvmConstants};
@@ -14,7 +14,7 @@ mod report;
 
 const CTS: [f64; 3] = [0.002, 0.006, 0.012];
 const BLADES: [u8; 5] = [2, 3, 4, 5, 7];
-/// Issue #2 budget for N = 0..=3 where the root is unique: the table budget (1e-3 in k_ring)
+/// The budget for N = 0..=3 where the root is unique: the table budget (1e-3 in k_ring)
 /// times the ring gain ν k_Γ N ≤ 2.5 · 0.133 · 3 ≈ 1, amplified by 1 / F'(ν) ≲ 3.
 const BUDGET: f64 = 3e-3;
 
@@ -110,7 +110,7 @@ fn no_rings_is_p13() {
 }
 
 /// N = 1 (not used by the monitor) on every second node in η and μ̄, as N = 4, to keep CI's
-/// time (the full grid measured within the same budget before issue #15).
+/// time (the full grid measured within the same budget with the grid on every node).
 #[test]
 fn one_ring_within_budget() {
     let (worst, _) = summarise(1, &compare(1, 2));
@@ -129,7 +129,7 @@ fn three_rings_within_budget() {
     assert!(worst <= BUDGET, "{worst}");
 }
 
-/// N = 4 (issue #2 asked only a report; the monitor uses N = 2 and 3) where the reference root
+/// N = 4 (reported only; the monitor uses N = 2 and 3) where the reference root
 /// is unique, on every second node in η and μ̄ (η step 0.2, μ̄ step 0.5: 3 255 points, a
 /// quarter of the full grid, to keep CI's time): the same table budget (1e-3 in k_ring) times
 /// the ring gain ν k_Γ N ≤ 2.5 · 0.133 · 4 ≈ 1.3 (ν stays below 2.5 on the grid's unique
@@ -168,7 +168,19 @@ fn derivative_errors(c: RvmConstants) -> ((f64, f64, u8), (f64, f64, u8)) {
         }
         let d_eta = (nu(eta + h, mu) - nu(eta - h, mu)) / (2.0 * h);
         let d_mu = if mu > 0.0 { (nu(eta, mu + h) - nu(eta, mu - h)) / (2.0 * h) } else { 0.0 };
-        Some(((s.nu_eta as f64 - d_eta).abs(), (s.nu_mu as f64 - d_mu).abs()))
+        // The point's budget: a slope error ε of the table in ∂k/∂z enters ∂S/∂η through
+        // Σ ∂z_m/∂η = c Σ s m and F' through Σ ∂z_m/∂ν = Σ s m, each times k_Γ (ν + δ); ν_η
+        // and ν_μ = −F_η / F' err by k_Γ (ν + δ) ε Σ s m (c + |ν_η| + |ν_μ|) / F'.
+        let root = r.solve(eta, mu, 0.006);
+        let delta = r.strength_offset(eta, mu);
+        let f = |n: f64| n - root.nu0 - r.k_gamma * (n + delta) * r.ring_sum(n, eta, mu, 0.006);
+        let f_nu = (f(root.nu + 1e-6) - f(root.nu - 1e-6)) / 2e-6;
+        let spacing = vrs_tables_gen::reference::ring_spacing(0.006, 4, r.spacing_factor);
+        let sum_dz: f64 = (1..=usize::from(rings)).map(|m| spacing * m as f64).sum();
+        let conv = -r.nu_peak / r.eta_peak;
+        let budget =
+            SLOPE_ERROR * r.k_gamma * (root.nu + delta) * sum_dz * (conv + d_eta.abs() + d_mu.abs()) / f_nu.abs();
+        Some(((s.nu_eta as f64 - d_eta).abs() / budget, (s.nu_mu as f64 - d_mu).abs() / budget))
     });
     let (mut we, mut wm) = ((0.0, 0.0, 0), (0.0, 0.0, 0));
     for (&(rings, eta, _), row) in pts.iter().zip(&rows) {
@@ -183,13 +195,18 @@ fn derivative_errors(c: RvmConstants) -> ((f64, f64, u8), (f64, f64, u8)) {
     (we, wm)
 }
 
+/// The table's worst slope error in ∂k/∂z, in the cells near ζ = δ (`tests/tables.rs` bounds
+/// it by 2e-2; 1e-2 is the worst measured there).
+const SLOPE_ERROR: f64 = 1e-2;
+
 /// ν_η and ν_μ of (M3) (implicit differentiation with the table's slopes) against central
 /// differences of the f64 reference root (see [`derivative_errors`]), for the paper's and the
 /// calibrated constants (the latter with the (M9) strength offset and the (M10) sweep, whose
-/// slopes enter ν_η and ν_μ too). Tolerance 5e-3 absolute: the table's slope error (≈ 1e-2 in
-/// the worst cells near ζ = δ; `tests/tables.rs` bounds it by 2e-2) times the ring gain
-/// k_Γ (ν + δ) Σ ∂z_m/∂η ≲ 0.3, divided by F' ≳ 0.6; the differences' O(h²) and root-tolerance
-/// errors are ≲ 1e-6.
+/// slopes enter ν_η and ν_μ too), each within its point's budget: the table's slope error
+/// ([`SLOPE_ERROR`]) carried through the implicit derivative (the ring gain
+/// k_Γ (ν + δ) Σ ∂z_m/∂η reaches 1.2 with the calibrated constants, F' falls to 0.45 in the
+/// VRS region); the differences' O(h²) and root-tolerance errors are ≲ 1e-6. The report gives
+/// the worst error as a fraction of its budget.
 #[test]
 fn derivatives_match_reference_differences() {
     for (name, c) in [("paper", RvmConstants::PAPER), ("calibrated", RvmConstants::CALIBRATED)] {
@@ -197,11 +214,11 @@ fn derivatives_match_reference_differences() {
         report::report(
             "rvm_reference",
             &format!(
-                "derivatives, {name} constants, N = 2, 3, C_T 0.006, N_b 4, eta -4..2 step 0.25 x mu_bar {{0, 0.4, 0.8, 1.5}}: worst |d nu_eta| {:.2e} (eta {}, N = {}), worst |d nu_mu| {:.2e} (eta {}, N = {})",
+                "derivatives, {name} constants, N = 2, 3, C_T 0.006, N_b 4, eta -4..2 step 0.25 x mu_bar {{0, 0.4, 0.8, 1.5}}: worst |d nu_eta| {:.2} of its budget (eta {}, N = {}), worst |d nu_mu| {:.2} of its budget (eta {}, N = {})",
                 we.0, we.1, we.2, wm.0, wm.1, wm.2
             ),
         );
-        assert!(we.0 <= 5e-3 && wm.0 <= 5e-3, "{name}: {we:?} {wm:?}");
+        assert!(we.0 <= 1.0 && wm.0 <= 1.0, "{name}: errors over budget (fraction, eta, N): {we:?} {wm:?}");
     }
 }
 

@@ -118,7 +118,7 @@ fn m7_error(nu: &dyn Fn(f64, f64) -> f64, eta: f64, mu: f64) -> (f64, f64) {
     ((f64::from(m7.dthrust_dvz_n_per_m_s) - fd).abs() / fd.abs(), 1.0 + nu_eta)
 }
 
-/// Issue #3: (M7) against a finite-difference derivative of thrust through the full steady
+/// (M7) against a finite-difference derivative of thrust through the full steady
 /// solution (V_z perturbed at fixed collective, C_T and ν re-solved), 1e-3 relative where
 /// |1 + ν_η| ≥ 0.05 (not near zero). Inflow: (P13), and the calibrated RVM with N = 2 (ring
 /// spacing held at the nominal C_T, as in (M7), where ν = ν(η, μ̄)).
@@ -197,7 +197,7 @@ fn dauphin_tables(c: RvmConstants) -> (RegionTable, RegionTable, f32) {
     (RegionTable::compute(&m2, sa, ct), RegionTable::compute(&m3, sa, ct), min2)
 }
 
-/// Issue #3 measurement: with the paper's constants the reduced model is heave-stable
+/// The measurement: with the paper's constants the reduced model is heave-stable
 /// everywhere for N = 2 on the Dauphin rotor (empty boundary).
 #[test]
 fn paper_preset_has_no_n2_boundary() {
@@ -212,7 +212,7 @@ fn paper_preset_has_no_n2_boundary() {
     assert!(t2.empty, "paper N = 2 region unexpectedly non-empty: {t2:?}");
 }
 
-/// Issue #3 acceptance on the Dauphin rotor with the calibrated preset.
+/// The acceptance on the Dauphin rotor with the calibrated preset.
 #[test]
 fn calibrated_preset_boundary_on_the_dauphin() {
     let (t2, t3, _) = dauphin_tables(RvmConstants::CALIBRATED);
@@ -257,7 +257,7 @@ fn johnson_zero_damping_points() {
     assert!(johnson2005::zero_damping_points(0.95).is_none());
 }
 
-/// Issue #12, the criterion: with the inflow lagging its steady value (MODEL.md §6, τ > 0), the
+/// The criterion: with the inflow lagging its steady value (MODEL.md §6, τ > 0), the
 /// coupled heave–inflow system linearised about a steady descent is, per unit thrust slope
 /// k_T = ρAΩR σa/4 and with c = D − 1 (the V_h feedback of (M7)),
 /// J = [[−a, −a], [(ν_η − c)/τ, −(1 + c)/τ]] in (δV_z, δV_i), a = k_T/m: det J = a (1 + ν_η)/τ,

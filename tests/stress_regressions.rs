@@ -242,7 +242,7 @@ fn warning_is_inside_caution_for_the_reproducer() {
     // At every node of the Caution table its interval holds the Warning interval.
     let (w, c) = (m.boundaries().warning, m.boundaries().caution);
     for k in 0..BOUNDARY_NODES {
-        let mu = c.mu_bar_max * k as f32 / (BOUNDARY_NODES - 1) as f32;
+        let mu = c.node_mu_bar(k);
         if let Some((e2, x2)) = w.interval(mu) {
             let (e3, x3) = c.interval(mu).unwrap_or((f32::NAN, f32::NAN));
             assert!(e3 >= e2 && x3 <= x2, "node {k}, mu_bar {mu}: N=2 ({e2}, {x2}) vs N=3 ({e3}, {x3})");
@@ -262,7 +262,7 @@ fn warning_is_inside_caution_for_the_reproducer() {
     }
 }
 
-/// The calibrated constants the stress test ran with (before issue #13 made the shipped preset
+/// The calibrated constants the stress test ran with (before the shipped preset was made
 /// the one `host-sim calibrate` reproduces); the reproducers of defect 6 are defined with them.
 const STRESS_TEST_CONSTANTS: RvmConstants = RvmConstants {
     k_gamma: 0.21476,

@@ -11,7 +11,7 @@ use vrs_tables_gen::tables::crc32_of;
 
 mod report;
 
-/// The interpolation budget of MODEL.md §3.1 and issue #2.
+/// The interpolation budget of MODEL.md §3.1.
 const BUDGET: f64 = 1e-3;
 
 #[test]

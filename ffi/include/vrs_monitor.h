@@ -43,12 +43,12 @@
 /**
  * 32-bit words of [`VrsBoundaryTables`] (layout: `vrs_monitor::BoundaryTables`).
  */
-#define VRS_TABLE_WORDS 442
+#define VRS_TABLE_WORDS 482
 
 /**
  * C_T nodes of the boundary tables.
  */
-#define VRS_CT_NODES 8
+#define VRS_CT_NODES 16
 
 /**
  * μ̄ nodes of each boundary table.

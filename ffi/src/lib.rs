@@ -38,9 +38,9 @@ pub const VRS_MONITOR_SIZE: usize = 472;
 /// Alignment of [`VrsMonitor`], bytes.
 pub const VRS_MONITOR_ALIGN: usize = 8;
 /// 32-bit words of [`VrsBoundaryTables`] (layout: `vrs_monitor::BoundaryTables`).
-pub const VRS_TABLE_WORDS: usize = 442;
+pub const VRS_TABLE_WORDS: usize = 482;
 /// C_T nodes of the boundary tables.
-pub const VRS_CT_NODES: usize = 8;
+pub const VRS_CT_NODES: usize = 16;
 /// μ̄ nodes of each boundary table.
 pub const VRS_BOUNDARY_NODES: usize = 12;
 

@@ -2,102 +2,119 @@
 // command: host-sim boundary --rotor dauphin --preset calibrated --emit c
 // rotor: dauphin
 // preset: calibrated
-// C_T range: 0.0024495383 .. 0.030858831 (8 nodes, uniform in sqrt(C_T))
+// C_T range: 0.0024495383 .. 0.030858831 (16 nodes, uniform in sqrt(C_T))
 // generator: host-sim 0.1.0
-// CRC-32 (IEEE) of the contents: 0x3296b5cd
+// CRC-32 (IEEE) of the contents: 0xcd668641
 
 #include "vrs_monitor.h"
 
 /* The boundary tables (see the header; the layout: vrs_monitor.h). */
 const VrsBoundaryTables VRS_BOUNDARY_TABLES = { {
-    /* header: magic "VRSB", layout version 1, 8 C_T nodes, 12 mu_bar nodes */
-    0x42535256u, 0x00000001u, 0x00000008u, 0x0000000cu,
+    /* header: magic "VRSB", layout version 1, 16 C_T nodes, 12 mu_bar nodes */
+    0x42535256u, 0x00000001u, 0x00000010u, 0x0000000cu,
     /* rotor: radius_m 5.6, blades 4, solidity 0.083, lift_slope_per_rad 5.73, twist_rad -0.17802359, rotor_speed_rad_s 36.65 */
     0x40b33333u, 0x00000004u, 0x3da9fbe7u, 0x40b75c29u, 0xbe364bd1u, 0x4212999au,
-    /* constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset = 0.20305, 2.9754, -1.64238, 0.05021, 2.33458, 0.99998, 0.5 */
-    0x3e4fec57u, 0x403e6cf4u, 0xbfd23982u, 0x3d4da900u, 0x401569c2u, 0x3f7ffeb0u, 0x3f000000u,
-    /* C_T at the nodes: 0.0024495383, 0.0045586354, 0.0073175244, 0.010726205, 0.014784676, 0.01949294, 0.024850989, 0.030858831 */
-    0x3b20886fu, 0x3b95609bu, 0x3befc7d8u, 0x3c2fbcf7u, 0x3c723b6du, 0x3c9fafa8u, 0x3ccb944du, 0x3cfccba9u,
-    /* Warning (N = 2) at C_T 0.0024495383: mu_bar_max 0.65748286, closes; eta_entry -0.49972534, -0.5008973, -0.5044739, -0.5106629, -0.5196961, -0.5320375, -0.5483949, -0.56985474, -0.5980896, -0.63616323, -0.6926453, -0.85282314; eta_exit -1.4298525, -1.4258728, -1.4146913, -1.3969909, -1.3730774, -1.3430847, -1.3063538, -1.2612733, -1.2059631, -1.1375672, -1.0483583, -0.85282314 */
-    0x3f2850ccu, 0x00000001u, 0xbeffdc00u, 0xbf003aceu, 0xbf012534u, 0xbf02baceu, 0xbf050aceu, 0xbf08339cu,
-    0xbf0c639cu, 0xbf11e200u, 0xbf191c66u, 0xbf22db98u, 0xbf315134u, 0xbf5a529eu, 0xbfb70568u, 0xbfb68300u,
-    0xbfb5149bu, 0xbfb2d099u, 0xbfafc100u, 0xbfabea33u, 0xbfa7369au, 0xbfa17167u, 0xbf9a5d00u, 0xbf919bcdu,
-    0xbf86309bu, 0xbf5a529eu,
-    /* Warning (N = 2) at C_T 0.0045586354: mu_bar_max 0.67674553, closes; eta_entry -0.52409065, -0.5251161, -0.5282289, -0.5336243, -0.54162, -0.55266726, -0.5675843, -0.5875062, -0.61387324, -0.64934695, -0.70203245, -0.8524393; eta_exit -1.4830263, -1.4766053, -1.4592836, -1.4335388, -1.4016297, -1.3637023, -1.3190979, -1.267096, -1.2059631, -1.1331726, -1.0421327, -0.8524393 */
-    0x3f2d3f32u, 0x00000001u, 0xbf062aceu, 0xbf066e02u, 0xbf073a02u, 0xbf089b9au, 0xbf0aa79cu, 0xbf0d7b9au,
-    0xbf114d34u, 0xbf1666ceu, 0xbf1d26ccu, 0xbf263b9au, 0xbf33b866u, 0xbf5a3976u, 0xbfbdd3ceu, 0xbfbd0167u,
-    0xbfbac9ceu, 0xbfb77e33u, 0xbfb3689au, 0xbfae8dccu, 0xbfa8d833u, 0xbfa23034u, 0xbf9a5d00u, 0xbf910bcdu,
-    0xbf85649bu, 0xbf5a3976u,
-    /* Warning (N = 2) at C_T 0.0073175244: mu_bar_max 0.6815552, closes; eta_entry -0.5412537, -0.54219365, -0.54507446, -0.55011606, -0.55762327, -0.5679871, -0.58191526, -0.60045767, -0.6250305, -0.65823364, -0.70750105, -0.84968936; eta_exit -1.5088563, -1.4998597, -1.4765564, -1.4443787, -1.406244, -1.3625915, -1.3132752, -1.2572938, -1.1934997, -1.1197814, -1.0300722, -0.84968936 */
-    0x3f2e7a67u, 0x00000001u, 0xbf0a8f9au, 0xbf0acd34u, 0xbf0b8a00u, 0xbf0cd468u, 0xbf0ec066u, 0xbf11679au,
-    0xbf14f866u, 0xbf19b798u, 0xbf200200u, 0xbf288200u, 0xbf351ecau, 0xbf59853eu, 0xbfc12234u, 0xbfbffb67u,
-    0xbfbcffcdu, 0xbfb8e167u, 0xbfb3ffceu, 0xbfae6966u, 0xbfa81967u, 0xbfa0ef01u, 0xbf98c499u, 0xbf8f54ffu,
-    0xbf83d968u, 0xbf59853eu,
-    /* Warning (N = 2) at C_T 0.010726205: mu_bar_max 0.679187, closes; eta_entry -0.5546448, -0.5554749, -0.5580627, -0.5626404, -0.5695617, -0.57919323, -0.59225464, -0.6098448, -0.63305056, -0.66455686, -0.7107239, -0.84461915; eta_exit -1.5230042, -1.5112611, -1.4822327, -1.4445496, -1.4012879, -1.3535706, -1.3009582, -1.2428163, -1.1781068, -1.1048524, -1.017499, -0.84461915 */
-    0x3f2ddf33u, 0x00000001u, 0xbf0dfd34u, 0xbf0e339au, 0xbf0edd32u, 0xbf100934u, 0xbf11ceccu, 0xbf144602u,
-    0xbf179e00u, 0xbf1c1ecau, 0xbf220f9au, 0xbf2a2066u, 0xbf35f200u, 0xbf5838f6u, 0xbfc2f1cdu, 0xbfc17101u,
-    0xbfbdb9cdu, 0xbfb8e700u, 0xbfb35d67u, 0xbfad41cdu, 0xbfa685ccu, 0xbf9f149bu, 0xbf96cc34u, 0xbf8d6bceu,
-    0xbf823d68u, 0xbf5838f6u,
-    /* Warning (N = 2) at C_T 0.014784676: mu_bar_max 0.6737671, closes; eta_entry -0.5657532, -0.5664855, -0.568866, -0.5731385, -0.57948613, -0.5884217, -0.6007385, -0.617157, -0.6394348, -0.66937864, -0.7136779, -0.84036183; eta_exit -1.5315125, -1.5339782, -1.4823914, -1.4395813, -1.3921936, -1.3411561, -1.2862734, -1.2268739, -1.161908, -1.0896913, -1.0049746, -0.84036183 */
-    0x3f2c7c00u, 0x00000001u, 0xbf10d534u, 0xbf110532u, 0xbf11a134u, 0xbf12b934u, 0xbf145934u, 0xbf16a2ceu,
-    0xbf19ca00u, 0xbf1dfe00u, 0xbf23b200u, 0xbf2b5c66u, 0xbf36b398u, 0xbf5721f4u, 0xbfc4089au, 0xbfc45966u,
-    0xbfbdbf00u, 0xbfb84433u, 0xbfb23366u, 0xbfabab01u, 0xbfa4a49bu, 0xbf9d0a34u, 0xbf94b967u, 0xbf8b7b01u,
-    0xbf80a302u, 0xbf5721f4u,
-    /* Warning (N = 2) at C_T 0.01949294: mu_bar_max 0.66663814, closes; eta_entry -0.57406616, -0.5748352, -0.57722783, -0.58141494, -0.58766484, -0.59628296, -0.60798943, -0.6235901, -0.644696, -0.6735413, -0.71603394, -0.83541024; eta_exit -1.5471008, -1.5369688, -1.4998597, -1.4321595, -1.3812317, -1.3276062, -1.2711122, -1.2109681, -1.1462705, -1.0755067, -0.9935242, -0.83541024 */
-    0x3f2aa8ccu, 0x00000001u, 0xbf12f600u, 0xbf132866u, 0xbf13c534u, 0xbf14d79cu, 0xbf167134u, 0xbf18a600u,
-    0xbf1ba532u, 0xbf1fa39au, 0xbf250accu, 0xbf2c6d34u, 0xbf374e00u, 0xbf55dd72u, 0xbfc60766u, 0xbfc4bb65u,
-    0xbfbffb67u, 0xbfb75101u, 0xbfb0cc33u, 0xbfa9ef00u, 0xbfa2b3ceu, 0xbf9b0101u, 0xbf92b8feu, 0xbf89aa34u,
-    0xbf7e579au, 0xbf55dd72u,
-    /* Warning (N = 2) at C_T 0.024850989: mu_bar_max 0.6584838, closes; eta_entry -0.58103645, -0.581781, -0.58403933, -0.5880066, -0.59411013, -0.6026794, -0.61405635, -0.6289978, -0.6492249, -0.6768739, -0.71773076, -0.83347356; eta_exit -1.5448302, -1.535382, -1.4942688, -1.4236268, -1.3696104, -1.3139709, -1.2562929, -1.1958436, -1.1318054, -1.0626281, -0.98331916, -0.83347356 */
-    0x3f289265u, 0x00000001u, 0xbf14beceu, 0xbf14ef9au, 0xbf15839au, 0xbf16879au, 0xbf18179au, 0xbf1a4932u,
-    0xbf1d32ccu, 0xbf210600u, 0xbf26339au, 0xbf2d479cu, 0xbf37bd34u, 0xbf555e86u, 0xbfc5bcffu, 0xbfc48766u,
-    0xbfbf4433u, 0xbfb63967u, 0xbfaf4f65u, 0xbfa83033u, 0xbfa0ce35u, 0xbf991167u, 0xbf90df00u, 0xbf880433u,
-    0xbf7bbaceu, 0xbf555e86u,
-    /* Warning (N = 2) at C_T 0.030858831: mu_bar_max 0.6498657, closes; eta_entry -0.5872376, -0.5880066, -0.5901917, -0.59403694, -0.59984744, -0.6080016, -0.61924434, -0.6338562, -0.6532532, -0.67990124, -0.7194519, -0.8317741; eta_exit -1.5430115, -1.5326599, -1.4869444, -1.4353455, -1.3809631, -1.300641, -1.2421204, -1.1816956, -1.1185485, -1.0509094, -0.97424924, -0.8317741 */
-    0x3f265d99u, 0x00000001u, 0xbf165534u, 0xbf16879au, 0xbf1716ceu, 0xbf1812ceu, 0xbf198f9au, 0xbf1ba5feu,
-    0xbf1e86ccu, 0xbf224466u, 0xbf273b9au, 0xbf2e0e02u, 0xbf382e00u, 0xbf54ef26u, 0xbfc58167u, 0xbfc42e33u,
-    0xbfbe5432u, 0xbfb7b967u, 0xbfb0c366u, 0xbfa67b67u, 0xbf9efdcdu, 0xbf9741cdu, 0xbf8f2c99u, 0xbf868433u,
-    0xbf796866u, 0xbf54ef26u,
-    /* Caution (N = 3) at C_T 0.0024495383: mu_bar_max 1.0031128, closes; eta_entry -0.22824094, -0.23073119, -0.23820189, -0.2508606, -0.2690979, -0.2934998, -0.32481083, -0.3643982, -0.41430047, -0.47859496, -0.5675843, -0.791988; eta_exit -1.609479, -1.6066836, -1.5980898, -1.5820131, -1.555231, -1.5131776, -1.4525573, -1.3735657, -1.2792786, -1.1716248, -1.0447694, -0.791988 */
-    0x3f806600u, 0x00000001u, 0xbe69b7feu, 0xbe6c44ccu, 0xbe73eb32u, 0xbe8070cdu, 0xbe89c733u, 0xbe96459bu,
-    0xbea64d9bu, 0xbeba9267u, 0xbed41f31u, 0xbef50a66u, 0xbf114d34u, 0xbf4abfbau, 0xbfce0368u, 0xbfcda7cfu,
-    0xbfcc8e35u, 0xbfca7f68u, 0xbfc711cfu, 0xbfc1afceu, 0xbfb9ed66u, 0xbfafd100u, 0xbfa3bf67u, 0xbf95f7cdu,
-    0xbf85bb01u, 0xbf4abfbau,
-    /* Caution (N = 3) at C_T 0.0045586354: mu_bar_max 0.9570435, closes; eta_entry -0.2996399, -0.30167848, -0.30785522, -0.31852418, -0.33405155, -0.35490113, -0.38198856, -0.416864, -0.46095577, -0.5180237, -0.5974182, -0.8042573; eta_exit -1.6442444, -1.6406189, -1.6298891, -1.6110414, -1.5815004, -1.5374206, -1.4749573, -1.3930846, -1.2939637, -1.1804138, -1.0497619, -0.8042573 */
-    0x3f7500ceu, 0x00000001u, 0xbe996a67u, 0xbe9a759au, 0xbe9d9f33u, 0xbea3159au, 0xbeab08ceu, 0xbeb5b59au,
-    0xbec39401u, 0xbed56f33u, 0xbeec0265u, 0xbf049d34u, 0xbf18f066u, 0xbf4de3ceu, 0xbfd2769au, 0xbfd1ffcdu,
-    0xbfd0a035u, 0xbfce369bu, 0xbfca6e9bu, 0xbfc4ca33u, 0xbfbccb67u, 0xbfb25099u, 0xbfa5a09au, 0xbf9717cdu,
-    0xbf865e99u, 0xbf4de3ceu,
-    /* Caution (N = 3) at C_T 0.0073175244: mu_bar_max 0.91817635, closes; eta_entry -0.34917608, -0.35093388, -0.35626832, -0.36546022, -0.37891236, -0.3972107, -0.4212708, -0.45227662, -0.49196166, -0.54386604, -0.616632, -0.807199; eta_exit -1.6655946, -1.66131, -1.6487978, -1.6275331, -1.5950745, -1.5474182, -1.481012, -1.394879, -1.2915345, -1.174933, -1.0442567, -0.807199 */
-    0x3f6b0d9bu, 0x00000001u, 0xbeb2c735u, 0xbeb3ad9bu, 0xbeb668cdu, 0xbebb1d9au, 0xbec200cdu, 0xbecb5f33u,
-    0xbed7b0ceu, 0xbee790cdu, 0xbefbe266u, 0xbf0b3aceu, 0xbf1ddb98u, 0xbf4ea498u, 0xbfd53234u, 0xbfd4a5ceu,
-    0xbfd30bceu, 0xbfd05301u, 0xbfcc2b67u, 0xbfc611cdu, 0xbfbd91cdu, 0xbfb28b65u, 0xbfa55101u, 0xbf966434u,
-    0xbf85aa34u, 0xbf4ea498u,
-    /* Caution (N = 3) at C_T 0.010726205: mu_bar_max 0.88428956, closes; eta_entry -0.38613895, -0.38768926, -0.39235234, -0.40032345, -0.41223752, -0.42879024, -0.4506042, -0.4786926, -0.5149231, -0.56303096, -0.63049924, -0.8087065; eta_exit -1.6795595, -1.674701, -1.660663, -1.6368712, -1.6006045, -1.5478576, -1.4758849, -1.3848329, -1.278888, -1.1623354, -1.0342836, -0.8087065 */
-    0x3f6260cdu, 0x00000001u, 0xbec5b401u, 0xbec67f35u, 0xbec8e268u, 0xbeccf732u, 0xbed310ccu, 0xbedb8a65u,
-    0xbee6b598u, 0xbef51732u, 0xbf03d200u, 0xbf1022ccu, 0xbf216866u, 0xbf4f0764u, 0xbfd6fbceu, 0xbfd65c9au,
-    0xbfd4909bu, 0xbfd184ffu, 0xbfcce09cu, 0xbfc62033u, 0xbfbce9ccu, 0xbfb14234u, 0xbfa3b29au, 0xbf94c768u,
-    0xbf846368u, 0xbf4f0764u,
-    /* Caution (N = 3) at C_T 0.014784676: mu_bar_max 0.85372317, closes; eta_entry -0.4146667, -0.41609496, -0.42037964, -0.4276794, -0.4385315, -0.45344847, -0.4734924, -0.49957886, -0.5332093, -0.57770395, -0.640973, -0.80557287; eta_exit -1.6892029, -1.6838318, -1.6683289, -1.641681, -1.600519, -1.5413878, -1.46308, -1.368341, -1.2617493, -1.147235, -1.0231507, -0.80557287 */
-    0x3f5a8d9au, 0x00000001u, 0xbed44f32u, 0xbed50a66u, 0xbed73c00u, 0xbedaf8cbu, 0xbee08733u, 0xbee82a66u,
-    0xbef26d99u, 0xbeffc8cdu, 0xbf088068u, 0xbf13e468u, 0xbf2416ceu, 0xbf4e3a06u, 0xbfd837cdu, 0xbfd787cdu,
-    0xbfd58bcdu, 0xbfd2229au, 0xbfccddceu, 0xbfc54c32u, 0xbfbb4635u, 0xbfaf25ccu, 0xbfa18100u, 0xbf92d899u,
-    0xbf82f69au, 0xbf4e3a06u,
-    /* Caution (N = 3) at C_T 0.01949294: mu_bar_max 0.82576907, closes; eta_entry -0.4366028, -0.43794557, -0.4420471, -0.44917604, -0.4596008, -0.47355345, -0.49209595, -0.516449, -0.5482118, -0.5901184, -0.6502625, -0.8057648; eta_exit -1.6961488, -1.6903136, -1.6732973, -1.6432191, -1.5961367, -1.5298645, -1.4454772, -1.348883, -1.2429749, -1.1316468, -1.0122498, -0.8057648 */
-    0x3f53659au, 0x00000001u, 0xbedf8a67u, 0xbee03a67u, 0xbee253ffu, 0xbee5fa67u, 0xbeeb50ccu, 0xbef27599u,
-    0xbefbf400u, 0xbf043600u, 0xbf0c579cu, 0xbf171200u, 0xbf26779au, 0xbf4e469au, 0xbfd91b67u, 0xbfd85c32u,
-    0xbfd62e9bu, 0xbfd25501u, 0xbfcc4e35u, 0xbfc3d29au, 0xbfb90566u, 0xbfaca833u, 0xbf9f19cdu, 0xbf90d9cdu,
-    0xbf819167u, 0xbf4e469au,
-    /* Caution (N = 3) at C_T 0.024850989: mu_bar_max 0.79974365, closes; eta_entry -0.4552917, -0.4565002, -0.46027216, -0.46683958, -0.47662964, -0.49016726, -0.50772095, -0.5306581, -0.56082153, -0.600531, -0.6582215, -0.8065779; eta_exit -1.7013488, -1.6950744, -1.6811341, -1.6469544, -1.5885316, -1.5154847, -1.4272889, -1.3289368, -1.2246277, -1.1168029, -1.00235, -0.8065779 */
-    0x3f4cbc00u, 0x00000001u, 0xbee91bfeu, 0xbee9ba65u, 0xbeeba8cbu, 0xbeef0599u, 0xbef408cdu, 0xbefaf734u,
-    0xbf01fa00u, 0xbf07d936u, 0xbf0f9200u, 0xbf19bc66u, 0xbf288134u, 0xbf4e7be4u, 0xbfd9c5ccu, 0xbfd8f833u,
-    0xbfd72f67u, 0xbfd2cf67u, 0xbfcb5501u, 0xbfc1fb67u, 0xbfb6b167u, 0xbfaa1a9au, 0xbf9cc09au, 0xbf8ef366u,
-    0xbf804d01u, 0xbf4e7be4u,
-    /* Caution (N = 3) at C_T 0.030858831: mu_bar_max 0.77525634, closes; eta_entry -0.47161257, -0.4727234, -0.47625124, -0.4823181, -0.49137574, -0.50413215, -0.5211122, -0.54299927, -0.5716858, -0.60964954, -0.6647645, -0.80882514; eta_exit -1.7053407, -1.698639, -1.6705872, -1.6569031, -1.5871766, -1.5146056, -1.4083192, -1.3097596, -1.2074767, -1.1031067, -0.9934386, -0.80882514 */
-    0x3f467733u, 0x00000001u, 0xbef17734u, 0xbef208cdu, 0xbef3d734u, 0xbef6f266u, 0xbefb959au, 0xbf010eceu,
-    0xbf05679cu, 0xbf0b0200u, 0xbf125a00u, 0xbf1c11feu, 0xbf2a2e02u, 0xbf4f0f2au, 0xbfda489bu, 0xbfd96d01u,
-    0xbfd5d5cdu, 0xbfd41567u, 0xbfcb289au, 0xbfc1de99u, 0xbfb443ceu, 0xbfa7a634u, 0xbf9a8e99u, 0xbf8d329au,
-    0xbf7e51feu, 0xbf4f0f2au,
+    /* constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset = 0.20003, 3.1659, -1.73107, 0.0512, 2.26753, 0.9992, 0.5 */
+    0x3e4cd4aau, 0x404a9e1bu, 0xbfdd93b4u, 0x3d51b717u, 0x40111f36u, 0x3f7fcb92u, 0x3f000000u,
+    /* C_T at the nodes: 0.0024495383, 0.0033529208, 0.0043978128, 0.0055842157, 0.0069121285, 0.008381551, 0.009992484, 0.011744927, 0.01363888, 0.015674343, 0.017851315, 0.0201698, 0.022629792, 0.025231296, 0.02797431, 0.030858831 */
+    0x3b20886fu, 0x3b5bbcadu, 0x3b901b87u, 0x3bb6fbccu, 0x3be27f23u, 0x3c0952c6u, 0x3c23b784u, 0x3c406dcbu,
+    0x3c5f759cu, 0x3c80677bu, 0x3c923cecu, 0x3ca53b23u, 0x3cb9621du, 0x3cceb1ddu, 0x3ce52a61u, 0x3cfccba9u,
+    /* Warning (N = 2) at C_T 0.0024495383: mu_bar_max 0.6455688, closes; (entry, exit) per mu_bar node, eta_entry -0.49805, -0.49866, -0.50232, -0.51074, -0.52563, -0.54773, -0.57776, -0.61572, -0.66162, -0.71460, -0.77466, -0.84204; eta_exit -1.40112, -1.39917, -1.38794, -1.36353, -1.32593, -1.27625, -1.21497, -1.14465, -1.06909, -0.99158, -0.91492, -0.84204 */
+    0x3f2543ffu, 0x00000001u, 0xd32af010u, 0xd33af00bu, 0xd396efedu, 0xd45eefa8u, 0xd592ef2eu, 0xd729ee79u,
+    0xd91fed83u, 0xdb5fec4cu, 0xddcaead4u, 0xe045e922u, 0xe2b9e736u, 0xe50ee50eu,
+    /* Warning (N = 2) at C_T 0.0033529208: mu_bar_max 0.65909415, closes; (entry, exit) per mu_bar node, eta_entry -0.50793, -0.50842, -0.51184, -0.51990, -0.53430, -0.55591, -0.58484, -0.62170, -0.66589, -0.71802, -0.77551, -0.84216; eta_exit -1.43066, -1.42822, -1.41406, -1.38440, -1.34094, -1.28552, -1.21936, -1.14563, -1.06787, -0.98987, -0.91431, -0.84216 */
+    0x3f28ba65u, 0x00000001u, 0xd238efbfu, 0xd24cefbbu, 0xd2c0ef9fu, 0xd3b3ef5du, 0xd517eee7u, 0xd6ddee36u,
+    0xd8fbed49u, 0xdb57ec1bu, 0xddd4eab1u, 0xe053e906u, 0xe2bee72fu, 0xe50de50du,
+    /* Warning (N = 2) at C_T 0.0043978128: mu_bar_max 0.6675659, closes; (entry, exit) per mu_bar node, eta_entry -0.51733, -0.51782, -0.52100, -0.52856, -0.54211, -0.56262, -0.59094, -0.62659, -0.66968, -0.72009, -0.77612, -0.84082; eta_exit -1.45105, -1.44800, -1.43091, -1.39636, -1.34814, -1.28796, -1.21838, -1.14221, -1.06348, -0.98572, -0.91125, -0.84082 */
+    0x3f2ae599u, 0x00000001u, 0xd191ef72u, 0xd1aaef6eu, 0xd236ef54u, 0xd351ef16u, 0xd4dceea7u, 0xd6c9edffu,
+    0xd903ed17u, 0xdb73ebf3u, 0xddf8ea92u, 0xe075e8f5u, 0xe2d7e72au, 0xe518e518u,
+    /* Warning (N = 2) at C_T 0.0055842157: mu_bar_max 0.67264396, closes; (entry, exit) per mu_bar node, eta_entry -0.52515, -0.52576, -0.52881, -0.53625, -0.54919, -0.56897, -0.59631, -0.63086, -0.67273, -0.72144, -0.77673, -0.83899; eta_exit -1.46545, -1.46179, -1.44177, -1.40295, -1.35034, -1.28662, -1.21436, -1.13660, -1.05762, -0.98059, -0.90735, -0.83899 */
+    0x3f2c3265u, 0x00000001u, 0xd11bef32u, 0xd139ef2du, 0xd1ddef14u, 0xd31beed7u, 0xd4caee6du, 0xd6d4edcbu,
+    0xd924ecebu, 0xdba1ebd0u, 0xde28ea79u, 0xe09fe8eau, 0xe2f7e725u, 0xe527e527u,
+    /* Warning (N = 2) at C_T 0.0069121285: mu_bar_max 0.6752319, closes; (entry, exit) per mu_bar node, eta_entry -0.53210, -0.53259, -0.53552, -0.54272, -0.55542, -0.57458, -0.60107, -0.63464, -0.67517, -0.72266, -0.77612, -0.83545; eta_exit -1.47607, -1.47168, -1.44873, -1.40601, -1.34949, -1.28284, -1.20850, -1.13000, -1.05127, -0.97522, -0.90344, -0.83545 */
+    0x3f2cdbffu, 0x00000001u, 0xd0c4eef9u, 0xd0e8eef5u, 0xd1a4eeddu, 0xd302eea2u, 0xd4d1ee3au, 0xd6f3ed9du,
+    0xd954ecc4u, 0xdbd7ebb1u, 0xde5cea65u, 0xe0cbe8e0u, 0xe317e72au, 0xe544e544u,
+    /* Warning (N = 2) at C_T 0.008381551: mu_bar_max 0.6759155, closes; (entry, exit) per mu_bar node, eta_entry -0.53821, -0.53870, -0.54150, -0.54846, -0.56091, -0.57947, -0.60522, -0.63794, -0.67712, -0.72339, -0.77515, -0.83606; eta_exit -1.48389, -1.47900, -1.45300, -1.40662, -1.34680, -1.27771, -1.20203, -1.12317, -1.04480, -0.96997, -0.89990, -0.83606 */
+    0x3f2d08ccu, 0x00000001u, 0xd084eec7u, 0xd0aceec3u, 0xd181eeacu, 0xd2fdee73u, 0xd4e7ee0du, 0xd71ded75u,
+    0xd989eca2u, 0xdc0feb96u, 0xde91ea55u, 0xe0f6e8dau, 0xe334e732u, 0xe53fe53fu,
+    /* Warning (N = 2) at C_T 0.009992484: mu_bar_max 0.67528075, closes; (entry, exit) per mu_bar node, eta_entry -0.54382, -0.54431, -0.54700, -0.55371, -0.56567, -0.58374, -0.60889, -0.64075, -0.67883, -0.72375, -0.77466, -0.83350; eta_exit -1.48999, -1.48438, -1.45557, -1.40576, -1.34290, -1.27173, -1.19507, -1.11609, -1.03857, -0.96472, -0.89661, -0.83350 */
+    0x3f2cdf33u, 0x00000001u, 0xd052ee99u, 0xd080ee95u, 0xd16cee7fu, 0xd304ee48u, 0xd507ede6u, 0xd74eed52u,
+    0xd9c2ec84u, 0xdc49eb7fu, 0xdec4ea47u, 0xe121e8d7u, 0xe34fe736u, 0xe554e554u,
+    /* Warning (N = 2) at C_T 0.011744927: mu_bar_max 0.67384034, closes; (entry, exit) per mu_bar node, eta_entry -0.54895, -0.54932, -0.55200, -0.55835, -0.56995, -0.58752, -0.61206, -0.64319, -0.68054, -0.72424, -0.77441, -0.83032; eta_exit -1.49475, -1.48840, -1.45667, -1.40356, -1.33826, -1.26526, -1.18774, -1.10889, -1.03210, -0.95947, -0.89282, -0.83032 */
+    0x3f2c80cdu, 0x00000001u, 0xd02bee6fu, 0xd05fee6cu, 0xd163ee56u, 0xd316ee22u, 0xd52dedc3u, 0xd783ed33u,
+    0xd9feec6au, 0xdc84eb6bu, 0xdef9ea39u, 0xe14ce8d3u, 0xe36ee738u, 0xe56ee56eu,
+    /* Warning (N = 2) at C_T 0.01363888: mu_bar_max 0.6718139, closes; (entry, exit) per mu_bar node, eta_entry -0.55383, -0.55420, -0.55664, -0.56287, -0.57385, -0.59106, -0.61499, -0.64539, -0.68225, -0.72461, -0.77393, -0.82837; eta_exit -1.49854, -1.49146, -1.45691, -1.40063, -1.33289, -1.25842, -1.18042, -1.10168, -1.02576, -0.95435, -0.88879, -0.82837 */
+    0x3f2bfbffu, 0x00000001u, 0xd00cee47u, 0xd046ee44u, 0xd161ee30u, 0xd32eedfdu, 0xd559eda3u, 0xd7bbed16u,
+    0xda3aec52u, 0xdcbfeb59u, 0xdf2dea2bu, 0xe176e8d0u, 0xe38fe73cu, 0xe57ee57eu,
+    /* Warning (N = 2) at C_T 0.015674343: mu_bar_max 0.66929924, closes; (entry, exit) per mu_bar node, eta_entry -0.55823, -0.55859, -0.56091, -0.56702, -0.57764, -0.59436, -0.61768, -0.64758, -0.68372, -0.72510, -0.77332, -0.82556; eta_exit -1.50159, -1.49377, -1.45642, -1.39709, -1.32715, -1.25146, -1.17310, -1.09473, -1.01965, -0.94946, -0.88525, -0.82556 */
+    0x3f2b5732u, 0x00000001u, 0xcff3ee23u, 0xd033ee20u, 0xd165ee0du, 0xd34beddbu, 0xd588ed84u, 0xd7f4ecfbu,
+    0xda76ec3cu, 0xdcf8eb47u, 0xdf5fea1fu, 0xe19ee8ccu, 0xe3ace741u, 0xe595e595u,
+    /* Warning (N = 2) at C_T 0.017851315: mu_bar_max 0.66641843, closes; (entry, exit) per mu_bar node, eta_entry -0.56201, -0.56238, -0.56482, -0.57080, -0.58118, -0.59753, -0.62024, -0.64966, -0.68494, -0.72559, -0.77271, -0.82117; eta_exit -1.50415, -1.49548, -1.45544, -1.39331, -1.32129, -1.24463, -1.16577, -1.08789, -1.01392, -0.94495, -0.88208, -0.82117 */
+    0x3f2a9a66u, 0x00000001u, 0xcfdeee04u, 0xd025ee01u, 0xd16dededu, 0xd36aedbcu, 0xd5b8ed67u, 0xd82cece1u,
+    0xdab2ec27u, 0xdd30eb36u, 0xdf8eea15u, 0xe1c3e8c8u, 0xe3c6e746u, 0xe5b9e5b9u,
+    /* Warning (N = 2) at C_T 0.0201698: mu_bar_max 0.663269, closes; (entry, exit) per mu_bar node, eta_entry -0.56531, -0.56580, -0.56812, -0.57410, -0.58447, -0.60046, -0.62268, -0.65149, -0.68616, -0.72607, -0.77222, -0.82068; eta_exit -1.50623, -1.49683, -1.45398, -1.38916, -1.31531, -1.23767, -1.15869, -1.08130, -1.00830, -0.94055, -0.87915, -0.82068 */
+    0x3f29cbffu, 0x00000001u, 0xcfcdede9u, 0xd01aede5u, 0xd179edd2u, 0xd38ceda1u, 0xd5e9ed4cu, 0xd865ecc9u,
+    0xdaecec13u, 0xdd66eb27u, 0xdfbcea0bu, 0xe1e7e8c4u, 0xe3dee74au, 0xe5bde5bdu,
+    /* Warning (N = 2) at C_T 0.022629792: mu_bar_max 0.65987545, closes; (entry, exit) per mu_bar node, eta_entry -0.56836, -0.56873, -0.57104, -0.57703, -0.58752, -0.60315, -0.62488, -0.65308, -0.68713, -0.72644, -0.77161, -0.81970; eta_exit -1.50793, -1.49780, -1.45215, -1.38477, -1.30933, -1.23096, -1.15186, -1.07507, -1.00293, -0.93652, -0.87634, -0.81970 */
+    0x3f28ed99u, 0x00000001u, 0xcfbfedd0u, 0xd012edcdu, 0xd188edbau, 0xd3b0ed89u, 0xd61aed33u, 0xd89cecb3u,
+    0xdb24ec01u, 0xdd99eb1au, 0xdfe8ea03u, 0xe208e8c1u, 0xe3f5e74fu, 0xe5c5e5c5u,
+    /* Warning (N = 2) at C_T 0.025231296: mu_bar_max 0.6562866, closes; (entry, exit) per mu_bar node, eta_entry -0.57129, -0.57166, -0.57397, -0.57971, -0.59021, -0.60571, -0.62695, -0.65466, -0.68823, -0.72693, -0.77112, -0.81909; eta_exit -1.50940, -1.49841, -1.45020, -1.38037, -1.30334, -1.22424, -1.14526, -1.06909, -0.99792, -0.93274, -0.87378, -0.81909 */
+    0x3f280266u, 0x00000001u, 0xcfb3edb8u, 0xd00dedb5u, 0xd198eda2u, 0xd3d4ed73u, 0xd64bed1du, 0xd8d3ec9eu,
+    0xdb5aebf0u, 0xddcaeb0du, 0xe011e9fau, 0xe227e8bdu, 0xe40ae753u, 0xe5cae5cau,
+    /* Warning (N = 2) at C_T 0.02797431: mu_bar_max 0.6526001, closes; (entry, exit) per mu_bar node, eta_entry -0.57410, -0.57446, -0.57678, -0.58240, -0.59265, -0.60803, -0.62903, -0.65613, -0.68933, -0.72729, -0.77075, -0.81787; eta_exit -1.51074, -1.49890, -1.44800, -1.37585, -1.29749, -1.21777, -1.13892, -1.06348, -0.99304, -0.92908, -0.87109, -0.81787 */
+    0x3f2710cdu, 0x00000001u, 0xcfa8eda1u, 0xd009ed9eu, 0xd1aaed8bu, 0xd3f9ed5du, 0xd67bed09u, 0xd908ec8bu,
+    0xdb8eebdfu, 0xddf8eb01u, 0xe039e9f1u, 0xe245e8bau, 0xe420e756u, 0xe5d4e5d4u,
+    /* Warning (N = 2) at C_T 0.030858831: mu_bar_max 0.64881593, closes; (entry, exit) per mu_bar node, eta_entry -0.57678, -0.57715, -0.57947, -0.58496, -0.59485, -0.61023, -0.63098, -0.65771, -0.69031, -0.72766, -0.77051, -0.81750; eta_exit -1.51172, -1.49915, -1.44568, -1.37134, -1.29163, -1.21143, -1.13281, -1.05798, -0.98853, -0.92554, -0.86865, -0.81750 */
+    0x3f2618cdu, 0x00000001u, 0xcfa0ed8bu, 0xd007ed88u, 0xd1bded75u, 0xd41eed48u, 0xd6abecf7u, 0xd93cec79u,
+    0xdbc0ebcfu, 0xde25eaf4u, 0xe05ee9e9u, 0xe262e8b7u, 0xe434e758u, 0xe5d7e5d7u,
+    /* Caution (N = 3) at C_T 0.0024495383: mu_bar_max 0.9986206, closes; (entry, exit) per mu_bar node, eta_entry -0.22375, -0.22498, -0.23254, -0.25049, -0.28064, -0.32361, -0.37891, -0.44519, -0.52002, -0.60193, -0.68787, -0.77930; eta_exit -1.61011, -1.60864, -1.59912, -1.57446, -1.52405, -1.43860, -1.32556, -1.20361, -1.08606, -0.97693, -0.87610, -0.77930 */
+    0x3f7fa59au, 0x00000001u, 0xcc7af8d7u, 0xcc86f8cdu, 0xccd4f88fu, 0xcd9ef7fcu, 0xcf3bf705u, 0xd1f7f5a5u,
+    0xd595f3e0u, 0xd97cf1c1u, 0xdd3fef5cu, 0xe0bdecbdu, 0xe3f7e9fdu, 0xe710e710u,
+    /* Caution (N = 3) at C_T 0.0033529208: mu_bar_max 0.9778687, closes; (entry, exit) per mu_bar node, eta_entry -0.25952, -0.26062, -0.26758, -0.28406, -0.31226, -0.35242, -0.40430, -0.46680, -0.53772, -0.61560, -0.69775, -0.78674; eta_exit -1.62866, -1.62695, -1.61621, -1.58936, -1.53674, -1.44971, -1.33435, -1.20923, -1.08923, -0.97974, -0.88013, -0.78674 */
+    0x3f7a559au, 0x00000001u, 0xcbe2f7b2u, 0xcbf0f7a9u, 0xcc48f770u, 0xcd24f6e9u, 0xced3f602u, 0xd19cf4b9u,
+    0xd54df310u, 0xd94ef110u, 0xdd25eecbu, 0xe0a6ec4du, 0xe3d6e9acu, 0xe6d3e6d3u,
+    /* Caution (N = 3) at C_T 0.0043978128: mu_bar_max 0.9584839, closes; (entry, exit) per mu_bar node, eta_entry -0.28906, -0.29016, -0.29663, -0.31189, -0.33801, -0.37573, -0.42493, -0.48413, -0.55151, -0.62573, -0.70447, -0.79211; eta_exit -1.64319, -1.64111, -1.62927, -1.60034, -1.54553, -1.45630, -1.33838, -1.21057, -1.08923, -0.97974, -0.88171, -0.79211 */
+    0x3f755f33u, 0x00000001u, 0xcb6bf6c0u, 0xcb7cf6b7u, 0xcbddf682u, 0xcccaf605u, 0xce8bf52fu, 0xd166f3fau,
+    0xd52cf267u, 0xd943f082u, 0xdd25ee5au, 0xe0a6ebfau, 0xe3c9e975u, 0xe6a7e6a7u,
+    /* Caution (N = 3) at C_T 0.0055842157: mu_bar_max 0.9402222, closes; (entry, exit) per mu_bar node, eta_entry -0.31396, -0.31494, -0.32092, -0.33508, -0.35962, -0.39502, -0.44177, -0.49817, -0.56262, -0.63342, -0.70972, -0.79346; eta_exit -1.65466, -1.65247, -1.63940, -1.60864, -1.55127, -1.45923, -1.33875, -1.20898, -1.08691, -0.97815, -0.88232, -0.79346 */
+    0x3f70b267u, 0x00000001u, 0xcb0df5f4u, 0xcb1ff5ecu, 0xcb8af5bbu, 0xcc86f547u, 0xce5cf47eu, 0xd14ef35cu,
+    0xd529f1ddu, 0xd950f00fu, 0xdd38edffu, 0xe0b3ebbbu, 0xe3c4e94au, 0xe69ce69cu,
+    /* Caution (N = 3) at C_T 0.0069121285: mu_bar_max 0.9232057, closes; (entry, exit) per mu_bar node, eta_entry -0.33545, -0.33630, -0.34192, -0.35522, -0.37817, -0.41187, -0.45618, -0.51025, -0.57202, -0.64001, -0.71387, -0.79407; eta_exit -1.66382, -1.66138, -1.64746, -1.61462, -1.55444, -1.45923, -1.33594, -1.20483, -1.08276, -0.97522, -0.88135, -0.79407 */
+    0x3f6c5735u, 0x00000001u, 0xcac2f544u, 0xcad6f53du, 0xcb48f50fu, 0xcc55f4a2u, 0xce42f3e6u, 0xd14ef2d2u,
+    0xd540f167u, 0xd972efacu, 0xdd5aedb2u, 0xe0cbeb85u, 0xe3cce928u, 0xe697e697u,
+    /* Caution (N = 3) at C_T 0.008381551: mu_bar_max 0.9072388, closes; (entry, exit) per mu_bar node, eta_entry -0.35388, -0.35474, -0.36011, -0.37268, -0.39453, -0.42651, -0.46875, -0.52075, -0.58020, -0.64575, -0.71716, -0.79443; eta_exit -1.67139, -1.66882, -1.65381, -1.61902, -1.55542, -1.45654, -1.33069, -1.19897, -1.07727, -0.97156, -0.87964, -0.79443 */
+    0x3f6840cdu, 0x00000001u, 0xca84f4adu, 0xca99f4a6u, 0xcb14f47au, 0xcc31f413u, 0xce3af360u, 0xd164f25au,
+    0xd56bf100u, 0xd9a2ef56u, 0xdd87ed6fu, 0xe0e9eb56u, 0xe3dae90du, 0xe694e694u,
+    /* Caution (N = 3) at C_T 0.009992484: mu_bar_max 0.89207774, closes; (entry, exit) per mu_bar node, eta_entry -0.37036, -0.37122, -0.37610, -0.38794, -0.40881, -0.43933, -0.47986, -0.52979, -0.58728, -0.65076, -0.71973, -0.79468; eta_exit -1.67761, -1.67480, -1.65894, -1.62195, -1.55469, -1.45190, -1.32373, -1.19189, -1.07153, -0.96741, -0.87769, -0.79468 */
+    0x3f645f35u, 0x00000001u, 0xca51f426u, 0xca68f41fu, 0xcaeaf3f7u, 0xcc19f396u, 0xce40f2ebu, 0xd18af1f1u,
+    0xd5a4f0a5u, 0xd9dcef0cu, 0xddb6ed35u, 0xe10beb2du, 0xe3eae8f8u, 0xe692e692u,
+    /* Caution (N = 3) at C_T 0.011744927: mu_bar_max 0.8776246, closes; (entry, exit) per mu_bar node, eta_entry -0.38501, -0.38586, -0.39050, -0.40161, -0.42139, -0.45081, -0.48975, -0.53784, -0.59351, -0.65515, -0.72205, -0.79504; eta_exit -1.68274, -1.67981, -1.66296, -1.62378, -1.55249, -1.44556, -1.31555, -1.18420, -1.06543, -0.96313, -0.87549, -0.79504 */
+    0x3f60ac01u, 0x00000001u, 0xca27f3aeu, 0xca3ff3a7u, 0xcac9f381u, 0xcc0af326u, 0xce52f284u, 0xd1bef193u,
+    0xd5e7f054u, 0xda1beecau, 0xdde8ed02u, 0xe12eeb09u, 0xe3fce8e5u, 0xe68fe68fu,
+    /* Caution (N = 3) at C_T 0.01363888: mu_bar_max 0.8637573, closes; (entry, exit) per mu_bar node, eta_entry -0.39807, -0.39880, -0.40332, -0.41394, -0.43286, -0.46118, -0.49866, -0.54492, -0.59924, -0.65906, -0.72400, -0.79553; eta_exit -1.68713, -1.68408, -1.66638, -1.62463, -1.54883, -1.43787, -1.30676, -1.17615, -1.05920, -0.95898, -0.87329, -0.79553 */
+    0x3f5d1f33u, 0x00000001u, 0xca03f343u, 0xca1cf33du, 0xcaadf318u, 0xcc03f2c1u, 0xce70f226u, 0xd1fdf13eu,
+    0xd62ff00bu, 0xda5dee90u, 0xde1becd3u, 0xe150eae9u, 0xe40ee8d5u, 0xe68be68bu,
+    /* Caution (N = 3) at C_T 0.015674343: mu_bar_max 0.85042727, closes; (entry, exit) per mu_bar node, eta_entry -0.40979, -0.41040, -0.41479, -0.42505, -0.44312, -0.47046, -0.50671, -0.55164, -0.60449, -0.66248, -0.72583, -0.79126; eta_exit -1.69092, -1.68774, -1.66895, -1.62451, -1.54419, -1.42957, -1.29749, -1.16809, -1.05298, -0.95496, -0.87109, -0.79126 */
+    0x3f59b59au, 0x00000001u, 0xc9e4f2e3u, 0xc9fef2deu, 0xca98f2bau, 0xcc04f266u, 0xce96f1d2u, 0xd241f0f2u,
+    0xd67befc9u, 0xda9fee59u, 0xde4eeca8u, 0xe171eacdu, 0xe420e8c6u, 0xe6aee6aeu,
+    /* Caution (N = 3) at C_T 0.017851315: mu_bar_max 0.8376343, closes; (entry, exit) per mu_bar node, eta_entry -0.42004, -0.42065, -0.42505, -0.43506, -0.45264, -0.47888, -0.51428, -0.55774, -0.60913, -0.66565, -0.72766, -0.79126; eta_exit -1.69409, -1.69080, -1.67114, -1.62378, -1.53870, -1.42053, -1.28796, -1.15991, -1.04675, -0.95081, -0.86938, -0.79126 */
+    0x3f566f34u, 0x00000001u, 0xc9caf28fu, 0xc9e5f28au, 0xca86f266u, 0xcc0af214u, 0xcec3f184u, 0xd28bf0adu,
+    0xd6c9ef8bu, 0xdae2ee27u, 0xde81ec82u, 0xe193eab3u, 0xe42ee8b7u, 0xe6aee6aeu,
+    /* Caution (N = 3) at C_T 0.0201698: mu_bar_max 0.8253053, closes; (entry, exit) per mu_bar node, eta_entry -0.42920, -0.42981, -0.43396, -0.44409, -0.46118, -0.48669, -0.52100, -0.56348, -0.61340, -0.66858, -0.72949, -0.79114; eta_exit -1.69690, -1.69348, -1.67285, -1.62231, -1.53235, -1.41125, -1.27844, -1.15186, -1.04077, -0.94678, -0.86755, -0.79114 */
+    0x3f534735u, 0x00000001u, 0xc9b3f244u, 0xc9cff23fu, 0xca78f21du, 0xcc16f1cau, 0xcef7f13eu, 0xd2d7f06du,
+    0xd717ef54u, 0xdb24edf8u, 0xdeb2ec5fu, 0xe1b4ea9bu, 0xe43de8a8u, 0xe6afe6afu,
+    /* Caution (N = 3) at C_T 0.022629792: mu_bar_max 0.8133667, closes; (entry, exit) per mu_bar node, eta_entry -0.43762, -0.43835, -0.44238, -0.45215, -0.46912, -0.49377, -0.52722, -0.56873, -0.61743, -0.67151, -0.73120, -0.79126; eta_exit -1.69934, -1.69580, -1.67407, -1.62024, -1.52563, -1.40173, -1.26904, -1.14404, -1.03503, -0.94287, -0.86560, -0.79126 */
+    0x3f5038cdu, 0x00000001u, 0xc99ff1ffu, 0xc9bcf1f9u, 0xca6ef1d8u, 0xcc27f188u, 0xcf2ef0fdu, 0xd325f033u,
+    0xd764ef21u, 0xdb64edcdu, 0xdee1ec3eu, 0xe1d4ea83u, 0xe44de89au, 0xe6aee6aeu,
+    /* Caution (N = 3) at C_T 0.025231296: mu_bar_max 0.8017701, closes; (entry, exit) per mu_bar node, eta_entry -0.44580, -0.44629, -0.45020, -0.45972, -0.47632, -0.50049, -0.53308, -0.57361, -0.62122, -0.67419, -0.73291, -0.79175; eta_exit -1.70154, -1.69775, -1.67505, -1.61768, -1.51855, -1.39221, -1.25989, -1.13660, -1.02954, -0.93933, -0.86365, -0.79175 */
+    0x3f4d40ceu, 0x00000001u, 0xc98df1bcu, 0xc9acf1b8u, 0xca66f198u, 0xcc3cf14au, 0xcf68f0c2u, 0xd373effcu,
+    0xd7afeef1u, 0xdba1eda5u, 0xdf0eec1fu, 0xe1f1ea6du, 0xe45de88cu, 0xe6aae6aau,
+    /* Caution (N = 3) at C_T 0.02797431: mu_bar_max 0.7904663, closes; (entry, exit) per mu_bar node, eta_entry -0.45337, -0.45398, -0.45764, -0.46680, -0.48291, -0.50671, -0.53857, -0.57812, -0.62476, -0.67676, -0.73425, -0.79211; eta_exit -1.70349, -1.69958, -1.67578, -1.61475, -1.51111, -1.38293, -1.25098, -1.12952, -1.02441, -0.93616, -0.86182, -0.79211 */
+    0x3f4a5c00u, 0x00000001u, 0xc97df17eu, 0xc99df179u, 0xca60f15bu, 0xcc54f110u, 0xcfa5f08cu, 0xd3bfefc9u,
+    0xd7f8eec4u, 0xdbdbed80u, 0xdf38ec02u, 0xe20bea58u, 0xe46ce881u, 0xe6a7e6a7u,
+    /* Caution (N = 3) at C_T 0.030858831: mu_bar_max 0.77948, closes; (entry, exit) per mu_bar node, eta_entry -0.46057, -0.46106, -0.46472, -0.47351, -0.48914, -0.51257, -0.54370, -0.58252, -0.62817, -0.67932, -0.73572, -0.79346; eta_exit -1.70520, -1.70105, -1.67615, -1.61145, -1.50366, -1.37378, -1.24243, -1.12256, -1.01941, -0.93311, -0.85974, -0.79346 */
+    0x3f478c00u, 0x00000001u, 0xc96ff143u, 0xc991f13fu, 0xca5df121u, 0xcc6ff0d9u, 0xcfe2f059u, 0xd40aef99u,
+    0xd83eee9au, 0xdc14ed5cu, 0xdf61ebe6u, 0xe224ea43u, 0xe47de875u, 0xe69ce69cu,
     /* CRC-32 */
-    0x3296b5cdu,
+    0xcd668641u,
 } };

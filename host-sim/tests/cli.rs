@@ -18,7 +18,7 @@ fn json(args: &[&str]) -> Value {
     serde_json::from_str(&stdout).expect("valid JSON")
 }
 
-/// Issue #2: ideal autorotation of (P13) at η = −sqrt(2.72) = −1.6492 (MODEL.md §2).
+/// ideal autorotation of (P13) at η = −sqrt(2.72) = −1.6492 (MODEL.md §2).
 #[test]
 fn inflow_ideal_autorotation() {
     let v = json(&["inflow", "--eta", "-1.6492", "--mu-bar", "0", "--rings", "0", "--json"]);
@@ -30,7 +30,7 @@ fn inflow_ideal_autorotation() {
 }
 
 /// The RVM with 2 rings: rings listed with x, z, k_ring; the crate within 3e-3 of the f64
-/// reference (issue #2 budget).
+/// reference (the budget).
 #[test]
 fn inflow_rvm_json_matches_reference() {
     let v = json(&["inflow", "--eta", "-1.2", "--mu-bar", "0.3", "--json"]);
@@ -62,7 +62,7 @@ fn kring_json() {
 
 #[test]
 fn bad_configuration_is_reported_with_field_and_range() {
-    // The flag's range is checked by the parser (issue #13)...
+    // The flag's range is checked by the parser...
     let (ok, _, stderr) = host_sim(&["inflow", "--eta", "-1", "--rings", "7"]);
     assert!(!ok);
     assert!(stderr.contains("--rings") && stderr.contains("7 is not in 0..=4"), "{stderr}");
@@ -265,7 +265,7 @@ fn replay_reports_bad_rows_and_keeps_good_ones() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #11, defect 1 through the CLI: V_z held at −5.5 and −6.3 m/s alternately every 0.5 s
+/// The stress test's defect 1 through the CLI: V_z held at −5.5 and −6.3 m/s alternately every 0.5 s
 /// at V_x = 2.74 m/s (raw Caution and Warning, never Clear) for 55 s: Caution must show 1 s
 /// after the first row (main showed Clear throughout), and Warning never persisted 1 s.
 #[test]
@@ -301,7 +301,7 @@ fn replay_alternating_caution_and_warning_shows_caution() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #11, defect 1: `profile constant-vx --vx-over-vh 0.23 --ramp-m-s2 3`: main showed
+/// `profile constant-vx --vx-over-vh 0.23 --ramp-m-s2 3`: main showed
 /// Clear from 6.05 to 7.95 s while the raw level was Caution then Warning, skipping Caution.
 /// Now each level shows 1 s after its own first raw sample, Caution before Warning.
 #[test]
@@ -385,7 +385,7 @@ fn dauphin_scores_points() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #6 (paper Figs. 12, 13): after three −0.15° collective steps momentum theory settles in
+/// after three −0.15° collective steps momentum theory settles in
 /// a small descent while the calibrated RVM departs into a large one, with the Warning before
 /// η passes −1; an early collective pull arrests the descent (the paper's late pull that does
 /// not is no longer reproduced: see the comment below).
@@ -467,7 +467,7 @@ fn bemt_collective_against_castles_gray() {
     assert!(c["bias_deg"].as_f64().unwrap().abs() <= 0.5, "{c}");
 }
 
-/// Issue #7: rotor speed and radius do not enter the non-dimensional blade-element RVM at all
+/// rotor speed and radius do not enter the non-dimensional blade-element RVM at all
 /// (μ_z = V/ΩR, C_T, σ, the ring spacing (M1) from C_T and N_b), so their curves are identical
 /// to the bit — the paper's "insignificant effect" in its strongest form; −12° twist raises the
 /// peak and moves it to a faster descent (the direction both the test and the paper report).
@@ -491,7 +491,7 @@ fn sensitivity_rotor_speed_is_exactly_nil_and_twist_raises_the_peak() {
     assert!(!ok && err.contains("--ct") && err.contains("range"), "{err}");
 }
 
-/// Issue #7: the blade-element boundary at μ̄ = 0 (calibrated constants): every interval lies in
+/// the blade-element boundary at μ̄ = 0 (calibrated constants): every interval lies in
 /// the scanned range with entry above exit, for both criteria and both ring counts, Johnson's
 /// N', X' are reported, and `--out` writes the JSON and the plot.
 #[test]
@@ -513,7 +513,7 @@ fn bemt_boundary_json() {
     assert!((v["johnson_2005"][0][1]["entry"].as_f64().unwrap() + 0.45).abs() < 1e-3);
 }
 
-/// Issue #7: `calibrate --target bemt-rvm` lowers the reduced model's RMS against the
+/// `calibrate --target bemt-rvm` lowers the reduced model's RMS against the
 /// blade-element curves below that of the blade-element model's own constants (the start
 /// includes them), and writes a loadable preset.
 #[test]
@@ -528,7 +528,7 @@ fn calibrate_to_the_blade_element_model() {
     assert!(ok, "{err}");
 }
 
-/// Issue #13, items 4, 10 and 11: negative numbers take a space (`--ct -0.006`); a value
+/// negative numbers take a space (`--ct -0.006`); a value
 /// outside a flag's range, NaN or infinite is refused with the flag and its range named (exit
 /// 2, no panic); main panicked inside the f64 reference or printed NaN.
 #[test]
@@ -566,7 +566,7 @@ fn numeric_flags_are_range_checked_and_take_negative_numbers() {
     }
 }
 
-/// Issue #13, item 4: a closed pipe ends the program quietly (main panicked in `println!`).
+/// a closed pipe ends the program quietly (main panicked in `println!`).
 #[test]
 fn a_closed_pipe_ends_quietly() {
     use std::io::Read;
@@ -584,7 +584,7 @@ fn a_closed_pipe_ends_quietly() {
     assert!(err.is_empty(), "stderr after a closed pipe: {err}");
 }
 
-/// Issue #13, item 5: `replay same.csv -o same.csv` refuses and keeps the input (main emptied
+/// `replay same.csv -o same.csv` refuses and keeps the input (main emptied
 /// it); a missing input leaves no output file (main left an empty one); an existing output is
 /// replaced only by a finished run.
 #[test]
@@ -619,7 +619,7 @@ fn replay_never_destroys_data() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #13, items 6, 7 and 9: a 1 M-row replay file with known bad rows of every kind
+/// a 1 M-row replay file with known bad rows of every kind
 /// (missing field, not a number, not finite, implausible value, a stray quote, a non-UTF-8
 /// line, time going back, a one-row clock glitch of +9999 s, t = 1e300) and blank lines, in LF,
 /// CRLF and CR endings: every bad row is reported at its physical line, every good row reaches
@@ -688,7 +688,7 @@ fn a_million_rows_with_every_kind_of_bad_row_in_every_line_ending() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #13, item 9: a real jump of the recording's clock (every row after it follows it)
+/// a real jump of the recording's clock (every row after it follows it)
 /// starts a new time segment instead of rejecting the rest of the file.
 #[test]
 fn a_real_clock_jump_starts_a_new_segment() {
@@ -708,7 +708,7 @@ fn a_real_clock_jump_starts_a_new_segment() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #13, item 8: unusable data is listed and skipped, and a file with no usable row is an
+/// unusable data is listed and skipped, and a file with no usable row is an
 /// error (main scored 0 points with exit 0, wrote a preset fitted to 0 points, and gave RMS NaN
 /// for every model from one λ1 = NaN row).
 #[test]
@@ -749,7 +749,7 @@ fn unusable_data_is_rejected_and_an_empty_file_is_an_error() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #13, item 3: every length has a stated bound: a profile beyond 10 M rows and a custom
+/// every length has a stated bound: a profile beyond 10 M rows and a custom
 /// simulation beyond 3 600 s are refused with the limit named (main was killed at 24 GB, or ran
 /// past 100 s growing to 1.7 GB); a long profile streams (checked by its row count here, its
 /// memory by the README's command).
@@ -787,7 +787,7 @@ fn lengths_are_bounded_with_a_clear_error() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Issue #13, item 12: the help a user reads: `replay --help` lists the columns, ranges and
+/// the help a user reads: `replay --help` lists the columns, ranges and
 /// exit codes; the model names are listed where a model is chosen; every `--json` flag says
 /// what it does; the `--rings` default shows as it is typed.
 #[test]
@@ -831,7 +831,7 @@ fn help_lists_columns_names_and_exit_codes() {
     assert!(help(&["--help"]).contains("Exit status"));
 }
 
-/// Issue #13, item 13: what a user reads: an implausible value in exponent form, no stray space
+/// what a user reads: an implausible value in exponent form, no stray space
 /// before a closing parenthesis, an f32 overflow called that, the summary's V_z at the first
 /// Caution and Warning, calibrate's closures without `Some(…)`, hyphens kept in file names.
 #[test]

@@ -114,6 +114,12 @@ pub enum RootChoice {
     /// The root nearest this ν (a monitor with state passes its previous root, to stay on
     /// the branch it is on). A non-finite ν — no previous root yet — means `HoverSide`.
     Near(f32),
+    /// The stable root nearest this ν: of the roots where F of (M3) rises (the equilibria
+    /// the inflow returns to; a root where F falls, the middle one of three, repels it), the
+    /// nearest. A rotor's inflow continued from its state at this ν: on the branch it is on,
+    /// and past the fold where that branch ends, the remaining stable root. A non-finite ν
+    /// means `HoverSide`. Models with one root treat it as `Near`.
+    StableNear(f32),
 }
 
 /// One ring of the solution.

@@ -51,12 +51,12 @@ impl RvmConstants {
     /// Castles & Gray data (N = 2) and to Johnson's 2005 zero-damping region on the Dauphin
     /// rotor (see docs/model-and-calibration.md "Calibration"; the same values as `host-sim/presets/calibrated.toml`).
     pub const CALIBRATED: RvmConstants = RvmConstants {
-        k_gamma: 0.20305,
-        nu_peak: 2.97540,
-        eta_peak: -1.64238,
-        core_radius: 0.05021,
-        spacing_factor: 2.33458,
-        axial_strength: 0.99998,
+        k_gamma: 0.20003,
+        nu_peak: 3.16590,
+        eta_peak: -1.73107,
+        core_radius: 0.05120,
+        spacing_factor: 2.26753,
+        axial_strength: 0.99920,
         in_plane_age_offset: 0.5,
     };
 

@@ -8,8 +8,10 @@
 //! F(ν) = ν − ν0 − k_Γ (ν + δ) S(ν) changes sign across that bracket. The root is
 //! unique when F' > 0 on the whole bracket; a cheap sufficient test (slope bounds of the
 //! table) proves that at most points. Where it fails, F is sampled at [`SCAN_INTERVALS`] + 1
-//! points; more than one sign change sets [`Status::ROOT_NOT_UNIQUE`] and [`RootChoice`]
-//! picks the root (two roots closer than the bracket / [`SCAN_INTERVALS`] are not resolved).
+//! points, and every sub-interval that could hide a pair of roots (F' not proven positive on it
+//! and |F(a)| + |F(b)| ≤ max |F'| (b − a) there) is sampled again [`REFINE`] times finer; more than one
+//! sign change, or a pair that still cannot be excluded, sets [`Status::ROOT_NOT_UNIQUE`], and
+//! [`RootChoice`] picks the root among the sign changes found.
 
 use crate::inflow::momentum::{self, MassFlow, MomentumSolution};
 use crate::inflow::params::{ParamError, RvmConfig};
@@ -34,6 +36,8 @@ pub const TOLERANCE: f32 = 1.0e-6;
 pub const RESIDUAL_TOLERANCE: f32 = 1.0e-5;
 /// Sub-intervals of the uniqueness scan.
 pub const SCAN_INTERVALS: usize = 16;
+/// Parts a suspect sub-interval of the scan (one that could hide a pair of roots) is split into.
+pub const REFINE: usize = 8;
 /// Margin added to the table's bounds on k_ring when bracketing (covers interpolation
 /// overshoot between nodes; only widens the bracket).
 const K_BOUND_MARGIN: f32 = 0.01;
@@ -68,6 +72,77 @@ struct RingSum {
     /// The η and μ̄ it was evaluated at.
     eta: f32,
     mu: f32,
+}
+
+/// The memory that makes repeated tracking steps of one ring count converge, fixed-cost:
+/// the start of the previous step and, once F of (M3) has changed sign between two starts, the
+/// far end of the bracket that holds the root. A step confined to a bracket takes Newton's
+/// iterate only inside it and at most half the previous step long, else the bracket's midpoint
+/// (the safeguard of Press et al.'s `rtsafe`), so steps at a held point cannot alternate
+/// between two values. The bracket is dropped when the steps settle, and when they have closed
+/// in on its end without settling (the root moved past it, the inputs having changed).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct StepGuard {
+    /// Start of the previous step (NaN: none).
+    prev_start: f32,
+    /// The bracket's far end (NaN: none); F there has the sign opposite to F at the start.
+    far: f32,
+    /// Steps taken inside a bracket since the last settled step.
+    bracketed_steps: u8,
+    /// The last step was a Newton step below [`TRACK_TOLERANCE`] · ν.
+    settled: bool,
+}
+
+impl StepGuard {
+    /// No memory: the first step, or a stateless one.
+    pub const NONE: StepGuard = StepGuard { prev_start: f32::NAN, far: f32::NAN, bracketed_steps: 0, settled: false };
+
+    /// Bracketed steps without settling after which [`Status::NOT_CONVERGED`] is raised: a
+    /// bracket at a held point halves at least every second step, so 32 steps take one
+    /// wider than the root's whole range below the tolerance.
+    pub const MAX_BRACKETED_STEPS: u8 = 32;
+
+    /// Whether the last step settled (a Newton step below [`TRACK_TOLERANCE`] · ν).
+    pub fn settled(&self) -> bool {
+        self.settled
+    }
+
+    /// One step from `x` with F(x) = `f`, F'(x) = `f_nu`, inside the root's bracket [`lo`,
+    /// `hi`]: the next iterate and the guard for the step after.
+    fn step(&self, x: f32, f: f32, f_nu: f32, lo: f32, hi: f32) -> (f32, StepGuard) {
+        use crate::support::math::{max, min};
+        // The previous step went from its start toward −sign F there; F(x) with the sign of
+        // that step has changed sign, and the root lies between the two starts.
+        let last = x - self.prev_start;
+        let far = if last * f > 0.0 { self.prev_start } else { self.far };
+        // The root is below x where F(x) > 0 (F rises through it); a far end on that side
+        // confines the step (NaN compares false: none).
+        let below = f > 0.0;
+        let bracketed = if below { far < x } else { far > x };
+        let (lo, hi) = if below { (lo, x) } else { (x, hi) };
+        let (a, b) = match (below, bracketed) {
+            (true, true) => (max(lo, far), hi),
+            (false, true) => (lo, min(hi, far)),
+            _ => (lo, hi),
+        };
+        let newton = if f_nu > 0.0 { x - f / f_nu } else { f32::NAN };
+        let step = libm::fabsf(newton - x);
+        // Settled: a Newton step toward the root below the tolerance (whatever the bracket).
+        let settled = (newton >= lo) & (newton <= hi) & (step <= TRACK_TOLERANCE * newton);
+        let slow = bracketed & (step > 0.5 * libm::fabsf(last));
+        let take_newton = settled | ((newton >= a) & (newton <= b) & !slow);
+        let nu = if take_newton { newton } else { 0.5 * (a + b) };
+        // Drop the bracket once settled, or once the iterate has closed in on its far end.
+        let keep = bracketed & !settled & (libm::fabsf(far - nu) > TRACK_TOLERANCE * nu);
+        let next = StepGuard {
+            prev_start: x,
+            far: if keep { far } else { f32::NAN },
+            bracketed_steps: if settled { 0 } else { self.bracketed_steps.saturating_add(u8::from(bracketed)) },
+            settled,
+        };
+        (nu, next)
+    }
 }
 
 /// A ring sum S = Σ k_ring being added up ring by ring ([`RingVortexModel::add_ring`]), with
@@ -197,7 +272,11 @@ impl RingVortexModel {
 
     /// The tracking step of [`RingVortexModel::track`] with `rings` rings from `x`, given the
     /// ring sum `acc` at `x` (summed by [`RingVortexModel::add_ring`] over rings 1 ..= `rings`,
-    /// at `point`) and the baseline and offset at `point` (the rings are not returned).
+    /// at `point`) and the baseline and offset at `point` (the rings are not returned), confined
+    /// by `guard`, the memory of this count's earlier steps; returns the guard for the next
+    /// step. [`Status::NOT_CONVERGED`] when the steps have been confined to a bracket for more
+    /// than [`StepGuard::MAX_BRACKETED_STEPS`] steps without settling.
+    #[allow(clippy::too_many_arguments)]
     pub fn finish_step(
         &self,
         rings: u8,
@@ -206,7 +285,8 @@ impl RingVortexModel {
         point: &CheckedPoint,
         base: &MomentumSolution,
         offset: &StrengthOffset,
-    ) -> InflowState {
+        guard: &StepGuard,
+    ) -> (InflowState, StepGuard) {
         let status = point.status() | base.status;
         let s = RingSum {
             sum: acc.sum,
@@ -218,14 +298,17 @@ impl RingVortexModel {
             eta: point.eta(),
             mu: point.mu_bar(),
         };
-        let (nu, f_nu, settled) = self.newton_step(rings, x, &s, base, offset);
+        let (nu, f_nu, next) = self.newton_step(rings, x, &s, base, offset, guard);
         let (nu_eta, nu_mu) = self.slopes(x, f_nu, &s, base, offset);
-        let status = status.with_if(Status::TRACKING, !settled).with_if(Status::TABLE_DOMAIN_LEFT, s.outside);
-        InflowState { eta: s.eta, mu_bar: s.mu, nu, nu_eta, nu_mu, status }
+        let status = status
+            .with_if(Status::TRACKING, !next.settled())
+            .with_if(Status::NOT_CONVERGED, next.bracketed_steps > StepGuard::MAX_BRACKETED_STEPS)
+            .with_if(Status::TABLE_DOMAIN_LEFT, s.outside);
+        (InflowState { eta: s.eta, mu_bar: s.mu, nu, nu_eta, nu_mu, status }, next)
     }
 
-    /// The safeguarded Newton step of (M3) with `rings` rings from `x`, ring sum `s` at `x`:
-    /// (ν after the step, F'(x), whether the step was below [`TRACK_TOLERANCE`] · ν).
+    /// The safeguarded Newton step of (M3) with `rings` rings from `x`, ring sum `s` at `x`,
+    /// confined by `guard` (see [`StepGuard`]): (ν after the step, F'(x), the next guard).
     fn newton_step(
         &self,
         rings: u8,
@@ -233,14 +316,15 @@ impl RingVortexModel {
         s: &RingSum,
         base: &MomentumSolution,
         offset: &StrengthOffset,
-    ) -> (f32, f32, bool) {
+        guard: &StepGuard,
+    ) -> (f32, f32, StepGuard) {
         let kg = self.config.constants.k_gamma;
         let (nu0, delta) = (base.nu, offset.delta);
         let (lo, hi) = self.bracket_for(rings, nu0, delta);
         let f = x * (1.0 - kg * s.sum) - nu0 - kg * delta * s.sum;
         let f_nu = 1.0 - kg * s.sum - kg * (x + delta) * s.d_nu;
-        let nu = crate::support::solver::safeguarded_step(x, f, f_nu, lo, hi);
-        (nu, f_nu, libm::fabsf(nu - x) <= TRACK_TOLERANCE * nu)
+        let (nu, next) = guard.step(x, f, f_nu, lo, hi);
+        (nu, f_nu, next)
     }
 
     /// One safeguarded Newton step of (M3) with `rings` rings from `x`, ring sum `s` at `x`.
@@ -253,10 +337,10 @@ impl RingVortexModel {
         offset: &StrengthOffset,
         status: Status,
     ) -> InflowSolution {
-        let (nu, f_nu, settled) = self.newton_step(rings, x, s, base, offset);
+        let (nu, f_nu, next) = self.newton_step(rings, x, s, base, offset, &StepGuard::NONE);
         let iterations = Iterations { momentum: base.iterations, rings: 1, scanned: false };
-        let mut out =
-            self.with_slopes(nu, x, f_nu, s, base, offset, iterations, status.with_if(Status::TRACKING, !settled));
+        let status = status.with_if(Status::TRACKING, !next.settled());
+        let mut out = self.with_slopes(nu, x, f_nu, s, base, offset, iterations, status);
         out.ring_count = rings;
         out
     }
@@ -328,7 +412,7 @@ impl RingVortexModel {
         offset: &StrengthOffset,
     ) -> InflowSolution {
         let choice = match choice {
-            RootChoice::Near(p) if !p.is_finite() => RootChoice::HoverSide,
+            RootChoice::Near(p) | RootChoice::StableNear(p) if !p.is_finite() => RootChoice::HoverSide,
             c => c,
         };
         if base.status.is_unusable() {
@@ -344,24 +428,27 @@ impl RingVortexModel {
         let (mut lo, mut hi) = self.bracket(nu0, delta);
         // F' = 1 − k_Γ S − k_Γ (ν + δ) S' bounded from below over the bracket: positive means
         // unique.
-        let (_, s_max, slope) = self.ring_bounds(lo, hi, eta, mu, spacing);
+        let (s_min, s_max, slope) = self.ring_bounds(lo, hi, eta, mu, spacing);
         let min_slope = 1.0 - kg * s_max.max(0.0) - kg * (hi + delta).max(0.0) * slope;
+        // |F'| at most 1 + k_Γ max |S| + k_Γ (ν + |δ|) max |S'| over the bracket.
+        let slope_bound =
+            1.0 + kg * libm::fabsf(s_min).max(libm::fabsf(s_max)) + kg * (libm::fabsf(hi) + libm::fabsf(delta)) * slope;
         let mut scanned = false;
         // F rises through the root on the proven-unique bracket; a root the scan picks may be
         // a falling crossing (the middle one of three), solved as the root of −F.
         let mut sign = 1.0_f32;
         if min_slope <= 0.0 {
             scanned = true;
-            let (a, b, roots, rising) = self.scan(lo, hi, nu0, delta, eta, mu, spacing, choice);
-            lo = a;
-            hi = b;
-            sign = if rising { 1.0 } else { -1.0 };
-            status = status.with_if(Status::ROOT_NOT_UNIQUE, roots > 1);
+            let found = self.scan(lo, hi, nu0, delta, eta, mu, spacing, choice, slope_bound);
+            lo = found.lo;
+            hi = found.hi;
+            sign = if found.rising { 1.0 } else { -1.0 };
+            status = status.with_if(Status::ROOT_NOT_UNIQUE, found.roots > 1 || found.unresolved);
         }
 
         // Bracketed Newton from the choice's start point.
         let start = match choice {
-            RootChoice::Near(prev) => prev,
+            RootChoice::Near(prev) | RootChoice::StableNear(prev) => prev,
             RootChoice::HoverSide => nu0,
         };
         let root = bracketed_newton(
@@ -515,8 +602,40 @@ impl RingVortexModel {
         (s_min, s_max, slope)
     }
 
-    /// Samples F on the bracket; returns the sub-bracket of the chosen root, the number of
-    /// sign changes seen, and whether F rises through the chosen one.
+    /// Whether F may have two roots on [a, b] without changing sign there (F(a) = `fa`, F(b) =
+    /// `fb` of one sign): not if F' > 0 throughout (the table's bounds on S and ∂S/∂ν over
+    /// [a, b]), nor if |F(a)| + |F(b)| > L (b − a) with L the bound on |F'| there (F cannot
+    /// reach zero and come back in between). `slope_bound` is L over the whole bracket, tried
+    /// first.
+    #[allow(clippy::too_many_arguments)]
+    fn may_hide_pair(
+        &self,
+        (a, b, fa, fb): (f32, f32, f32, f32),
+        delta: f32,
+        eta: f32,
+        mu: f32,
+        spacing: f32,
+        slope_bound: f32,
+    ) -> bool {
+        let sum = libm::fabsf(fa) + libm::fabsf(fb);
+        if sum > slope_bound * (b - a) {
+            return false;
+        }
+        let kg = self.config.constants.k_gamma;
+        let (s_min, s_max, slope) = self.ring_bounds(a, b, eta, mu, spacing);
+        let reach = libm::fabsf(b) + libm::fabsf(delta);
+        let min_slope = 1.0 - kg * s_max.max(0.0) - kg * reach * slope;
+        let local = 1.0 + kg * libm::fabsf(s_min).max(libm::fabsf(s_max)) + kg * reach * slope;
+        min_slope <= 0.0 && sum <= local * (b - a)
+    }
+
+    /// Samples F on the bracket and returns the sub-bracket of the chosen root, the number of
+    /// roots seen, whether F rises through the chosen one, and whether a pair of roots could not
+    /// be excluded. A sub-interval [a, b] without a sign change is suspect of a pair unless
+    /// [`RingVortexModel::may_hide_pair`] excludes one; a suspect is split into [`REFINE`]
+    /// parts and sampled again, where a pair shows as two sign changes, and a part still
+    /// suspect counts as unresolved (a pair closer than (b − a) / [`REFINE`] is not excluded):
+    /// no pair is missed, and [`Status::ROOT_NOT_UNIQUE`] may also mean "not excluded".
     #[allow(clippy::too_many_arguments)]
     fn scan(
         &self,
@@ -528,42 +647,80 @@ impl RingVortexModel {
         mu: f32,
         spacing: f32,
         choice: RootChoice,
-    ) -> (f32, f32, u8, bool) {
+        slope_bound: f32,
+    ) -> Scan {
+        let f = |nu: f32| self.residual::<false>(nu, nu0, delta, eta, mu, spacing).0;
+        let mut out = Scan { lo, hi, roots: 0, rising: true, unresolved: false, best_dist: f32::INFINITY };
+        let hides = |a, b, fa, fb| self.may_hide_pair((a, b, fa, fb), delta, eta, mu, spacing, slope_bound);
         let h = (hi - lo) / SCAN_INTERVALS as f32;
-        let mut prev_nu = lo;
-        let mut prev_f = self.residual::<false>(lo, nu0, delta, eta, mu, spacing).0;
-        let mut roots = 0u8;
-        let mut best = (lo, hi);
-        let mut rising = true;
-        let mut best_dist = f32::INFINITY;
+        let (mut a, mut fa) = (lo, f(lo));
         for i in 1..=SCAN_INTERVALS {
-            let nu = if i == SCAN_INTERVALS { hi } else { lo + h * i as f32 };
-            let f = self.residual::<false>(nu, nu0, delta, eta, mu, spacing).0;
-            if (prev_f <= 0.0) != (f <= 0.0) || (i == SCAN_INTERVALS && roots == 0) {
-                roots = roots.saturating_add(1);
-                let dist = match choice {
-                    // Later sub-intervals are higher: the last one found wins.
-                    RootChoice::HoverSide => -(i as f32),
-                    RootChoice::Near(p) => {
-                        if p < prev_nu {
-                            prev_nu - p
-                        } else if p > nu {
-                            p - nu
-                        } else {
-                            0.0
-                        }
+            let b = if i == SCAN_INTERVALS { hi } else { lo + h * i as f32 };
+            let fb = f(b);
+            if (fa <= 0.0) != (fb <= 0.0) {
+                out.consider(a, b, fa, fb, choice);
+            } else if hides(a, b, fa, fb) {
+                // Sampled again, finer: a pair shows as two sign changes.
+                let h = (b - a) / REFINE as f32;
+                let (mut x, mut fx) = (a, fa);
+                for j in 1..=REFINE {
+                    let y = if j == REFINE { b } else { a + h * j as f32 };
+                    let fy = if j == REFINE { fb } else { f(y) };
+                    if (fx <= 0.0) != (fy <= 0.0) {
+                        out.consider(x, y, fx, fy, choice);
+                    } else {
+                        out.unresolved |= hides(x, y, fx, fy);
                     }
-                };
-                if dist <= best_dist {
-                    best = (prev_nu, nu);
-                    rising = prev_f <= 0.0;
-                    best_dist = dist;
+                    (x, fx) = (y, fy);
                 }
             }
-            prev_nu = nu;
-            prev_f = f;
+            (a, fa) = (b, fb);
         }
-        (best.0, best.1, roots, rising)
+        if out.roots == 0 {
+            // No sign change at all (F does not cross zero within the scan's resolution): the
+            // whole bracket, as before the scan.
+            (out.lo, out.hi) = (lo, hi);
+        }
+        out
+    }
+}
+
+/// What [`RingVortexModel::scan`] found.
+#[derive(Clone, Copy, Debug)]
+struct Scan {
+    /// The chosen root's sub-bracket.
+    lo: f32,
+    hi: f32,
+    /// Sign changes seen.
+    roots: u8,
+    /// F rises through the chosen root.
+    rising: bool,
+    /// A pair of roots could not be excluded somewhere.
+    unresolved: bool,
+    /// Distance of the chosen sub-bracket by the root choice's measure.
+    best_dist: f32,
+}
+
+impl Scan {
+    /// A sign change of F on [a, b] (F(a) = `fa`, F(b) = `fb`): counted, and chosen if the root
+    /// choice prefers it — `HoverSide` the highest, `Near(p)` the one whose root, estimated by
+    /// the secant through (a, F(a)) and (b, F(b)), lies nearest p; `StableNear(p)` likewise
+    /// among the roots where F rises.
+    fn consider(&mut self, a: f32, b: f32, fa: f32, fb: f32, choice: RootChoice) {
+        self.roots = self.roots.saturating_add(1);
+        let near = |p: f32| {
+            let root = a + (b - a) * fa / (fa - fb);
+            libm::fabsf(if root.is_finite() { root } else { 0.5 * (a + b) } - p)
+        };
+        let dist = match choice {
+            RootChoice::HoverSide => -a,
+            RootChoice::Near(p) => near(p),
+            RootChoice::StableNear(p) if fa <= 0.0 => near(p),
+            RootChoice::StableNear(_) => f32::INFINITY,
+        };
+        if dist <= self.best_dist {
+            (self.lo, self.hi, self.rising, self.best_dist) = (a, b, fa <= 0.0, dist);
+        }
     }
 }
 

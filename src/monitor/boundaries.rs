@@ -16,9 +16,12 @@
 //! | 0–3 | magic [`TABLES_MAGIC`] (`"VRSB"`), layout version [`TABLES_LAYOUT_VERSION`], [`CT_NODES`], [`BOUNDARY_NODES`] |
 //! | 4–9 | the rotor: radius_m, blades (integer), solidity, lift_slope_per_rad, twist_rad, rotor_speed_rad_s |
 //! | 10–16 | the RVM constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset |
-//! | 17–24 | C_T at the nodes, ascending |
-//! | 25– | the Warning tables at each node, then the Caution tables; each [`REGION_WORDS`] words: μ̄ at the last μ̄ node, flags (bit 0: the region closes there; bit 1: no region), η_entry at the μ̄ nodes, η_exit at the μ̄ nodes |
+//! | 17–32 | C_T at the nodes, ascending |
+//! | 33– | the Warning tables at each C_T node, then the Caution tables; each [`REGION_WORDS`] words: μ̄ at the last μ̄ node, flags (bit 0: the region closes there; bit 1: no region), then per μ̄ node one word: η_entry in its low 16 bits, η_exit in its high 16 bits, each a two's-complement integer in units of [`ETA_UNIT`] |
 //! | last | CRC-32 (IEEE) |
+//!
+//! η to 1/8192 (a quantisation of at most 6.1e-5, far inside the tables' error budget)
+//! halves the flash of f32 storage, which buys twice the C_T nodes.
 
 use crate::inflow::params::{Field as ParamField, ParamError, RvmConfig, RvmConstants};
 use crate::inflow::rvm::RingVortexModel;
@@ -35,11 +38,14 @@ pub(crate) const BLEND_STAGES: u8 = 5;
 
 /// C_T nodes of the tables, uniform in sqrt(C_T) (the ring spacing's variable, (M1)) between
 /// the range's ends.
-pub const CT_NODES: usize = 8;
+pub const CT_NODES: usize = 16;
 
-/// Words of one region table: μ̄ of the last node, flags, η_entry and η_exit at the
-/// [`BOUNDARY_NODES`] μ̄ nodes.
-pub const REGION_WORDS: usize = 2 + 2 * BOUNDARY_NODES;
+/// Words of one region table: μ̄ of the last node, flags, and (η_entry, η_exit) at each of the
+/// [`BOUNDARY_NODES`] μ̄ nodes, two 16-bit integers in a word.
+pub const REGION_WORDS: usize = 2 + BOUNDARY_NODES;
+
+/// The unit of the stored η: 1/8192 (η ∈ [−3, 0.5] is −24 576 … 4 096).
+pub const ETA_UNIT: f32 = 1.0 / 8192.0;
 
 const HEADER_WORDS: usize = 4;
 const ROTOR_WORDS: usize = 6;
@@ -169,14 +175,49 @@ fn float(w: u32) -> f32 {
     f32::from_bits(w)
 }
 
-/// The words of one region table.
-fn region_words(t: &RegionTable) -> [u32; REGION_WORDS] {
+/// η in units of [`ETA_UNIT`] (η inside the search's range), rounded to nearest, or with
+/// `Round::Up` / `Round::Down` to the code at or above / below it.
+fn eta_code(eta: f32, round: Round) -> u16 {
+    let x = eta / ETA_UNIT;
+    let t = x as i16; // toward zero
+    let r = match round {
+        Round::Nearest => (if x < 0.0 { x - 0.5 } else { x + 0.5 }) as i16,
+        Round::Up => t + i16::from(f32::from(t) < x),
+        Round::Down => t - i16::from(f32::from(t) > x),
+    };
+    r as u16
+}
+
+/// How a node's η is rounded to its code.
+#[derive(Clone, Copy)]
+enum Round {
+    Nearest,
+    Up,
+    Down,
+}
+
+/// η of a stored 16-bit code.
+fn eta_of(code: u32) -> f32 {
+    f32::from(code as u16 as i16) * ETA_UNIT
+}
+
+/// (η_entry, η_exit) of a node word.
+fn node_etas(w: u32) -> (f32, f32) {
+    (eta_of(w & 0xFFFF), eta_of(w >> 16))
+}
+
+/// The words of one region table (an empty one: all zero but its flags), η rounded to nearest
+/// or (`outward`) each interval widened to the codes around it.
+fn region_words(t: &RegionTable, outward: bool) -> [u32; REGION_WORDS] {
     let mut w = [0u32; REGION_WORDS];
-    w[0] = bits(t.mu_bar_max);
     w[1] = if t.closes { FLAG_CLOSES } else { 0 } | if t.empty { FLAG_EMPTY } else { 0 };
+    if t.empty {
+        return w;
+    }
+    w[0] = bits(t.mu_bar_max);
     for n in 0..BOUNDARY_NODES {
-        w[2 + n] = bits(t.eta_entry[n]);
-        w[2 + BOUNDARY_NODES + n] = bits(t.eta_exit[n]);
+        let (up, down) = if outward { (Round::Up, Round::Down) } else { (Round::Nearest, Round::Nearest) };
+        w[2 + n] = u32::from(eta_code(t.eta_entry[n], up)) | (u32::from(eta_code(t.eta_exit[n], down)) << 16);
     }
     w
 }
@@ -190,8 +231,7 @@ fn region_table(w: &[u32; REGION_WORDS]) -> RegionTable {
         ..RegionTable::EMPTY
     };
     for n in 0..BOUNDARY_NODES {
-        t.eta_entry[n] = float(w[2 + n]);
-        t.eta_exit[n] = float(w[2 + BOUNDARY_NODES + n]);
+        (t.eta_entry[n], t.eta_exit[n]) = node_etas(w[2 + n]);
     }
     t
 }
@@ -267,12 +307,14 @@ impl BoundaryTables {
             } else {
                 s * s
             };
-            let warning = RegionTable::compute(&m2, sigma_a, ct);
+            // The Caution table encloses the Warning table as stored (its η codes), and is
+            // stored rounded outward: Warning ⊆ Caution holds exactly at the Caution nodes.
+            let warning = region_words(&RegionTable::compute(&m2, sigma_a, ct), false);
             let mut caution = RegionTable::compute(&m3, sigma_a, ct);
-            caution.enclose(&warning);
+            caution.enclose(&region_table(&warning));
             t.ct[k] = bits(ct);
-            t.regions[0][k] = region_words(&warning);
-            t.regions[1][k] = region_words(&caution);
+            t.regions[0][k] = warning;
+            t.regions[1][k] = region_words(&caution, true);
         }
         t.crc32 = t.checksum();
         Ok(t)
@@ -435,7 +477,10 @@ impl BoundaryTables {
                 return Err(bad(CT_AT + k));
             }
         }
-        let eta_ok: fn(u32) -> bool = |w| (ETA_BOTTOM..=ETA_TOP).contains(&float(w));
+        let etas_ok: fn(u32) -> bool = |w| {
+            let (e, x) = node_etas(w);
+            (ETA_BOTTOM..=ETA_TOP).contains(&e) && (ETA_BOTTOM..=ETA_TOP).contains(&x) && e >= x
+        };
         for (table, nodes) in self.regions.iter().enumerate() {
             for (k, w) in nodes.iter().enumerate() {
                 let at = REGIONS_AT + (table * CT_NODES + k) * REGION_WORDS;
@@ -449,12 +494,8 @@ impl BoundaryTables {
                     continue;
                 }
                 each(at, &w[..1], |v| float(v) > 0.0 && float(v) <= MU_BAR_SCAN_MAX)?;
-                each(at + 2, &w[2..], eta_ok)?;
-                for n in 0..BOUNDARY_NODES {
-                    if float(w[2 + n]) < float(w[2 + BOUNDARY_NODES + n]) {
-                        return Err(bad(at + 2 + BOUNDARY_NODES + n));
-                    }
-                }
+                // Each node's η inside the search's range, entry above exit.
+                each(at + 2, &w[2..], etas_ok)?;
             }
         }
         Ok(())
@@ -495,9 +536,9 @@ impl BoundaryTables {
         type Node = [u32; REGION_WORDS];
         let lerp = |(p, q): (&Node, &Node), exit: bool, into: &mut [f32; BOUNDARY_NODES]| {
             let either_empty = empty(p) | empty(q);
+            let shift = if exit { 16 } else { 0 };
             for (n, out) in into.iter_mut().enumerate() {
-                let w = if exit { 2 + BOUNDARY_NODES + n } else { 2 + n };
-                let (a, b) = (float(p[w]), float(q[w]));
+                let (a, b) = (eta_of(p[2 + n] >> shift), eta_of(q[2 + n] >> shift));
                 *out = if either_empty { nearer(a, b) } else { a + (b - a) * f };
             }
         };

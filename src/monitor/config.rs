@@ -7,7 +7,7 @@ use crate::monitor::boundaries::TablesError;
 use crate::monitor::tracker::Tracking;
 use crate::monitor::G;
 use crate::rotor::{Rotor, RotorError};
-use crate::stability::boundary::{RegionTable, BOUNDARY_NODES};
+use crate::stability::boundary::RegionTable;
 use crate::support::limits;
 
 /// Highest region entry accepted, V_z / V_h: a model whose heave-unstable region reaches above
@@ -205,10 +205,9 @@ pub(crate) fn check_clear_of_hover(t: &RegionTable) -> Result<(), ConfigError> {
     if t.empty {
         return Ok(());
     }
-    let step = t.mu_bar_max / (BOUNDARY_NODES - 1) as f32;
     for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
         if eta_entry > HOVER_CLEARANCE_ETA {
-            return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar: step * i as f32 });
+            return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar: t.node_mu_bar(i) });
         }
     }
     Ok(())

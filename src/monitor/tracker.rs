@@ -6,7 +6,7 @@
 
 use crate::inflow::momentum::{self, MomentumSolution};
 use crate::inflow::params::{RvmConfig, RvmConstants};
-use crate::inflow::rvm::{PartialSum, RingVortexModel};
+use crate::inflow::rvm::{PartialSum, RingVortexModel, StepGuard};
 use crate::inflow::{CheckedPoint, InflowState};
 use crate::monitor::config::ConfigError;
 use crate::monitor::outputs::Criteria;
@@ -34,6 +34,25 @@ pub enum Tracking {
 /// at its last ring.
 const CYCLE: [(u8, usize); 5] = [(3, 1), (3, 2), (3, 3), (2, 1), (2, 2)];
 
+/// First-order change of ν between a completed step's point and this sample's above which the
+/// criteria are flagged [`Status::STALE`] (half the tables' η budget, 0.01).
+pub const STALE_NU: f32 = 0.005;
+/// Change of η or μ̄ between the two points above which they are flagged whatever the slopes
+/// say (across a fold the old point's slopes do not tell the new point's root).
+pub const STALE_POINT: f32 = 0.02;
+/// Relative change of C_T (the ring spacing) above which they are flagged.
+pub const STALE_CT: f32 = 0.002;
+
+/// Whether the criteria of `c`, completed at `at`, are too far from what they would be at
+/// `now` to be shown as this sample's (the three bounds above). Fixed cost.
+fn is_stale(c: &Completed, at: &CheckedPoint, now: &CheckedPoint) -> bool {
+    let (d_eta, d_mu) = (libm::fabsf(now.eta() - at.eta()), libm::fabsf(now.mu_bar() - at.mu_bar()));
+    let d_nu = libm::fabsf(c.nu_eta) * d_eta + libm::fabsf(c.nu_mu) * d_mu;
+    let d_ct = libm::fabsf(now.ct() - at.ct());
+    // Non-short-circuit `|`: the same work whatever the values (NaN slopes: not stale by them).
+    (d_nu > STALE_NU) | (d_eta > STALE_POINT) | (d_mu > STALE_POINT) | (d_ct > STALE_CT * at.ct())
+}
+
 /// What a completed step leaves for the criteria until the next completes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -58,8 +77,9 @@ pub(crate) struct RvmTracker {
     model: RingVortexModel,
     every_sample: bool,
     phase: u8,
-    /// The point of the cycle (frozen at its first step).
+    /// The point of the cycle (frozen at its first step), and the previous cycle's.
     point: CheckedPoint,
+    prev_point: CheckedPoint,
     base: MomentumSolution,
     axial: MomentumSolution,
     /// Start of the Newton step in progress and its ring sum so far.
@@ -67,8 +87,8 @@ pub(crate) struct RvmTracker {
     acc: PartialSum,
     /// The last completed steps (their ν is where the next step of that count starts).
     done: Criteria<Completed>,
-    /// η and μ̄ of the completed steps' points.
-    done_at: (f32, f32),
+    /// The memory of each count's steps that keeps them converging.
+    guards: Criteria<StepGuard>,
 }
 
 impl RvmTracker {
@@ -82,12 +102,13 @@ impl RvmTracker {
             every_sample: tracking == Tracking::EverySample,
             phase: 0,
             point: CheckedPoint::HOVER,
+            prev_point: CheckedPoint::HOVER,
             base: MomentumSolution::UNUSABLE,
             axial: MomentumSolution::UNUSABLE,
             x: f32::NAN,
             acc: PartialSum::default(),
             done: Criteria { warning: none, caution: none },
-            done_at: (f32::NAN, f32::NAN),
+            guards: Criteria { warning: StepGuard::NONE, caution: StepGuard::NONE },
         })
     }
 
@@ -97,11 +118,20 @@ impl RvmTracker {
         for _ in 0..steps {
             self.step(point);
         }
+        // The point of each count's completed step: this cycle's once the count's last ring of
+        // it has run (Caution at phase 2, Warning at 4), the previous cycle's before.
+        let ran = (usize::from(self.phase) + CYCLE.len() - 1) % CYCLE.len();
+        let (this, prev) = (&self.point, &self.prev_point);
+        let at = Criteria {
+            warning: if self.every_sample || ran == 4 { this } else { prev },
+            caution: if self.every_sample || ran >= 2 { this } else { prev },
+        };
         // The criteria: the completed steps', or the baseline's before the first.
-        let solution = |c: &Completed| {
+        let solution = |c: &Completed, at: &CheckedPoint| {
             if c.nu.is_finite() {
-                let (eta, mu_bar) = self.done_at;
-                InflowState { eta, mu_bar, nu: c.nu, nu_eta: c.nu_eta, nu_mu: c.nu_mu, status: c.status }
+                let stale = is_stale(c, at, point);
+                let status = c.status.with_if(Status::STALE, stale);
+                InflowState { eta: at.eta(), mu_bar: at.mu_bar(), nu: c.nu, nu_eta: c.nu_eta, nu_mu: c.nu_mu, status }
             } else {
                 let b = &self.base;
                 let status = b.status.with(Status::TRACKING) | point.status();
@@ -115,7 +145,10 @@ impl RvmTracker {
                 }
             }
         };
-        Criteria { warning: solution(&self.done.warning), caution: solution(&self.done.caution) }
+        Criteria {
+            warning: solution(&self.done.warning, at.warning),
+            caution: solution(&self.done.caution, at.caution),
+        }
     }
 
     /// One step of the cycle. Staggered, every sample does the same work — a (P13) step, the
@@ -124,6 +157,7 @@ impl RvmTracker {
     fn step(&mut self, point: &CheckedPoint) {
         let phase = usize::from(self.phase) % CYCLE.len();
         if phase == 0 {
+            self.prev_point = self.point;
             self.point = *point;
         }
         let p = self.point;
@@ -151,15 +185,16 @@ impl RvmTracker {
         self.model.add_ring(&mut self.acc, m, self.x, &p, spacing);
         let last = usize::from(rings) == m;
         if last || !self.every_sample {
-            let s = core::hint::black_box(self.model.finish_step(rings, self.x, &self.acc, &p, &base, &offset));
+            let guard = if caution { &self.guards.caution } else { &self.guards.warning };
+            let (s, next) =
+                core::hint::black_box(self.model.finish_step(rings, self.x, &self.acc, &p, &base, &offset, guard));
             if last {
                 let c = Completed { nu: s.nu, nu_eta: s.nu_eta, nu_mu: s.nu_mu, status: s.status };
                 if caution {
-                    self.done.caution = c;
+                    (self.done.caution, self.guards.caution) = (c, next);
                 } else {
-                    self.done.warning = c;
+                    (self.done.warning, self.guards.warning) = (c, next);
                 }
-                self.done_at = (p.eta(), p.mu_bar());
             }
         }
         self.phase = ((phase + 1) % CYCLE.len()) as u8;

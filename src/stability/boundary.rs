@@ -5,16 +5,18 @@
 //! Search (all loops of constant length):
 //! 1. At a given μ̄, η is scanned from [`ETA_TOP`] (climb) down to [`ETA_BOTTOM`] in
 //!    [`ETA_SCAN_STEPS`] steps, continuing the inflow root from one step to the next as a
-//!    descending rotor would ([`RootChoice::Near`]). The first stable → unstable change is the
+//!    descending rotor would ([`RootChoice::StableNear`]: on its branch, and past the fold where
+//!    the branch ends, on the remaining stable root). The first stable → unstable change is the
 //!    entry, the next unstable → stable change the exit; each is refined by
 //!    [`BISECTION_STEPS`] bisections (η accuracy (top − bottom) / steps / 2^steps ≈ 1.2e-5).
 //!    Only the first unstable interval below hover is kept.
 //! 2. The region's extent in μ̄: a scan μ̄ = 0, 0.1, …, [`MU_BAR_SCAN_MAX`] of the minimum over
 //!    η of the stability indicator (scan, then golden-section refinement), then bisection of
 //!    that minimum's sign for the μ̄ where the region closes.
-//! 3. [`BOUNDARY_NODES`] nodes uniform in μ̄ ∈ [0, closes_at] hold (η_entry, η_exit); between
-//!    nodes the boundary is interpolated linearly. At the last node the region has shrunk to
-//!    the point where it closes.
+//! 3. [`BOUNDARY_NODES`] nodes in μ̄ ∈ [0, closes_at], at the fractions [`NODE_FRACTIONS`]
+//!    (dense toward the closing point), hold (η_entry, η_exit); between nodes the boundary is
+//!    interpolated linearly. At the last node the region has shrunk to the point where it
+//!    closes.
 
 use crate::inflow::InflowModel;
 use crate::inflow::{FlightPoint, RootChoice};
@@ -22,6 +24,49 @@ use crate::stability::heave_factors;
 
 /// Nodes in μ̄ of each boundary table.
 pub const BOUNDARY_NODES: usize = 12;
+
+/// Where a table's nodes sit, as fractions of its μ̄ range: F(x) = x^(3/2) (5 − 3x) / 2 at
+/// x = i/(N − 1), the regularised incomplete beta function I_x(3/2, 2). The nodes crowd toward
+/// μ̄ = 0, where the exit edge bends from its flat start (the boundary is even in μ̄) into its
+/// slope, and toward the closing point, where the edges turn vertical; uniform nodes cut both
+/// corners by up to 0.05 in η. Of the beta family this one holds the interpolation error
+/// lowest over the rotors of tests/table_accuracy.rs (errors: docs/model-and-calibration.md,
+/// "Boundary tables").
+pub const NODE_FRACTIONS: [f32; BOUNDARY_NODES] = node_fractions();
+
+const fn node_fractions() -> [f32; BOUNDARY_NODES] {
+    let mut f = [0.0f32; BOUNDARY_NODES];
+    let mut i = 1;
+    while i < BOUNDARY_NODES - 1 {
+        let x = i as f64 / (BOUNDARY_NODES - 1) as f64;
+        f[i] = (x * const_sqrt(x) * (5.0 - 3.0 * x) / 2.0) as f32;
+        i += 1;
+    }
+    f[BOUNDARY_NODES - 1] = 1.0;
+    f
+}
+
+/// √x for x ∈ (0, 1] by Newton's method from 1 (converged to f64 rounding in 8 steps).
+const fn const_sqrt(x: f64) -> f64 {
+    let mut r = 1.0;
+    let mut k = 0;
+    while k < 8 {
+        r = 0.5 * (r + x / r);
+        k += 1;
+    }
+    r
+}
+
+/// 1 / (NODE_FRACTIONS[i + 1] − NODE_FRACTIONS[i]).
+const INVERSE_WIDTHS: [f32; BOUNDARY_NODES - 1] = {
+    let mut w = [0.0f32; BOUNDARY_NODES - 1];
+    let mut i = 0;
+    while i < BOUNDARY_NODES - 1 {
+        w[i] = 1.0 / (NODE_FRACTIONS[i + 1] - NODE_FRACTIONS[i]);
+        i += 1;
+    }
+    w
+};
 /// Top of the η scan (climb), V_z / V_h.
 pub const ETA_TOP: f32 = 0.5;
 /// Bottom of the η scan (fast descent).
@@ -40,7 +85,7 @@ const GOLDEN_STEPS: usize = 12;
 /// The stability indicator g = (1 + ν_η) / D: heave is unstable (Z_w > 0) exactly where g < 0
 /// (M7). Returns (g, ν) so that callers can continue the root.
 fn indicator<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, eta: f32, mu_bar: f32, prev_nu: f32) -> (f32, f32) {
-    let choice = RootChoice::Near(prev_nu);
+    let choice = RootChoice::StableNear(prev_nu);
     let s = model.solve(FlightPoint { eta, mu_bar, ct }, choice);
     let (a, d) = heave_factors(sigma_a, ct, &s);
     (a / d, s.nu)
@@ -109,22 +154,34 @@ pub fn crossing<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32) -
         }
     }
     let mid = 0.5 * (a + b);
-    let g_mid = indicator(model, sigma_a, ct, mid, mu_bar, nu_at_min).0;
+    let (g_mid, nu_mid) = indicator(model, sigma_a, ct, mid, mu_bar, nu_at_min);
     if g_mid < g_min {
         g_min = g_mid;
         eta_min = mid;
+        nu_at_min = nu_mid;
+    }
+    // An unstable interval narrower than the scan step lies between two stable samples (near
+    // the closing point): its edges are on either side of the minimum, within a step of it.
+    if g_min < 0.0 && entry.is_nan() {
+        entry = bisect(model, sigma_a, ct, mu_bar, eta_min, eta_min + h, nu_at_min);
+        exit = bisect(model, sigma_a, ct, mu_bar, eta_min, eta_min - h, nu_at_min);
     }
     Crossing { eta_entry: entry, eta_exit: exit, min_indicator: g_min, eta_at_min: eta_min }
 }
 
-/// Bisection of the indicator's sign change between η = `hi` (sign of g(hi)) and `lo`.
-fn bisect<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32, hi: f32, lo: f32, nu_hint: f32) -> f32 {
-    let s_hi = indicator(model, sigma_a, ct, hi, mu_bar, nu_hint).0 < 0.0;
-    let (mut a, mut b) = (hi, lo);
+/// Bisection of the indicator's sign change between η = `from` and `to`.
+fn bisect<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32, from: f32, to: f32, nu_hint: f32) -> f32 {
+    let (g_from, nu_from) = indicator(model, sigma_a, ct, from, mu_bar, nu_hint);
+    let s_from = g_from < 0.0;
+    // The root is continued from the `from` end as the bracket closes in: each midpoint on that
+    // side of the change passes its root on, so the branch the scan followed stays the one
+    // bisected (a fold inside the step does not make a midpoint pick another root).
+    let (mut a, mut b, mut nu_a) = (from, to, nu_from);
     for _ in 0..BISECTION_STEPS {
         let m = 0.5 * (a + b);
-        if (indicator(model, sigma_a, ct, m, mu_bar, nu_hint).0 < 0.0) == s_hi {
-            a = m;
+        let (g, nu) = indicator(model, sigma_a, ct, m, mu_bar, nu_a);
+        if (g < 0.0) == s_from {
+            (a, nu_a) = (m, nu);
         } else {
             b = m;
         }
@@ -193,8 +250,7 @@ impl RegionTable {
         };
         let mut t = RegionTable { mu_bar_max, closes, empty: false, ..RegionTable::EMPTY };
         for i in 0..BOUNDARY_NODES {
-            let mu = mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
-            let c = crossing(model, sigma_a, ct, mu);
+            let c = crossing(model, sigma_a, ct, t.node_mu_bar(i));
             let (entry, exit) = if c.has_region() && !c.eta_entry.is_nan() && !(closes && i == BOUNDARY_NODES - 1) {
                 (c.eta_entry, c.eta_exit)
             } else {
@@ -206,21 +262,29 @@ impl RegionTable {
         t
     }
 
-    /// The node values interpolated linearly at |μ̄| (clamped to the last node; NaN → node 0).
+    /// μ̄ of node `i` (the last node for a larger `i`).
+    pub fn node_mu_bar(&self, i: usize) -> f32 {
+        self.mu_bar_max * NODE_FRACTIONS[i.min(BOUNDARY_NODES - 1)]
+    }
+
+    /// The node interval [i, i + 1] that holds the fraction `u` of the μ̄ range (clamped to the
+    /// first and last interval; NaN → 0), found by comparing with every node: fixed cost.
+    fn segment(u: f32) -> usize {
+        let mut i = 0;
+        for f in &NODE_FRACTIONS[1..BOUNDARY_NODES - 1] {
+            i += usize::from(*f <= u);
+        }
+        i
+    }
+
+    /// The node values interpolated linearly at |μ̄| (clamped to the last node; NaN → NaN).
     /// Fixed cost.
     fn lerp(&self, mu: f32) -> (f32, f32) {
-        let last = (BOUNDARY_NODES - 1) as f32;
-        let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max * last } else { 0.0 };
-        let u = if u > last { last } else { u };
-        // u ≥ 0, so truncation is the floor; `as` saturates (NaN → 0): the index stays in
-        // range. (No `floorf`: its cost depends on the value.)
-        let i = u as usize;
-        let i = if i >= BOUNDARY_NODES - 1 { BOUNDARY_NODES - 2 } else { i };
-        let f = u - i as f32;
-        let lerp = |a: &[f32; BOUNDARY_NODES]| {
-            let (p, q) = (a.get(i).copied().unwrap_or(0.0), a.get(i + 1).copied().unwrap_or(0.0));
-            p + (q - p) * f
-        };
+        let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max } else { 0.0 };
+        let u = if u > 1.0 { 1.0 } else { u };
+        let i = Self::segment(u).min(BOUNDARY_NODES - 2);
+        let f = (u - NODE_FRACTIONS[i]) * INVERSE_WIDTHS[i];
+        let lerp = |a: &[f32; BOUNDARY_NODES]| a[i] + (a[i + 1] - a[i]) * f;
         (lerp(&self.eta_entry), lerp(&self.eta_exit))
     }
 
@@ -246,8 +310,8 @@ impl RegionTable {
         let closes = old.closes && inner.closes;
         let mu_bar_max = if closes { old.mu_bar_max.max(inner.mu_bar_max) } else { MU_BAR_SCAN_MAX };
         *self = RegionTable { mu_bar_max, closes, empty: false, ..RegionTable::EMPTY };
-        for i in 0..BOUNDARY_NODES {
-            let mu = mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32;
+        for (i, fraction) in NODE_FRACTIONS.iter().enumerate() {
+            let mu = mu_bar_max * fraction;
             // On an unchanged range the own nodes are taken as they are (no re-interpolation).
             let same_range = mu_bar_max == old.mu_bar_max && closes == old.closes;
             let own = if same_range {
@@ -305,25 +369,17 @@ impl RegionTable {
         let interval = self.interval(mu);
         let at_mu = interval.unwrap_or((eta, eta));
         let inside = interval.is_some() & (eta < at_mu.0) & (eta > at_mu.1);
-        let h = self.mu_bar_max / (BOUNDARY_NODES - 1) as f32;
-        // First node k ≥ 1 past μ̄ (h k > μ̄) with a margin ≤ 0, i.e. not strictly inside (none:
-        // the region reaches the table's end): the nodes past μ̄ from `first`, the nodes not
-        // inside as a bit mask, the lowest bit of both. The same work at every point.
-        let last = (BOUNDARY_NODES - 1) as f32;
-        let u = if h > 0.0 { mu / h } else { last };
-        // u ≥ 0 (NaN → 0): truncation is the floor, then corrected to the exact h k > μ̄.
-        let mut first = (if u < last { u } else { last }) as usize + 1;
-        if h * (first - 1) as f32 > mu {
-            first -= 1;
-        }
-        if h * first as f32 <= mu {
-            first += 1;
-        }
+        // First node k ≥ 1 past μ̄ (μ̄_k > μ̄) with a margin ≤ 0, i.e. not strictly inside
+        // (none: the region reaches the table's end): the nodes past μ̄ from `first`, the nodes
+        // not inside as a bit mask, the lowest bit of both. The same work at every point.
+        let node_mu = |k: usize| self.mu_bar_max * NODE_FRACTIONS[k.min(BOUNDARY_NODES - 1)];
+        let mut first = 1;
         let mut outside = 0u32;
-        for i in 1..BOUNDARY_NODES {
-            let (e, x) = (self.eta_entry[i], self.eta_exit[i]);
+        for k in 1..BOUNDARY_NODES {
+            first += usize::from(node_mu(k) <= mu);
+            let (e, x) = (self.eta_entry[k], self.eta_exit[k]);
             // Non-short-circuit `&`: the same work at every node.
-            outside |= u32::from(!((e > eta) & (x < eta))) << i;
+            outside |= u32::from(!((e > eta) & (x < eta))) << k;
         }
         let past = outside & (u32::MAX << first.min(BOUNDARY_NODES));
         let k = if past == 0 { BOUNDARY_NODES } else { past.trailing_zeros() as usize };
@@ -331,8 +387,8 @@ impl RegionTable {
         // k ∈ [1, N − 1]; the `get`s cannot miss (they keep the path free of panics).
         let k = if found { k } else { BOUNDARY_NODES - 1 };
         let node = |a: &[f32; BOUNDARY_NODES], j: usize| a.get(j).copied().unwrap_or(f32::NAN);
-        let m1 = h * k as f32;
-        let node_before = h * k.saturating_sub(1) as f32;
+        let m1 = node_mu(k);
+        let node_before = node_mu(k.saturating_sub(1));
         // Margins at the segment's start m0 (positive when inside, by the choice of k) and at m1.
         let (m0, (entry0, exit0)) = if node_before > mu {
             (node_before, (node(&self.eta_entry, k.saturating_sub(1)), node(&self.eta_exit, k.saturating_sub(1))))
@@ -366,4 +422,22 @@ pub struct RegionPosition {
     /// Smallest μ̄ ≥ the point's at which η is outside (the point's μ̄ when outside); None
     /// inside a region that is still open at the table's end.
     pub mu_bar_to_leave: Option<f32>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The const evaluation against the closed form in f64 (std's square root): equal to f32
+    /// rounding (one unit in the last place, 1.2e-7), ascending, from 0 to 1.
+    #[test]
+    fn node_fractions_are_the_incomplete_beta() {
+        for (i, f) in NODE_FRACTIONS.iter().enumerate() {
+            let x = i as f64 / (BOUNDARY_NODES - 1) as f64;
+            let exact = x.powf(1.5) * (5.0 - 3.0 * x) / 2.0;
+            assert!((f64::from(*f) - exact).abs() <= 1.2e-7, "node {i}: {f} against {exact}");
+        }
+        assert!(NODE_FRACTIONS.windows(2).all(|w| w[0] < w[1]));
+        assert_eq!((NODE_FRACTIONS[0], NODE_FRACTIONS[BOUNDARY_NODES - 1]), (0.0, 1.0));
+    }
 }

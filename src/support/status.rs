@@ -15,14 +15,17 @@ bitflags::bitflags! {
         /// An input was outside its accepted range and was clamped to it (ranges in
         /// [`crate::support::limits`]); the outputs are those of the clamped point.
         const INPUT_CLAMPED = 1 << 1;
-        /// The ring equation (M3) has more than one root here (the turbulent-wake hysteresis);
-        /// the root returned is the one chosen by [`crate::inflow::RootChoice`].
+        /// The ring equation (M3) has more than one root here (the turbulent-wake hysteresis),
+        /// or a pair closer than the solver's scan resolves could not be excluded (no pair is
+        /// missed); the root returned is the one chosen by [`crate::inflow::RootChoice`].
         const ROOT_NOT_UNIQUE = 1 << 2;
         /// A ring lay outside the tabulated domain; the far-field (|p|⁻³) scaling was used.
         const TABLE_DOMAIN_LEFT = 1 << 3;
         /// A solver reached its iteration bound before its tolerance (the RVM and (P13)
         /// solvers: never seen on the proven grid; the last iterate, still inside the root's
-        /// bracket, is returned). The blade-element rotor also sets it when its three-state
+        /// bracket, is returned). The monitor's tracking sets it when a ring count's steps
+        /// have been confined to a bracket for more than
+        /// [`crate::inflow::rvm::StepGuard::MAX_BRACKETED_STEPS`] steps without settling. The blade-element rotor also sets it when its three-state
         /// fixed point did not settle or the C_T bisection ended on a jump of the element
         /// thrust (`bemt`).
         const NOT_CONVERGED = 1 << 4;
@@ -35,6 +38,11 @@ bitflags::bitflags! {
         /// ([`crate::stability::boundary::MU_BAR_SCAN_MAX`]): no forward speed within the
         /// table leaves it.
         const REGION_OPEN = 1 << 6;
+        /// The inflow criteria are from an earlier sample's point (staggered tracking) that
+        /// differs from this sample's enough to matter: ν there and here differ by more than
+        /// [`crate::monitor::tracker::STALE_NU`] by the slopes, or η, μ̄ or C_T changed by more
+        /// than the other bounds there. The verdict and margins are this sample's regardless.
+        const STALE = 1 << 7;
     }
 }
 

@@ -104,11 +104,7 @@ fn table_out(rings: u8, t: &RegionTable, compute_ms: f64) -> BoundaryOut {
         Vec::new()
     } else {
         (0..BOUNDARY_NODES)
-            .map(|i| PointOut {
-                mu_bar: t.mu_bar_max * i as f32 / (BOUNDARY_NODES - 1) as f32,
-                eta_entry: t.eta_entry[i],
-                eta_exit: t.eta_exit[i],
-            })
+            .map(|i| PointOut { mu_bar: t.node_mu_bar(i), eta_entry: t.eta_entry[i], eta_exit: t.eta_exit[i] })
             .collect()
     };
     BoundaryOut {

@@ -8,6 +8,7 @@
 
 use clap::ValueEnum;
 use std::fmt::Write as _;
+use vrs_monitor::monitor::boundaries::{ETA_UNIT, REGION_WORDS};
 use vrs_monitor::{BoundaryTables, Rotor, RvmConstants, BOUNDARY_NODES, CT_NODES, TABLE_WORDS};
 
 /// The language of the emitted constant.
@@ -48,6 +49,17 @@ fn floats(v: &[u32]) -> String {
     v.iter().map(|w| f(f32::from_bits(*w))).collect::<Vec<_>>().join(", ")
 }
 
+/// The η of one half of the node words (low: entry, high: exit), to the stored resolution.
+fn etas(v: &[u32], high: bool) -> String {
+    v.iter()
+        .map(|w| {
+            let code = if high { (w >> 16) as u16 } else { *w as u16 };
+            format!("{:.5}", f32::from(code as i16) * ETA_UNIT)
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The file: provenance header, then the constant `name`, one commented group of words per
 /// field group of the layout.
 pub fn emit(lang: Language, name: &str, t: &BoundaryTables, provenance: &[(&str, String)]) -> String {
@@ -57,8 +69,9 @@ pub fn emit(lang: Language, name: &str, t: &BoundaryTables, provenance: &[(&str,
     }
     writeln!(s, "// CRC-32 (IEEE) of the contents: {:#010x}", t.stored_crc32()).ok();
     let w = t.words();
-    let region = 2 + 2 * BOUNDARY_NODES;
-    let (rotor_at, constants_at, ct_at, regions_at) = (4, 10, 17, 25);
+    let region = REGION_WORDS;
+    let (rotor_at, constants_at, ct_at) = (4, 10, 17);
+    let regions_at = ct_at + CT_NODES;
     // (comment, words) groups in layout order.
     let mut groups: Vec<(String, &[u32])> = vec![
         (
@@ -100,11 +113,11 @@ pub fn emit(lang: Language, name: &str, t: &BoundaryTables, provenance: &[(&str,
             };
             groups.push((
                 format!(
-                    "{label} at C_T {}: mu_bar_max {}, {flags}; eta_entry {}; eta_exit {}",
+                    "{label} at C_T {}: mu_bar_max {}, {flags}; (entry, exit) per mu_bar node, eta_entry {}; eta_exit {}",
                     f(*c),
                     f(f32::from_bits(r[0])),
-                    floats(&r[2..2 + BOUNDARY_NODES]),
-                    floats(&r[2 + BOUNDARY_NODES..])
+                    etas(&r[2..2 + BOUNDARY_NODES], false),
+                    etas(&r[2..2 + BOUNDARY_NODES], true)
                 ),
                 r,
             ));
