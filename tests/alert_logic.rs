@@ -1,8 +1,9 @@
 //! The alert logic ([`vrs_monitor::monitor::alert`]) against its documented rules, on random sequences
 //! of raw levels (alternations, runs, isolated and long unusable stretches) and time steps
 //! (valid, zero, NaN, infinite). The reference below restates the rules sample by sample:
-//! it finds each run's first sample by scanning back through the history, and sums the time
-//! in integer microseconds, so it shares no state machine with the code under test.
+//! at each sample it recomputes each threshold's evidence from the history since that
+//! threshold last changed (or the state became known), in integer microseconds, so it shares
+//! no state machine with the code under test.
 
 use proptest::prelude::*;
 use vrs_monitor::monitor::alert::{AlertLevel, AlertLogic, Hysteresis};
@@ -33,37 +34,51 @@ fn reference(h: &Hysteresis, seq: &[(f32, Option<AlertLevel>)]) -> Vec<(AlertLev
     }
     let above = |l: AlertLevel, k: usize| if k == 0 { l != AlertLevel::Clear } else { l == AlertLevel::Warning };
     let mut out = Vec::new();
-    // Shown state of both thresholds, None when unknown; the sample where it became known.
+    // Shown state of both thresholds, None when unknown; per threshold the first sample after
+    // it last changed or became known.
     let mut shown: Option<[bool; 2]> = None;
-    let mut known_since = 0usize;
+    let mut since = [0usize; 2];
     let mut last_usable: Option<usize> = None;
+    // Rule 2: the evidence for the state not shown (`a`) at sample n, from the history since
+    // `from`: a run starts at 0 at a usable sample in `a`, grows by each later sample's dt in
+    // `a` or unusable, shrinks by each in the shown state and ends at zero.
+    let evidence = |k: usize, a: bool, from: usize, n: usize| -> Option<i64> {
+        let mut e: Option<i64> = None;
+        for i in from..=n {
+            let dt = if i == 0 { 0 } else { t[i] - t[i - 1] };
+            e = match seq[i].1 {
+                Some(l) if above(l, k) == a => Some(e.map_or(0, |e| e + dt)),
+                Some(_) => e.filter(|&e| e > dt).map(|e| e - dt),
+                None => e.map(|e| e + dt),
+            };
+        }
+        e
+    };
     for (n, &(_, raw)) in seq.iter().enumerate() {
         match raw {
             Some(l) => {
                 match shown.as_mut() {
                     None => {
                         shown = Some([above(l, 0), above(l, 1)]);
-                        known_since = n;
+                        since = [n + 1; 2];
                     }
                     Some(s) => {
-                        for (k, state) in s.iter_mut().enumerate() {
+                        // Warning first; Caution does not lower while Warning is shown (rule 1).
+                        for k in [1, 0] {
                             let a = above(l, k);
-                            if a == *state {
+                            if a == s[k] {
                                 continue;
                             }
-                            // First sample of the run: back over usable samples in the new state.
-                            let mut j = n;
-                            for i in (known_since..n).rev() {
-                                match seq[i].1 {
-                                    Some(li) if above(li, k) == a => j = i,
-                                    Some(_) => break,
-                                    None => {}
-                                }
-                            }
                             let wait = if a { entry } else { exit };
-                            if !clock[n] || t[n] - t[j] >= wait {
-                                *state = a;
+                            let blocked = k == 0 && !a && s[1];
+                            if (!clock[n] || evidence(k, a, since[k], n).is_some_and(|e| e >= wait)) && !blocked {
+                                s[k] = a;
+                                since[k] = n + 1;
                             }
+                        }
+                        if s[1] && !s[0] {
+                            s[0] = true;
+                            since[0] = n + 1;
                         }
                     }
                 }
@@ -81,8 +96,8 @@ fn reference(h: &Hysteresis, seq: &[(f32, Option<AlertLevel>)]) -> Vec<(AlertLev
                 ));
             }
             None => {
-                let since = last_usable.map(|u| t[n] - t[u]);
-                if !clock[n] || since.is_none_or(|s| s > hold) {
+                let idle = last_usable.map(|u| t[n] - t[u]);
+                if !clock[n] || idle.is_none_or(|s| s > hold) {
                     shown = None;
                 }
                 out.push(match shown {
@@ -92,7 +107,7 @@ fn reference(h: &Hysteresis, seq: &[(f32, Option<AlertLevel>)]) -> Vec<(AlertLev
                 });
                 if shown.is_none() {
                     // A run cannot reach back past a forgotten state.
-                    known_since = n + 1;
+                    since = [n + 1; 2];
                 }
             }
         }

@@ -197,13 +197,14 @@ fn time_to_warning_predicts_the_onset() {
 }
 
 /// Hysteresis: crossing into Warning and back faster than the entry time shows no change;
-/// a slow crossing switches after the configured time (to one sample).
+/// a slow crossing switches after the configured time (to one sample). The rules on the raw
+/// levels the samples place: without the velocity filter.
 #[test]
 fn hysteresis_prevents_chatter_and_switches_after_the_configured_time() {
     let cfg = MonitorConfig::DAUPHIN;
     let dt = 0.05;
     let (clear, warning) = (at(0.0, 0.0), at(0.0, -0.9));
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     assert_eq!(m.update(dt, &clear).level, AlertLevel::Clear);
     // Fast chatter: 0.5 s in, 0.5 s out, for 20 s (entry time 1 s).
     let mut switched = 0;
@@ -440,4 +441,31 @@ fn tracking_recovers_from_a_thrust_step() {
         }
         report::report("monitor", &format!("thrust step 1 → 1.5 g, {tracking:?}: criteria settled after {n} samples"));
     }
+}
+
+/// The velocity filter (`MonitorConfig::velocity_filter_s`) is the first-order low-pass it says:
+/// a step of V_z from hover to −8 m/s gives, k samples after it, −8 (1 − (τ / (τ + dt))^k), the
+/// closed form of y ← y + dt / (τ + dt) (x − y), to f32 rounding over 100 steps (1e-5 m/s); with
+/// τ = 0 the samples pass unfiltered; the first sample starts it at its own value.
+#[test]
+fn velocity_filter_is_the_first_order_low_pass() {
+    let dt = 0.02f32;
+    for tau in [0.0f32, 0.5] {
+        let mut m = monitors::monitor(MonitorConfig { velocity_filter_s: tau, ..MonitorConfig::DAUPHIN });
+        let vh = MonitorConfig::DAUPHIN.rotor.hover_induced_velocity_m_s(3500.0 * G, 1.225);
+        let first = m.update(dt, &at(0.0, -0.3));
+        assert!((first.eta - -0.3).abs() < 1e-6, "the first sample starts the filter: {}", first.eta);
+        m.update(dt, &at(0.0, 0.0));
+        let a = if tau > 0.0 { f64::from(dt) / f64::from(tau + dt) } else { 1.0 };
+        let mut y = -0.3 * f64::from(vh) * (1.0 - a); // after the hover sample
+        for k in 1..=100 {
+            let o = m.update(dt, &at(0.0, -8.0 / vh));
+            y += a * (-8.0 - y);
+            let got = f64::from(o.eta * o.v_h_m_s);
+            assert!((got - y).abs() < 1e-5, "tau {tau}, sample {k}: V_z {got} against {y}");
+        }
+    }
+    let bad = MonitorConfig { velocity_filter_s: 6.0, ..MonitorConfig::DAUPHIN };
+    let e = vrs_monitor::Monitor::new(bad, monitors::tables(&MonitorConfig::DAUPHIN)).unwrap_err();
+    assert!(e.to_string().contains("velocity_filter_s"), "{e}");
 }

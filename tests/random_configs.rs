@@ -143,7 +143,7 @@ fn warning_lies_inside_caution() {
             for i in 0..BOUNDARY_NODES {
                 let mu = k.node_mu_bar(i);
                 if let Some((e2, x2)) = w.interval(mu) {
-                    let n = (k.eta_entry[i], k.eta_exit[i]);
+                    let n = k.node(i);
                     prop_assert!(
                         n.0 >= e2 && n.1 <= x2,
                         "C_T node {node}, node {i} mu_bar {mu}: N=2 ({e2}, {x2}), caution {n:?}"

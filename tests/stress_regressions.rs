@@ -1,6 +1,7 @@
 //! Each defect an independent stress test reported, as a named test with its reproducer. The alert-logic rules the tests check are those of docs/monitor.md ("Alert rules")
-//! (per-threshold hysteresis, persistence counted from the first sample of the new state in
-//! whole microseconds, unusable samples transparent within the hold, holds bounded).
+//! (per-threshold hysteresis, persistence as evidence counted from the first sample of the new
+//! state in whole microseconds, unusable samples transparent within the hold, holds bounded),
+//! on the raw levels the samples place: those tests use monitors without the velocity filter.
 
 use monitors::dauphin;
 use vrs_monitor::inflow::models::{Leishman, Model};
@@ -18,7 +19,7 @@ mod reference_model;
 /// A Dauphin monitor with 5 s entry and exit times.
 fn slow_dauphin() -> Monitor<'static> {
     let h = Hysteresis { entry_s: 5.0, exit_s: 5.0, invalid_hold_s: 1.0 };
-    monitors::monitor(MonitorConfig { hysteresis: h, ..MonitorConfig::DAUPHIN })
+    monitors::monitor(MonitorConfig { hysteresis: h, velocity_filter_s: 0.0, ..MonitorConfig::DAUPHIN })
 }
 
 fn vz(v: f32, vx: f32) -> Inputs {
@@ -44,7 +45,7 @@ fn eta(e: f32) -> Inputs {
 /// for 10 s.
 #[test]
 fn alternating_warning_and_caution_escalates_to_caution() {
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     let vh = MonitorConfig::DAUPHIN.rotor.hover_induced_velocity_m_s(3500.0 * G, 1.225);
     let (entry, _) = m.boundaries().warning.interval(0.0).expect("a Warning region at V_x = 0");
     let (warning_vz, caution_vz) = (entry * vh - 0.12, entry * vh + 0.12);
@@ -66,7 +67,7 @@ fn alternating_warning_and_caution_escalates_to_caution() {
 /// sample: the glitches neither restart nor freeze the Warning's persistence.
 #[test]
 fn glitches_do_not_block_escalation() {
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     m.update(0.02, &eta(0.0));
     for _ in 0..60 {
         m.update(0.02, &eta(-0.35));
@@ -90,7 +91,7 @@ fn glitches_do_not_block_escalation() {
 /// Defect 2b: Warning shown, then hover with a NaN every 25th sample: Clear after exit_s.
 #[test]
 fn glitches_do_not_block_deescalation() {
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     m.update(0.02, &eta(-0.9));
     assert_eq!(m.level(), AlertLevel::Warning);
     let mut first_clear = None;
@@ -112,7 +113,7 @@ fn glitches_do_not_block_deescalation() {
 /// must not end the pending time (Caution shows 1 s after the first Caution sample, not at once).
 #[test]
 fn one_unusable_sample_does_not_bypass_the_entry_time() {
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     assert_eq!(m.update(0.02, &eta(0.0)).level, AlertLevel::Clear);
     assert_eq!(m.update(0.02, &eta(-0.35)).level, AlertLevel::Clear);
     let mut bad = eta(-0.35);
@@ -131,7 +132,7 @@ fn one_unusable_sample_does_not_bypass_the_entry_time() {
 /// Defect 3: a hold ends even when the unusable samples also carry an invalid dt.
 #[test]
 fn a_hold_ends_when_dt_is_also_invalid() {
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     m.update(0.02, &eta(-0.9));
     assert_eq!(m.level(), AlertLevel::Warning);
     let mut bad = eta(-0.9);
@@ -147,7 +148,7 @@ fn a_hold_ends_when_dt_is_also_invalid() {
     // The invalid dt carries the last valid one (0.02 s): 1 s of hold = 50 samples.
     assert_eq!(holding, 50);
     // Without any valid dt since start there is no clock: nothing is held.
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     m.update(0.0, &eta(-0.9));
     assert_eq!(m.level(), AlertLevel::Warning);
     let mut bad = eta(-0.9);
@@ -165,7 +166,7 @@ fn a_hold_ends_when_dt_is_also_invalid() {
 /// carries the last valid dt and is flagged.
 #[test]
 fn an_invalid_dt_carries_the_last_valid_one() {
-    let mut m = dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     m.update(0.02, &eta(0.0));
     let mut first = None;
     for k in 0..200 {
@@ -316,13 +317,7 @@ fn a_model_unstable_at_hover_is_refused() {
 fn an_open_region_reports_no_exit_speed() {
     // A table that does not close within the search (as Leishman's did: it ignores μ̄).
     use vrs_monitor::stability::boundary::{RegionTable, MU_BAR_SCAN_MAX};
-    let t = RegionTable {
-        mu_bar_max: MU_BAR_SCAN_MAX,
-        closes: false,
-        empty: false,
-        eta_entry: [-0.4; BOUNDARY_NODES],
-        eta_exit: [-1.5; BOUNDARY_NODES],
-    };
+    let t = RegionTable::from_nodes(MU_BAR_SCAN_MAX, false, &[(-0.4, -1.5); BOUNDARY_NODES]);
     for mu in [0.0, 1.0, 2.9, 3.0, 50.0] {
         let p = t.position(mu, -1.0);
         assert!(p.inside, "mu_bar {mu}");

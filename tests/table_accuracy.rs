@@ -126,7 +126,8 @@ fn score(table: &RegionTable, ms: &[&RingVortexModel], sa: f32, ct: f32) -> Wors
     let mut tabled: Vec<(f32, f32, f32)> =
         (0..n).map(grid).filter_map(|mu| table.interval(mu).map(|(e, x)| (mu, e, x))).collect();
     let last = BOUNDARY_NODES - 1;
-    tabled.push((table.mu_bar_max, table.eta_entry[last], table.eta_exit[last]));
+    let (e, x) = table.node(last);
+    tabled.push((table.mu_bar_max, e, x));
     for edge in 0..2 {
         let of = |v: &(f32, f32, f32)| if edge == 0 { v.1 } else { v.2 };
         // Distance from η = x to the curve through the points of `v` within the closing budget

@@ -33,7 +33,7 @@
  * Bytes of [`VrsMonitor`] (the C test checks `sizeof(VrsMonitor)`): the monitor's state and
  * the init's mark.
  */
-#define VRS_MONITOR_SIZE 472
+#define VRS_MONITOR_SIZE 432
 
 /**
  * Alignment of [`VrsMonitor`], bytes.
@@ -154,7 +154,7 @@
 /**
  * 64-bit words of [`VrsMonitor::storage`]: `(VRS_MONITOR_SIZE - 8) / 8`.
  */
-#define VRS_MONITOR_STORAGE_WORDS 58
+#define VRS_MONITOR_STORAGE_WORDS 53
 
 /**
  * The main rotor (SI; angles in radians).
@@ -256,6 +256,10 @@ typedef struct VrsConfig {
    * Longest hold of a level over unusable samples, s (0 ..= 10).
    */
   float invalid_hold_s;
+  /**
+   * Time constant of the low-pass filter on V_x and V_z, s (0 ..= 5; 0: none).
+   */
+  float velocity_filter_s;
   /**
    * Time constant of the dV_z/dt filter, s (0.05 ..= 10).
    */

@@ -34,7 +34,7 @@ pub const VRS_ABI_VERSION: u32 = 1;
 
 /// Bytes of [`VrsMonitor`] (the C test checks `sizeof(VrsMonitor)`): the monitor's state and
 /// the init's mark.
-pub const VRS_MONITOR_SIZE: usize = 472;
+pub const VRS_MONITOR_SIZE: usize = 432;
 /// Alignment of [`VrsMonitor`], bytes.
 pub const VRS_MONITOR_ALIGN: usize = 8;
 /// 32-bit words of [`VrsBoundaryTables`] (layout: `vrs_monitor::BoundaryTables`).
@@ -104,7 +104,7 @@ pub struct VrsMonitor {
 }
 
 /// 64-bit words of [`VrsMonitor::storage`]: `(VRS_MONITOR_SIZE - 8) / 8`.
-pub const VRS_MONITOR_STORAGE_WORDS: usize = 58;
+pub const VRS_MONITOR_STORAGE_WORDS: usize = 53;
 const _: () = assert!(8 + 8 * VRS_MONITOR_STORAGE_WORDS == VRS_MONITOR_SIZE);
 
 const MAGIC: u64 = 0x5652_534D_4F4E_0000 | VRS_ABI_VERSION as u64; // "VRSMON", ABI version
@@ -183,6 +183,8 @@ pub struct VrsConfig {
     pub exit_s: f32,
     /// Longest hold of a level over unusable samples, s (0 ..= 10).
     pub invalid_hold_s: f32,
+    /// Time constant of the low-pass filter on V_x and V_z, s (0 ..= 5; 0: none).
+    pub velocity_filter_s: f32,
     /// Time constant of the dV_z/dt filter, s (0.05 ..= 10).
     pub accel_filter_s: f32,
     /// Operating envelope: lowest and highest mass, kg.
@@ -396,6 +398,7 @@ fn config(c: &VrsConfig) -> Result<MonitorConfig, (u32, VrsInitError)> {
         nominal_mass_kg: c.nominal_mass_kg,
         nominal_density_kg_m3: c.nominal_density_kg_m3,
         hysteresis: Hysteresis { entry_s: c.entry_s, exit_s: c.exit_s, invalid_hold_s: c.invalid_hold_s },
+        velocity_filter_s: c.velocity_filter_s,
         accel_filter_s: c.accel_filter_s,
         operating: OperatingRange {
             mass_kg: (c.mass_kg[0], c.mass_kg[1]),
@@ -445,6 +448,7 @@ pub extern "C" fn vrs_config_dauphin() -> VrsConfig {
         entry_s: d.hysteresis.entry_s,
         exit_s: d.hysteresis.exit_s,
         invalid_hold_s: d.hysteresis.invalid_hold_s,
+        velocity_filter_s: d.velocity_filter_s,
         accel_filter_s: d.accel_filter_s,
         mass_kg: [o.mass_kg.0, o.mass_kg.1],
         density_kg_m3: [o.density_kg_m3.0, o.density_kg_m3.1],

@@ -11,8 +11,8 @@ mod science;
 mod tooling;
 
 use science::{
-    bemt_boundary, boundary_cmd, calibrate, closure_study, curve, dauphin, inflow, kring, power, profile, replay,
-    report, scatter, sensitivity, simulate, validate,
+    bemt_boundary, boundary_cmd, calibrate, closure_study, curve, dauphin, inflow, kring, noise_study, power, profile,
+    replay, report, scatter, sensitivity, simulate, validate,
 };
 use tooling::{c_abi, callgrind, grid_dump, target_bench};
 
@@ -65,6 +65,8 @@ enum Command {
     Sensitivity(sensitivity::Args),
     /// Write a synthetic descent profile in the replay format.
     Profile(profile::Args),
+    /// The alert under sensor noise: detection delay, chatter and false alerts per scenario.
+    NoiseStudy(noise_study::Args),
     /// Stream a descent profile (CSV) through the monitor; bad rows are listed, good rows kept.
     Replay(replay::Args),
     /// Every model against wind-tunnel data (RMS, largest error, peak), table, JSON, SVG.
@@ -124,6 +126,7 @@ fn main() -> ExitCode {
         Command::Validate(a) => validate::run(&a),
         Command::Replay(_) | Command::TargetBench(_) | Command::CReplay(_) => Ok(()),
         Command::Profile(a) => profile::run(&a),
+        Command::NoiseStudy(a) => noise_study::run(&a),
         Command::Dauphin(a) => dauphin::run(&a),
         Command::Report(a) => report::run(&a),
         Command::Simulate(a) => simulate::run(&a),

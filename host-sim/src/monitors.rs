@@ -34,9 +34,18 @@ pub fn rvm(config: MonitorConfig) -> Result<Monitor<'static>, String> {
 
 /// The monitor of `model` for `rotor`: the RVM's ([`rvm`]) or a comparison model's.
 pub fn for_model(rotor: &RotorPreset, model: &Model) -> Result<Monitor<'static>, String> {
+    for_model_with(rotor, model, |c| c)
+}
+
+/// [`for_model`] with the configuration edited by `edit` (the rotor's, then `edit`).
+pub fn for_model_with(
+    rotor: &RotorPreset,
+    model: &Model,
+    edit: impl Fn(MonitorConfig) -> MonitorConfig,
+) -> Result<Monitor<'static>, String> {
     match model.rvm() {
-        Some(c) => rvm(rotor.monitor_config(*c)),
-        None => Monitor::with_comparison_model(rotor.monitor_config(RvmConstants::CALIBRATED), *model)
+        Some(c) => rvm(edit(rotor.monitor_config(*c))),
+        None => Monitor::with_comparison_model(edit(rotor.monitor_config(RvmConstants::CALIBRATED)), *model)
             .map_err(|e| format!("monitor configuration: {e}")),
     }
 }

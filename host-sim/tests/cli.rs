@@ -267,7 +267,9 @@ fn replay_reports_bad_rows_and_keeps_good_ones() {
 
 /// The stress test's defect 1 through the CLI: V_z held at −5.5 and −6.3 m/s alternately every 0.5 s
 /// at V_x = 2.74 m/s (raw Caution and Warning, never Clear) for 55 s: Caution must show 1 s
-/// after the first row (main showed Clear throughout), and Warning never persisted 1 s.
+/// after the first row (main showed Clear throughout), and Warning never persisted 1 s. The
+/// alert rules on the raw levels the rows place: without the velocity filter
+/// (`--velocity-filter-s 0`), which would average the alternation.
 #[test]
 fn replay_alternating_caution_and_warning_shows_caution() {
     let dir = std::env::temp_dir().join(format!("host-sim-alternate-{}", std::process::id()));
@@ -282,7 +284,8 @@ fn replay_alternating_caution_and_warning_shows_caution() {
     }
     std::fs::write(&input, rows.join("\n") + "\n").unwrap();
     let output = dir.join("out.csv");
-    let (ok, _, err) = host_sim(&["replay", input.to_str().unwrap(), "-o", output.to_str().unwrap()]);
+    let (ok, _, err) =
+        host_sim(&["replay", input.to_str().unwrap(), "-o", output.to_str().unwrap(), "--velocity-filter-s", "0"]);
     assert!(ok, "{err}");
     let csv = std::fs::read_to_string(&output).unwrap();
     let mut first_caution = None;
@@ -872,4 +875,26 @@ fn messages_read_well() {
     assert!(!texts.iter().any(|t| *t == "-0" || *t == "-0.0"), "a -0 tick label: {texts:?}");
     assert!(texts.contains(&"120"), "the last x tick label is missing: {texts:?}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The noise study's claims, on 20 seeds per row (the report runs 50): with white noise of
+/// σ 1.0 m/s on V_x and V_z the first Caution of every descent into the VRS comes within 1 s
+/// of the noise-free run (median), and normal flight (hover, level flight, approaches) raises
+/// no alert at any noise level.
+#[test]
+fn noise_study_meets_its_claims() {
+    let (ok, out, err) = host_sim(&["noise-study", "--seeds", "20", "--json"]);
+    assert!(ok, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 64, "8 scenarios × 2 noises × 2 levels × 2 rates");
+    for r in rows {
+        let name = format!("{} {} σ {} at {} Hz", r["scenario"], r["noise"], r["sigma_m_s"], r["rate_hz"]);
+        if r["normal"].as_bool().unwrap() {
+            assert_eq!(r["false_alerts_per_h"].as_f64(), Some(0.0), "{name}");
+        } else if r["noise"] == "white" && r["sigma_m_s"].as_f64() == Some(1.0) {
+            let median = r["caution_delay"]["median_s"].as_f64().unwrap_or(f64::INFINITY);
+            assert!(median <= 1.0, "{name}: median delay {median} s");
+        }
+    }
 }

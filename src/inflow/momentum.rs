@@ -112,6 +112,23 @@ impl MassFlowEquation {
         MassFlowEquation { eta, mu, inv_aug, a, c, hi }
     }
 
+    /// The equation with an upper bound that takes no square root, for the tracking steps:
+    /// ν_hel ≤ 1 − min(η, 0) (sqrt(η² + 4) ≤ |η| + 2) and 1/sqrt(c) ≤ 1/max(|a|, μ̄) (c ≥ a², μ̄²);
+    /// looser than [`MassFlowEquation::new`]'s, still above the root, which is what the
+    /// safeguard needs.
+    fn tracking(mass_flow: MassFlow, eta: f32, mu: f32) -> MassFlowEquation {
+        let inv_aug = match mass_flow {
+            MassFlow::Plain => 0.0,
+            MassFlow::Augmented => 1.0 / (AUGMENTATION * (1.0 + mu * mu)),
+        };
+        let a = eta * inv_aug;
+        let c = a * a + mu * mu;
+        let hel = 1.0 - crate::support::math::min(eta, 0.0);
+        let cap = 1.0 / crate::support::math::max(crate::support::math::max(libm::fabsf(a), mu), f32::MIN_POSITIVE);
+        let hi = crate::support::math::min(hel, cap);
+        MassFlowEquation { eta, mu, inv_aug, a, c, hi }
+    }
+
     /// h(ν) and h'(ν).
     fn h(&self, nu: f32) -> (f32, f32) {
         let w = nu + self.eta;
@@ -173,7 +190,7 @@ pub fn track(mass_flow: MassFlow, eta: f32, mu_bar: f32, prev: f32) -> MomentumS
 
 /// [`track`] at η and |μ̄| already checked (as [`solve_checked`]), with `STEPS` Newton steps.
 pub(crate) fn track_checked<const STEPS: u8>(mass_flow: MassFlow, eta: f32, mu: f32, prev: f32) -> MomentumSolution {
-    track_equation::<STEPS>(&MassFlowEquation::new(mass_flow, eta, mu), Status::OK, prev)
+    track_equation::<STEPS>(&MassFlowEquation::tracking(mass_flow, eta, mu), Status::OK, prev)
 }
 
 fn track_equation<const STEPS: u8>(eq: &MassFlowEquation, status: Status, prev: f32) -> MomentumSolution {

@@ -7,7 +7,12 @@ use crate::tables::lookup::Sample;
 /// (M1) Axial distance between rings per unit convection speed, in rotor radii:
 /// s = sqrt(C_T / 2) · 2π / N_b, times `spacing_factor` (1 = one ring per blade passage).
 pub fn ring_spacing(ct: f32, blades: u8, spacing_factor: f32) -> f32 {
-    crate::support::math::sqrt(0.5 * ct) * core::f32::consts::TAU / f32::from(blades) * spacing_factor
+    ring_spacing_from_root(crate::support::math::sqrt(0.5 * ct), blades, spacing_factor)
+}
+
+/// (M1) from sqrt(C_T / 2) (= V_h / ΩR, which the monitor has without a square root).
+pub fn ring_spacing_from_root(root_half_ct: f32, blades: u8, spacing_factor: f32) -> f32 {
+    root_half_ct * core::f32::consts::TAU / f32::from(blades) * spacing_factor
 }
 
 /// (P6) Vertical convection speed of the rings / V_h: ν_ver,con = ν − (ν_peak / η_peak) η,

@@ -15,7 +15,7 @@
 
 use crate::inflow::momentum::{self, MassFlow, MomentumSolution};
 use crate::inflow::params::{ParamError, RvmConfig};
-use crate::inflow::rings::{k_ring, ring_position, ring_spacing, vertical_convection};
+use crate::inflow::rings::{k_ring, ring_position, ring_spacing, ring_spacing_from_root, vertical_convection};
 use crate::inflow::MAX_RINGS;
 use crate::inflow::{
     CheckedPoint, FlightPoint, InflowModel, InflowSolution, InflowState, Iterations, Ring, RootChoice, TRACK_TOLERANCE,
@@ -261,6 +261,11 @@ impl RingVortexModel {
     /// The ring spacing s of (M1) at C_T = `ct` for this rotor and constants.
     pub fn spacing(&self, ct: f32) -> f32 {
         ring_spacing(ct, self.config.blades, self.config.constants.spacing_factor)
+    }
+
+    /// [`RingVortexModel::spacing`] from sqrt(C_T / 2).
+    pub fn spacing_from_root(&self, root_half_ct: f32) -> f32 {
+        ring_spacing_from_root(root_half_ct, self.config.blades, self.config.constants.spacing_factor)
     }
 
     /// Where a tracking step with `rings` rings starts: `prev_nu` (NaN: ν0) clamped into the

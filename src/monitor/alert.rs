@@ -8,15 +8,22 @@
 //!    state. The level shown is Warning when the Warning threshold is shown, else Caution when
 //!    the Caution threshold is, else Clear. A raw Warning is also at least Caution, so raw
 //!    levels alternating between Caution and Warning keep the Caution threshold's run going.
-//! 2. **Persistence.** A threshold changes state at the first usable sample at which every
-//!    usable sample since the *first sample of the new state* was in that state and the time
-//!    since that first sample is at least `entry_s` (raising) or `exit_s` (lowering). The time
-//!    is the sum of the later samples' dt, each rounded to whole microseconds, so 50 × 0.1 s is
-//!    exactly 5 s. With a wait of 0 the change shows at its first sample.
+//!    While the Warning threshold is shown the Caution threshold is shown too: it does not
+//!    lower before the Warning threshold does (its evidence toward Clear goes on counting, so
+//!    a clean exit from Warning to Clear takes `exit_s`, not twice).
+//! 2. **Persistence, as evidence.** A usable sample in the state not shown starts a run (its
+//!    evidence 0) or, within one, adds its dt to the evidence; a usable sample in the state
+//!    shown takes its dt off, and the run ends when the evidence would fall to zero or below.
+//!    The threshold changes state at the first usable sample at which the evidence reaches
+//!    `entry_s` (raising) or `exit_s` (lowering). Each dt is rounded to whole microseconds, so
+//!    50 × 0.1 s is exactly 5 s. A clean change (every sample in the new state) shows after
+//!    exactly its wait; a noisy one is not restarted by each sample of the old state but
+//!    delayed by twice their time. With a wait of 0 the change shows at its first sample.
 //! 3. **Time steps.** A sample whose dt is invalid carries the last valid dt (the sample rate
 //!    is taken as unchanged). Before any valid dt there is no clock: changes show at once and
 //!    nothing is held.
-//! 4. **Unusable samples** (no raw level) neither confirm nor break a run; time goes on. While
+//! 4. **Unusable samples** (no raw level) neither confirm nor break a run: a run's evidence
+//!    grows by their dt as by a sample in its state (time goes on). While
 //!    the time since the last usable sample is at most `invalid_hold_s`, the logic keeps its
 //!    state: a shown Caution or Warning is held (flagged), a shown Clear reads `Invalid` (an
 //!    unusable sample never reads Clear). Past the hold the state is forgotten and `Invalid`
@@ -77,8 +84,8 @@ fn micros(s: f32) -> u32 {
     t + u32::from(x - t as f32 >= 0.5)
 }
 
-/// One threshold: its shown state and the time since the first sample of a run of the other
-/// state (µs, [`NO_RUN`] when none).
+/// One threshold: its shown state and the evidence of a run of the other state (µs,
+/// [`NO_RUN`] when none).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 struct Threshold {
@@ -89,19 +96,30 @@ struct Threshold {
 impl Threshold {
     const DOWN: Threshold = Threshold { shown: false, run_us: NO_RUN };
 
-    /// One usable sample that is (`above`) or is not past this threshold.
-    fn sample(&mut self, above: bool, entry_us: u32, exit_us: u32, clock: bool) {
+    /// Time of an unusable sample: it counts to a run in progress (rule 4).
+    fn elapse(&mut self, dt_us: u32) {
+        if self.run_us != NO_RUN {
+            self.run_us = self.run_us.saturating_add(dt_us);
+        }
+    }
+
+    /// One usable sample `dt_us` after the previous one that is (`above`) or is not past this
+    /// threshold (rule 2); `floor`: a more severe threshold is shown, so this one stays shown
+    /// (rule 1).
+    fn sample(&mut self, above: bool, dt_us: u32, entry_us: u32, exit_us: u32, clock: bool, floor: bool) {
         if above == self.shown {
-            self.run_us = NO_RUN;
-            return;
+            // Evidence for the state shown: taken off the run's, which ends at zero.
+            self.run_us = if self.run_us != NO_RUN && self.run_us > dt_us { self.run_us - dt_us } else { NO_RUN };
+        } else {
+            self.run_us = if self.run_us == NO_RUN { 0 } else { self.run_us.saturating_add(dt_us) };
+            let wait = if above { entry_us } else { exit_us };
+            if (!clock || self.run_us >= wait) && (above || !floor) {
+                self.shown = above;
+                self.run_us = NO_RUN;
+            }
         }
-        if self.run_us == NO_RUN {
-            self.run_us = 0;
-        }
-        let wait = if above { entry_us } else { exit_us };
-        if !clock || self.run_us >= wait {
-            self.shown = above;
-            self.run_us = NO_RUN;
+        if floor && !self.shown {
+            *self = Threshold { shown: true, run_us: NO_RUN };
         }
     }
 }
@@ -162,26 +180,26 @@ impl AlertLogic {
         }
         let dt_us = self.period_us;
         let clock = dt_us > 0;
-        for t in &mut self.thresholds {
-            if t.run_us != NO_RUN {
-                t.run_us = t.run_us.saturating_add(dt_us);
-            }
-        }
         let holding = match raw {
             Some(raw) => {
                 self.unusable_us = 0;
                 let above = [raw != AlertLevel::Clear, raw == AlertLevel::Warning];
-                for (t, above) in self.thresholds.iter_mut().zip(above) {
-                    if self.known {
-                        t.sample(above, self.entry_us, self.exit_us, clock);
-                    } else {
-                        *t = Threshold { shown: above, run_us: NO_RUN };
-                    }
+                let [caution, warning] = &mut self.thresholds;
+                if self.known {
+                    // Warning first: the Caution threshold does not fall below it (rule 1).
+                    warning.sample(above[1], dt_us, self.entry_us, self.exit_us, clock, false);
+                    caution.sample(above[0], dt_us, self.entry_us, self.exit_us, clock, warning.shown);
+                } else {
+                    *caution = Threshold { shown: above[0], run_us: NO_RUN };
+                    *warning = Threshold { shown: above[1], run_us: NO_RUN };
                 }
                 self.known = true;
                 false
             }
             None => {
+                for t in &mut self.thresholds {
+                    t.elapse(dt_us);
+                }
                 self.unusable_us = self.unusable_us.saturating_add(dt_us);
                 if !clock || self.unusable_us > self.hold_us {
                     self.known = false;

@@ -17,7 +17,7 @@
 //! | 4–9 | the rotor: radius_m, blades (integer), solidity, lift_slope_per_rad, twist_rad, rotor_speed_rad_s |
 //! | 10–16 | the RVM constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset |
 //! | 17–32 | C_T at the nodes, ascending |
-//! | 33– | the Warning tables at each C_T node, then the Caution tables; each [`REGION_WORDS`] words: μ̄ at the last μ̄ node, flags (bit 0: the region closes there; bit 1: no region), then per μ̄ node one word: η_entry in its low 16 bits, η_exit in its high 16 bits, each a two's-complement integer in units of [`ETA_UNIT`] |
+//! | 33– | the Warning tables at each C_T node, then the Caution tables; each [`REGION_WORDS`] words: μ̄ at the last μ̄ node, flags (bit 0: the region closes there; bit 1: no region), then per μ̄ node one word: η_entry in its low 16 bits, η_exit in its high 16 bits, each a two's-complement integer in units of [`crate::stability::boundary::ETA_UNIT`] |
 //! | last | CRC-32 (IEEE) |
 //!
 //! η to 1/8192 (a quantisation of at most 6.1e-5, far inside the tables' error budget)
@@ -27,7 +27,7 @@ use crate::inflow::params::{Field as ParamField, ParamError, RvmConfig, RvmConst
 use crate::inflow::rvm::RingVortexModel;
 use crate::monitor::outputs::Criteria;
 use crate::rotor::Rotor;
-use crate::stability::boundary::{RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX};
+use crate::stability::boundary::{eta_of, RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX};
 use crate::support::crc::Crc32;
 use crate::support::limits::{CT_MAX, CT_MIN};
 
@@ -43,9 +43,6 @@ pub const CT_NODES: usize = 16;
 /// Words of one region table: μ̄ of the last node, flags, and (η_entry, η_exit) at each of the
 /// [`BOUNDARY_NODES`] μ̄ nodes, two 16-bit integers in a word.
 pub const REGION_WORDS: usize = 2 + BOUNDARY_NODES;
-
-/// The unit of the stored η: 1/8192 (η ∈ [−3, 0.5] is −24 576 … 4 096).
-pub const ETA_UNIT: f32 = 1.0 / 8192.0;
 
 const HEADER_WORDS: usize = 4;
 const ROTOR_WORDS: usize = 6;
@@ -175,40 +172,34 @@ fn float(w: u32) -> f32 {
     f32::from_bits(w)
 }
 
-/// η in units of [`ETA_UNIT`] (η inside the search's range), rounded to nearest, or with
-/// `Round::Up` / `Round::Down` to the code at or above / below it.
-fn eta_code(eta: f32, round: Round) -> u16 {
-    let x = eta / ETA_UNIT;
-    let t = x as i16; // toward zero
-    let r = match round {
-        Round::Nearest => (if x < 0.0 { x - 0.5 } else { x + 0.5 }) as i16,
-        Round::Up => t + i16::from(f32::from(t) < x),
-        Round::Down => t - i16::from(f32::from(t) > x),
-    };
-    r as u16
+/// The η codes in the half `SHIFT` (0: η_entry, 16: η_exit) of two C_T nodes' node words
+/// blended into `into` in integers: the fraction `fq` in units of 2^-15, each result rounded to
+/// the nearest code. (References rather than indices: every index is then provably in range.)
+#[inline(always)]
+fn blend_codes<const SHIFT: u32>(
+    (p, q): (&[u32; REGION_WORDS], &[u32; REGION_WORDS]),
+    fq: i32,
+    into: &mut [i16; BOUNDARY_NODES],
+) {
+    for (n, out) in into.iter_mut().enumerate() {
+        let (a, b) = (i32::from((p[2 + n] >> SHIFT) as u16 as i16), i32::from((q[2 + n] >> SHIFT) as u16 as i16));
+        *out = (a + (((b - a) * fq + 16384) >> 15)) as i16;
+    }
 }
 
-/// How a node's η is rounded to its code.
-#[derive(Clone, Copy)]
-enum Round {
-    Nearest,
-    Up,
-    Down,
-}
-
-/// η of a stored 16-bit code.
-fn eta_of(code: u32) -> f32 {
-    f32::from(code as u16 as i16) * ETA_UNIT
+/// The codes (η_entry, η_exit) of a node word.
+fn node_codes(w: u32) -> (i16, i16) {
+    (w as u16 as i16, (w >> 16) as u16 as i16)
 }
 
 /// (η_entry, η_exit) of a node word.
 fn node_etas(w: u32) -> (f32, f32) {
-    (eta_of(w & 0xFFFF), eta_of(w >> 16))
+    let (e, x) = node_codes(w);
+    (eta_of(e), eta_of(x))
 }
 
-/// The words of one region table (an empty one: all zero but its flags), η rounded to nearest
-/// or (`outward`) each interval widened to the codes around it.
-fn region_words(t: &RegionTable, outward: bool) -> [u32; REGION_WORDS] {
+/// The words of one region table (an empty one: all zero but its flags).
+fn region_words(t: &RegionTable) -> [u32; REGION_WORDS] {
     let mut w = [0u32; REGION_WORDS];
     w[1] = if t.closes { FLAG_CLOSES } else { 0 } | if t.empty { FLAG_EMPTY } else { 0 };
     if t.empty {
@@ -216,8 +207,7 @@ fn region_words(t: &RegionTable, outward: bool) -> [u32; REGION_WORDS] {
     }
     w[0] = bits(t.mu_bar_max);
     for n in 0..BOUNDARY_NODES {
-        let (up, down) = if outward { (Round::Up, Round::Down) } else { (Round::Nearest, Round::Nearest) };
-        w[2 + n] = u32::from(eta_code(t.eta_entry[n], up)) | (u32::from(eta_code(t.eta_exit[n], down)) << 16);
+        w[2 + n] = u32::from(t.entry[n] as u16) | (u32::from(t.exit[n] as u16) << 16);
     }
     w
 }
@@ -231,7 +221,7 @@ fn region_table(w: &[u32; REGION_WORDS]) -> RegionTable {
         ..RegionTable::EMPTY
     };
     for n in 0..BOUNDARY_NODES {
-        (t.eta_entry[n], t.eta_exit[n]) = node_etas(w[2 + n]);
+        (t.entry[n], t.exit[n]) = node_codes(w[2 + n]);
     }
     t
 }
@@ -307,14 +297,12 @@ impl BoundaryTables {
             } else {
                 s * s
             };
-            // The Caution table encloses the Warning table as stored (its η codes), and is
-            // stored rounded outward: Warning ⊆ Caution holds exactly at the Caution nodes.
-            let warning = region_words(&RegionTable::compute(&m2, sigma_a, ct), false);
+            let warning = RegionTable::compute(&m2, sigma_a, ct);
             let mut caution = RegionTable::compute(&m3, sigma_a, ct);
-            caution.enclose(&region_table(&warning));
+            caution.enclose(&warning);
             t.ct[k] = bits(ct);
-            t.regions[0][k] = warning;
-            t.regions[1][k] = region_words(&caution, true);
+            t.regions[0][k] = region_words(&warning);
+            t.regions[1][k] = region_words(&caution);
         }
         t.crc32 = t.checksum();
         Ok(t)
@@ -508,12 +496,16 @@ impl BoundaryTables {
 
     /// The node interval around `ct` (the last node ≤ `ct`; 0 below the span, NaN → 0) and the
     /// fraction across it, clamped to [0, 1].
-    fn interval(&self, ct: f32) -> (usize, f32) {
+    pub(crate) fn interval(&self, ct: f32) -> (usize, f32) {
+        // Binary search over the ascending nodes 0 ..= N − 2: four fixed steps for 16 nodes.
         let mut i = 0;
-        for k in 1..CT_NODES - 1 {
-            if float(self.ct[k]) <= ct {
-                i = k;
+        let mut step = CT_NODES.next_power_of_two() / 2;
+        while step > 0 {
+            let j = i + step;
+            if j < CT_NODES - 1 && self.ct.get(j).is_some_and(|&w| float(w) <= ct) {
+                i = j;
             }
+            step /= 2;
         }
         let a = float(self.ct[i]);
         let b = float(self.ct[(i + 1).min(CT_NODES - 1)]);
@@ -521,27 +513,22 @@ impl BoundaryTables {
         (i, if f.is_nan() { 0.0 } else { f })
     }
 
-    /// One of the [`BLEND_STAGES`] stages of [`BoundaryTables::at`] at `ct`, written into
-    /// `current`: stage 0 the Warning η_entry nodes, 1 its η_exit, 2 and 3 the Caution's, 4 the
-    /// ranges and flags. The monitor runs one stage per sample, so the boundary follows C_T
-    /// with a lag of up to two cycles and each sample does the same work. Fixed cost.
-    pub(crate) fn blend_stage(&self, ct: f32, stage: u8, current: &mut Criteria<RegionTable>) {
-        let (i, f) = self.interval(ct);
+    /// One of the [`BLEND_STAGES`] stages of [`BoundaryTables::at`] at the node interval `i`
+    /// and fraction `f` of a C_T ([`BoundaryTables::interval`]), written into `current`:
+    /// stage 0 the ranges and flags, 1 the Warning η_entry nodes, 2 its η_exit, 3 and 4 the
+    /// Caution's. The monitor runs one stage per sample, the interval found at stage 0 (with
+    /// the scalars, the lightest), so the boundary follows C_T with a lag of up to two cycles
+    /// and each sample does about the same work. Fixed cost.
+    #[inline(never)]
+    pub(crate) fn blend_stage(&self, (i, f): (usize, f32), stage: u8, current: &mut Criteria<RegionTable>) {
         let j = (i + 1).min(CT_NODES - 1);
         let i = i.min(CT_NODES - 1);
         let nearer = |p: f32, q: f32| if f < 0.5 { p } else { q };
         let empty = |w: &[u32; REGION_WORDS]| w[1] & FLAG_EMPTY != 0;
-        // The η_entry (or, `exit`, η_exit) nodes of one table's two C_T nodes into `into`.
-        // (References and a flag rather than indices: every index is then provably in range.)
+        // The fraction in units of 2^-15 (a region empty at either node: the nearer node's).
         type Node = [u32; REGION_WORDS];
-        let lerp = |(p, q): (&Node, &Node), exit: bool, into: &mut [f32; BOUNDARY_NODES]| {
-            let either_empty = empty(p) | empty(q);
-            let shift = if exit { 16 } else { 0 };
-            for (n, out) in into.iter_mut().enumerate() {
-                let (a, b) = (eta_of(p[2 + n] >> shift), eta_of(q[2 + n] >> shift));
-                *out = if either_empty { nearer(a, b) } else { a + (b - a) * f };
-            }
-        };
+        let fq =
+            |(p, q): (&Node, &Node)| if empty(p) | empty(q) { nearer(0.0, 32768.0) } else { f * 32768.0 + 0.5 } as i32;
         let scalars = |(p, q): (&Node, &Node), into: &mut RegionTable| {
             let (pm, qm) = (float(p[0]), float(q[0]));
             if empty(p) | empty(q) {
@@ -555,15 +542,17 @@ impl BoundaryTables {
         };
         let [w, c] = &self.regions;
         let (warning, caution) = ((&w[i], &w[j]), (&c[i], &c[j]));
-        match stage {
-            0 => lerp(warning, false, &mut current.warning.eta_entry),
-            1 => lerp(warning, true, &mut current.warning.eta_exit),
-            2 => lerp(caution, false, &mut current.caution.eta_entry),
-            3 => lerp(caution, true, &mut current.caution.eta_exit),
-            _ => {
-                scalars(warning, &mut current.warning);
-                scalars(caution, &mut current.caution);
-            }
+        if stage == 0 {
+            scalars(warning, &mut current.warning);
+            scalars(caution, &mut current.caution);
+            return;
+        }
+        // Stages 1 and 3 share one copy of the η_entry loop, 2 and 4 one of the η_exit loop.
+        let (pair, table) = if stage <= 2 { (warning, &mut current.warning) } else { (caution, &mut current.caution) };
+        if stage % 2 == 1 {
+            blend_codes::<0>(pair, fq(pair), &mut table.entry);
+        } else {
+            blend_codes::<16>(pair, fq(pair), &mut table.exit);
         }
     }
 
@@ -573,8 +562,9 @@ impl BoundaryTables {
     /// span. A region empty at either node is taken from the nearer node.
     pub(crate) fn blended(&self, ct: f32) -> Criteria<RegionTable> {
         let mut t = Criteria { warning: RegionTable::EMPTY, caution: RegionTable::EMPTY };
+        let at = self.interval(ct);
         for stage in 0..BLEND_STAGES {
-            self.blend_stage(ct, stage, &mut t);
+            self.blend_stage(at, stage, &mut t);
         }
         t
     }

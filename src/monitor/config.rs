@@ -7,7 +7,7 @@ use crate::monitor::boundaries::TablesError;
 use crate::monitor::tracker::Tracking;
 use crate::monitor::G;
 use crate::rotor::{Rotor, RotorError};
-use crate::stability::boundary::RegionTable;
+use crate::stability::boundary::{RegionTable, BOUNDARY_NODES};
 use crate::support::limits;
 
 /// Highest region entry accepted, V_z / V_h: a model whose heave-unstable region reaches above
@@ -35,6 +35,11 @@ pub struct MonitorConfig {
     pub nominal_density_kg_m3: f32,
     /// Hysteresis times.
     pub hysteresis: Hysteresis,
+    /// Time constant of the first-order low-pass filter on the measured V_x and V_z, s
+    /// (0 ..= 5; 0: none): the verdict, the margins and dV_z/dt are those of the filtered
+    /// velocities, so that sensor noise is averaged over about this time (docs/monitor.md,
+    /// "Sensor noise").
+    pub velocity_filter_s: f32,
     /// Time constant of the low-pass filter on dV_z/dt, s (0.05 ..= 10).
     pub accel_filter_s: f32,
     /// The flight conditions the aircraft operates in: the C_T range that ground-generated
@@ -70,6 +75,7 @@ impl MonitorConfig {
         nominal_mass_kg: 3500.0,
         nominal_density_kg_m3: 1.225,
         hysteresis: Hysteresis { entry_s: 1.0, exit_s: 2.0, invalid_hold_s: 1.0 },
+        velocity_filter_s: 0.5,
         accel_filter_s: 1.0,
         operating: OperatingRange {
             mass_kg: (2000.0, 5500.0),
@@ -100,6 +106,7 @@ impl MonitorConfig {
         check("hysteresis.entry_s", self.hysteresis.entry_s, 0.0, 10.0)?;
         check("hysteresis.exit_s", self.hysteresis.exit_s, 0.0, 30.0)?;
         check("hysteresis.invalid_hold_s", self.hysteresis.invalid_hold_s, 0.0, 10.0)?;
+        check("velocity_filter_s", self.velocity_filter_s, 0.0, 5.0)?;
         check("accel_filter_s", self.accel_filter_s, 0.05, 10.0)?;
         let o = &self.operating;
         use crate::monitor::input_range as ir;
@@ -205,7 +212,8 @@ pub(crate) fn check_clear_of_hover(t: &RegionTable) -> Result<(), ConfigError> {
     if t.empty {
         return Ok(());
     }
-    for (i, &eta_entry) in t.eta_entry.iter().enumerate() {
+    for i in 0..BOUNDARY_NODES {
+        let (eta_entry, _) = t.node(i);
         if eta_entry > HOVER_CLEARANCE_ETA {
             return Err(ConfigError::UnstableNearHover { eta_entry, mu_bar: t.node_mu_bar(i) });
         }

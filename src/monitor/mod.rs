@@ -65,6 +65,8 @@ pub struct Monitor<'t> {
     tracker: Tracker,
     boundaries: Boundaries<'t>,
     alert: AlertLogic,
+    /// The filtered V_x and V_z, m/s (NaN before the first usable sample).
+    velocity: (f32, f32),
     prev_vz: f32,
     vz_rate: f32,
 }
@@ -77,10 +79,13 @@ struct RunConstants {
     rotor_speed_rad_s: f32,
     /// Nominal mass, kg (Z_w when only thrust is measured).
     nominal_mass_kg: f32,
-    /// C_T of the nominal mass and density.
+    /// C_T of the nominal mass and density (the model-level accessors' reference).
+    #[cfg(feature = "model-api")]
     nominal_ct: f32,
     /// Time constant of the dV_z/dt filter, s.
     accel_filter_s: f32,
+    /// Time constant of the V_x, V_z filter, s.
+    velocity_filter_s: f32,
 }
 
 /// Where the boundary comes from.
@@ -88,14 +93,14 @@ struct RunConstants {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 enum Boundaries<'t> {
     /// Generated on the ground across C_T, blended at the samples' C_T one stage per sample
-    /// ([`BoundaryTables::blend_stage`]): `current` at the C_T `ct` taken at stage 0.
+    /// ([`BoundaryTables::blend_stage`]): `current` at the C_T taken at stage 0.
     Ground {
         /// The tables.
         tables: &'t BoundaryTables,
         /// The blend in use.
         current: Criteria<RegionTable>,
-        /// C_T of the blend in progress.
-        ct: f32,
+        /// The C_T node interval and fraction of the blend in progress.
+        at: (u8, f32),
         /// Next stage.
         stage: u8,
     },
@@ -109,11 +114,12 @@ impl Boundaries<'_> {
     /// (and whether `ct` lies outside their span), or the nominal tables.
     fn step(&mut self, ct: f32) -> (&Criteria<RegionTable>, bool) {
         match self {
-            Boundaries::Ground { tables, current, ct: blend_ct, stage } => {
+            Boundaries::Ground { tables, current, at, stage } => {
                 if *stage == 0 {
-                    *blend_ct = ct;
+                    let (i, f) = tables.interval(ct);
+                    *at = (i as u8, f);
                 }
-                tables.blend_stage(*blend_ct, *stage, current);
+                tables.blend_stage((usize::from(at.0), at.1), *stage, current);
                 *stage = (*stage + 1) % boundaries::BLEND_STAGES;
                 (current, tables.outside(ct))
             }
@@ -142,7 +148,8 @@ impl<'t> Monitor<'t> {
             check_clear_of_hover(&w)?;
             check_clear_of_hover(&c)?;
         }
-        let boundaries = Boundaries::Ground { tables, current, ct, stage: 0 };
+        let (i, f) = tables.interval(ct);
+        let boundaries = Boundaries::Ground { tables, current, at: (i as u8, f), stage: 0 };
         Ok(Monitor::assemble(&config, ct, Tracker::Rvm(tracker), boundaries))
     }
 
@@ -168,18 +175,22 @@ impl<'t> Monitor<'t> {
         Ok(Monitor::assemble(&config, ct, tracker, boundaries))
     }
 
+    #[cfg_attr(not(feature = "model-api"), allow(unused_variables))]
     fn assemble(config: &MonitorConfig, nominal_ct: f32, tracker: Tracker, boundaries: Boundaries<'t>) -> Self {
         Self {
             run: RunConstants {
                 rotor_speed_rad_s: config.rotor.rotor_speed_rad_s,
                 nominal_mass_kg: config.nominal_mass_kg,
+                #[cfg(feature = "model-api")]
                 nominal_ct,
                 accel_filter_s: config.accel_filter_s,
+                velocity_filter_s: config.velocity_filter_s,
             },
             disk: config.rotor.disk(),
             tracker,
             boundaries,
             alert: AlertLogic::new(&config.hysteresis),
+            velocity: (f32::NAN, f32::NAN),
             prev_vz: f32::NAN,
             vz_rate: 0.0,
         }
@@ -236,8 +247,9 @@ impl<'t> Monitor<'t> {
         let omega = inputs.rotor_speed_rad_s;
         let v_h = self.disk.hover_induced_velocity_m_s(thrust_n, rho);
         let ct = self.disk.thrust_coefficient(thrust_n, rho, omega);
-        let eta_raw = inputs.vz_m_s / v_h;
-        let mu_raw = libm::fabsf(inputs.vx_m_s) / v_h;
+        let (vx, vz) = self.filter_velocity(dt.unwrap_or(0.0), inputs.vx_m_s, inputs.vz_m_s);
+        let eta_raw = vz / v_h;
+        let mu_raw = libm::fabsf(vx) / v_h;
         let mass = match inputs.thrust {
             Thrust::Weight { mass_kg, .. } => mass_kg,
             Thrust::Newtons(_) => self.run.nominal_mass_kg,
@@ -246,16 +258,16 @@ impl<'t> Monitor<'t> {
         let Ok(point) = (FlightPoint { eta: eta_raw, mu_bar: mu_raw, ct }).check() else {
             return self.unusable(dt, flags);
         };
-        let s = self.tracker.evaluate(&point);
+        let (area, tip, sigma_a) = (self.disk.area_m2, self.disk.tip_speed_m_s(omega), self.disk.sigma_a);
+        // sqrt(2 C_T) = 2 V_h / (Ω R): C_T = T / (ρ A (Ω R)²) and V_h² = T / (2 ρ A).
+        let root_2ct = 2.0 * v_h / tip;
+        let s = self.tracker.evaluate(&point, root_2ct);
         flags.set(InputFlags::MODEL_INPUT_CLAMPED, point.status().contains(Status::INPUT_CLAMPED));
         let (tables, ct_outside) = self.boundaries.step(ct);
         flags.set(InputFlags::CT_OUTSIDE_TABLES, ct_outside);
-        let (area, tip, sigma_a) = (self.disk.area_m2, self.disk.tip_speed_m_s(omega), self.disk.sigma_a);
         // The verdict and the margins at this sample's point; the inflow criteria from the
         // tracker's solution (a few samples old with the staggered tracking).
         let (eta, mu_bar) = (point.eta(), point.mu_bar());
-        // sqrt(2 C_T) = 2 V_h / (Ω R): C_T = T / (ρ A (Ω R)²) and V_h² = T / (2 ρ A).
-        let root_2ct = 2.0 * v_h / tip;
         let criterion = |s: &InflowState, table: &RegionTable| {
             let h = heave_stability_with(rho, area, tip, sigma_a, root_2ct, mass, s);
             // One interval lookup gives the verdict and both margins.
@@ -284,7 +296,7 @@ impl<'t> Monitor<'t> {
         } else {
             AlertLevel::Clear
         };
-        self.filter_vz(dt.unwrap_or(0.0), inputs.vz_m_s);
+        self.filter_vz(dt.unwrap_or(0.0), vz);
         let shown = self.alert.step(dt, Some(raw));
         let time_to_warning_s = match warning.descent_margin_m_s {
             Some(m) if m <= 0.0 => Some(0.0),
@@ -304,6 +316,20 @@ impl<'t> Monitor<'t> {
             time_to_warning_s,
             input_flags: flags,
         }
+    }
+
+    /// The velocities through the first-order low-pass filter ([`MonitorConfig::velocity_filter_s`]):
+    /// started at the first usable sample, then y ← y + dt / (τ + dt) (x − y); an unusable
+    /// sample between leaves it as it was.
+    fn filter_velocity(&mut self, dt: f32, vx: f32, vz: f32) -> (f32, f32) {
+        let (fx, fz) = self.velocity;
+        self.velocity = if fz.is_finite() && dt > 0.0 {
+            let a = dt / (self.run.velocity_filter_s + dt);
+            (fx + a * (vx - fx), fz + a * (vz - fz))
+        } else {
+            (vx, vz)
+        };
+        self.velocity
     }
 
     fn filter_vz(&mut self, dt: f32, vz: f32) {

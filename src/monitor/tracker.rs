@@ -80,6 +80,8 @@ pub(crate) struct RvmTracker {
     /// The point of the cycle (frozen at its first step), and the previous cycle's.
     point: CheckedPoint,
     prev_point: CheckedPoint,
+    /// The ring spacing s of (M1) at the cycle's point.
+    spacing: f32,
     base: MomentumSolution,
     axial: MomentumSolution,
     /// Start of the Newton step in progress and its ring sum so far.
@@ -103,6 +105,7 @@ impl RvmTracker {
             phase: 0,
             point: CheckedPoint::HOVER,
             prev_point: CheckedPoint::HOVER,
+            spacing: f32::NAN,
             base: MomentumSolution::UNUSABLE,
             axial: MomentumSolution::UNUSABLE,
             x: f32::NAN,
@@ -112,11 +115,12 @@ impl RvmTracker {
         })
     }
 
-    /// The Warning and Caution solutions after this sample's share of the cycle at `point`.
-    pub(crate) fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowState> {
+    /// The Warning and Caution solutions after this sample's share of the cycle at `point`
+    /// (`root_2ct`: sqrt(2 C_T) of the sample's unclamped C_T).
+    pub(crate) fn evaluate(&mut self, point: &CheckedPoint, root_2ct: f32) -> Criteria<InflowState> {
         let steps = if self.every_sample { CYCLE.len() } else { 1 };
         for _ in 0..steps {
-            self.step(point);
+            self.step(point, root_2ct);
         }
         // The point of each count's completed step: this cycle's once the count's last ring of
         // it has run (Caution at phase 2, Warning at 4), the previous cycle's before.
@@ -154,14 +158,15 @@ impl RvmTracker {
     /// One step of the cycle. Staggered, every sample does the same work — a (P13) step, the
     /// ring spacing, a step start, one ring, one step evaluation — and only which of them is
     /// kept depends on the phase; every sample, the evaluations that are not kept are skipped.
-    fn step(&mut self, point: &CheckedPoint) {
+    fn step(&mut self, point: &CheckedPoint, root_2ct: f32) {
         let phase = usize::from(self.phase) % CYCLE.len();
         if phase == 0 {
             self.prev_point = self.point;
             self.point = *point;
+            self.spacing = self.model.spacing_from_root(crate::support::limits::root_half_ct(root_2ct));
         }
         let p = self.point;
-        let spacing = self.model.spacing(p.ct());
+        let spacing = self.spacing;
         // One (P13) step: the baseline at (η, μ̄) on even phases, the axial one on odd.
         let aug = momentum::MassFlow::Augmented;
         let even = phase.is_multiple_of(2);
@@ -237,9 +242,9 @@ pub(crate) enum Tracker {
 }
 
 impl Tracker {
-    pub(crate) fn evaluate(&mut self, point: &CheckedPoint) -> Criteria<InflowState> {
+    pub(crate) fn evaluate(&mut self, point: &CheckedPoint, root_2ct: f32) -> Criteria<InflowState> {
         match self {
-            Tracker::Rvm(t) => t.evaluate(point),
+            Tracker::Rvm(t) => t.evaluate(point, root_2ct),
             #[cfg(feature = "comparison-models")]
             Tracker::Comparison(t) => t.evaluate(point),
         }

@@ -189,10 +189,41 @@ fn bisect<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32, from: f
     0.5 * (a + b)
 }
 
-/// The boundary of one unstable region, as a table over μ̄.
+/// η of a table node is stored as a signed 16-bit multiple of this (three integer bits and
+/// thirteen fraction bits: η ∈ [−4, 4) to 1.2e-4, far inside the tables' 0.01 budget and the
+/// search's [`ETA_BOTTOM`], [`ETA_TOP`]); the ground tables store the same codes.
+pub const ETA_UNIT: f32 = 1.0 / 8192.0;
+
+/// How an η is rounded to its code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Round {
+    Nearest,
+    Up,
+    Down,
+}
+
+/// η (finite, inside the search's range) as its code: to nearest, or to the code at or above
+/// (`Up`) or at or below (`Down`) it.
+pub(crate) fn eta_code(eta: f32, round: Round) -> i16 {
+    let x = eta / ETA_UNIT;
+    let t = x as i16; // toward zero, saturating
+    match round {
+        Round::Nearest => (if x < 0.0 { x - 0.5 } else { x + 0.5 }) as i16,
+        Round::Up => t.saturating_add(i16::from(f32::from(t) < x)),
+        Round::Down => t.saturating_sub(i16::from(f32::from(t) > x)),
+    }
+}
+
+/// The η of a code.
+pub(crate) fn eta_of(code: i16) -> f32 {
+    f32::from(code) * ETA_UNIT
+}
+
+/// The boundary of one unstable region, as a table over μ̄: (η_entry, η_exit) at
+/// [`BOUNDARY_NODES`] nodes placed at [`NODE_FRACTIONS`] of its μ̄ range, each η a fixed-point
+/// code of [`ETA_UNIT`] (the monitor holds two tables blended at the sample's C_T: 112 bytes).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-#[repr(C)]
 pub struct RegionTable {
     /// μ̄ of the last node: where the region closes, or [`MU_BAR_SCAN_MAX`] if it does not.
     pub mu_bar_max: f32,
@@ -200,10 +231,10 @@ pub struct RegionTable {
     pub closes: bool,
     /// No unstable point was found at all.
     pub empty: bool,
-    /// η_entry at the nodes μ̄_i = mu_bar_max · i / (N − 1) (nearer hover).
-    pub eta_entry: [f32; BOUNDARY_NODES],
-    /// η_exit at the nodes (faster descent).
-    pub eta_exit: [f32; BOUNDARY_NODES],
+    /// η_entry (nearer hover) at the nodes, in units of [`ETA_UNIT`].
+    pub(crate) entry: [i16; BOUNDARY_NODES],
+    /// η_exit (faster descent) at the nodes, in units of [`ETA_UNIT`].
+    pub(crate) exit: [i16; BOUNDARY_NODES],
 }
 
 impl RegionTable {
@@ -212,9 +243,36 @@ impl RegionTable {
         mu_bar_max: 0.0,
         closes: true,
         empty: true,
-        eta_entry: [0.0; BOUNDARY_NODES],
-        eta_exit: [0.0; BOUNDARY_NODES],
+        entry: [0; BOUNDARY_NODES],
+        exit: [0; BOUNDARY_NODES],
     };
+
+    /// A table from its node values (η_entry, η_exit), each rounded to the nearest code.
+    pub fn from_nodes(mu_bar_max: f32, closes: bool, nodes: &[(f32, f32); BOUNDARY_NODES]) -> RegionTable {
+        let mut t = RegionTable { mu_bar_max, closes, empty: false, ..RegionTable::EMPTY };
+        for (i, (e, x)) in nodes.iter().enumerate() {
+            t.set(i, *e, *x, Round::Nearest, Round::Nearest);
+        }
+        t
+    }
+
+    /// Sets node `i` (ignored past the last).
+    fn set(&mut self, i: usize, entry: f32, exit: f32, up: Round, down: Round) {
+        if let (Some(e), Some(x)) = (self.entry.get_mut(i), self.exit.get_mut(i)) {
+            (*e, *x) = (eta_code(entry, up), eta_code(exit, down));
+        }
+    }
+
+    /// (η_entry, η_exit) at node `i` (the last node for a larger `i`).
+    pub fn node(&self, i: usize) -> (f32, f32) {
+        let i = i.min(BOUNDARY_NODES - 1);
+        (eta_of(self.entry[i]), eta_of(self.exit[i]))
+    }
+
+    /// (η_entry, η_exit) at every node.
+    pub fn nodes(&self) -> [(f32, f32); BOUNDARY_NODES] {
+        core::array::from_fn(|i| self.node(i))
+    }
 
     /// Computes the table for `model` (σa = solidity × lift slope, C_T nominal).
     pub fn compute<M: InflowModel>(model: &M, sigma_a: f32, ct: f32) -> RegionTable {
@@ -256,8 +314,7 @@ impl RegionTable {
             } else {
                 (c.eta_at_min, c.eta_at_min) // degenerate: the region's closing point
             };
-            t.eta_entry[i] = entry;
-            t.eta_exit[i] = exit;
+            t.set(i, entry, exit, Round::Nearest, Round::Nearest);
         }
         t
     }
@@ -267,25 +324,47 @@ impl RegionTable {
         self.mu_bar_max * NODE_FRACTIONS[i.min(BOUNDARY_NODES - 1)]
     }
 
-    /// The node interval [i, i + 1] that holds the fraction `u` of the μ̄ range (clamped to the
-    /// first and last interval; NaN → 0), found by comparing with every node: fixed cost.
-    fn segment(u: f32) -> usize {
-        let mut i = 0;
-        for f in &NODE_FRACTIONS[1..BOUNDARY_NODES - 1] {
-            i += usize::from(*f <= u);
+    /// The number of nodes k ≥ 1 with NODE_FRACTIONS[k] ≤ `u` (NaN: 0), by a binary search:
+    /// fixed cost. Node interval [i, i + 1] holding `u` is min(this, N − 2).
+    fn nodes_at_or_below(u: f32) -> usize {
+        // Over NODE_FRACTIONS[1 ..= N − 1] (11 values): four halving steps from 8.
+        let mut n = 0;
+        let mut step = 8;
+        while step > 0 {
+            if n + step < BOUNDARY_NODES && NODE_FRACTIONS.get(n + step).is_some_and(|f| *f <= u) {
+                n += step;
+            }
+            step /= 2;
         }
-        i
+        n
+    }
+
+    /// The fraction of the μ̄ range at |μ̄| (clamped to [0, 1]; NaN → NaN).
+    fn fraction(&self, mu: f32) -> f32 {
+        let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max } else { 0.0 };
+        if u > 1.0 {
+            1.0
+        } else {
+            u
+        }
+    }
+
+    /// The node values interpolated linearly at the fraction `u` whose node count is `n`
+    /// ([`RegionTable::nodes_at_or_below`]). Fixed cost.
+    fn lerp_at(&self, u: f32, n: usize) -> (f32, f32) {
+        let i = n.min(BOUNDARY_NODES - 2);
+        let f = (u - NODE_FRACTIONS[i]) * INVERSE_WIDTHS[i];
+        let lerp = |a: &[i16; BOUNDARY_NODES]| {
+            let (p, q) = (f32::from(a[i]), f32::from(a[i + 1]));
+            (p + (q - p) * f) * ETA_UNIT
+        };
+        (lerp(&self.entry), lerp(&self.exit))
     }
 
     /// The node values interpolated linearly at |μ̄| (clamped to the last node; NaN → NaN).
-    /// Fixed cost.
     fn lerp(&self, mu: f32) -> (f32, f32) {
-        let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max } else { 0.0 };
-        let u = if u > 1.0 { 1.0 } else { u };
-        let i = Self::segment(u).min(BOUNDARY_NODES - 2);
-        let f = (u - NODE_FRACTIONS[i]) * INVERSE_WIDTHS[i];
-        let lerp = |a: &[f32; BOUNDARY_NODES]| a[i] + (a[i + 1] - a[i]) * f;
-        (lerp(&self.eta_entry), lerp(&self.eta_exit))
+        let u = self.fraction(mu);
+        self.lerp_at(u, Self::nodes_at_or_below(u))
     }
 
     /// The node values at μ̄ (degenerate, entry = exit, at a closing point), or None past the
@@ -299,8 +378,9 @@ impl RegionTable {
 
     /// Widens this table so that it contains `inner`'s region at each of its nodes: the μ̄
     /// range becomes the larger of the two (an open table stays open), and each node's
-    /// interval the hull of both. The monitor's Caution table encloses its Warning table this
-    /// way (Warning ⊆ Caution by construction; between nodes the monitor unites the two).
+    /// interval the hull of both, rounded outward to its codes (so the containment is exact).
+    /// The monitor's Caution table encloses its Warning table this way (Warning ⊆ Caution by
+    /// construction; between nodes the monitor unites the two).
     #[inline(never)]
     pub fn enclose(&mut self, inner: &RegionTable) {
         if inner.empty {
@@ -314,11 +394,7 @@ impl RegionTable {
             let mu = mu_bar_max * fraction;
             // On an unchanged range the own nodes are taken as they are (no re-interpolation).
             let same_range = mu_bar_max == old.mu_bar_max && closes == old.closes;
-            let own = if same_range {
-                old.eta_entry.get(i).zip(old.eta_exit.get(i)).map(|(e, x)| (*e, *x))
-            } else {
-                old.span(mu)
-            };
+            let own = if same_range && !old.empty { Some(old.node(i)) } else { old.span(mu) };
             let (e, x) = match (own, inner.span(mu)) {
                 (Some((e1, x1)), Some((e2, x2))) => (e1.max(e2), x1.min(x2)),
                 (Some(a), None) | (None, Some(a)) => a,
@@ -328,9 +404,7 @@ impl RegionTable {
                     t.lerp(t.mu_bar_max)
                 }
             };
-            if let (Some(pe), Some(px)) = (self.eta_entry.get_mut(i), self.eta_exit.get_mut(i)) {
-                (*pe, *px) = (e, x);
-            }
+            self.set(i, e, x, Round::Up, Round::Down);
         }
     }
 
@@ -338,7 +412,12 @@ impl RegionTable {
     /// Fixed cost: the interpolation runs whatever μ̄ is, then the result is selected.
     pub fn interval(&self, mu_bar: f32) -> Option<(f32, f32)> {
         let mu = libm::fabsf(mu_bar);
-        let (entry, exit) = self.lerp(mu);
+        self.interval_at(mu, self.fraction(mu), Self::nodes_at_or_below(self.fraction(mu)))
+    }
+
+    /// [`RegionTable::interval`] with the fraction and node count of |μ̄| = `mu` given.
+    fn interval_at(&self, mu: f32, u: f32, n: usize) -> Option<(f32, f32)> {
+        let (entry, exit) = self.lerp_at(u, n);
         // Non-short-circuit `&`: the same work whatever the operands.
         let exists = !self.empty & mu.is_finite() & !(self.closes & (mu >= self.mu_bar_max));
         (exists & (entry > exit)).then_some((entry, exit))
@@ -362,41 +441,46 @@ impl RegionTable {
     /// η_entry − η or η − η_exit is ≤ 0 ends the segment the rotor leaves in, and the zero of
     /// that margin's linear interpolant in it is the answer. Inside a region that does not close
     /// within the table and is not left before its end there is no answer (None). Fixed cost:
-    /// every node is
-    /// visited and the tail runs whether or not the point is inside.
+    /// every node is visited (its codes compared with η's as integers) and the tail runs
+    /// whether or not the point is inside.
     pub fn position(&self, mu_bar: f32, eta: f32) -> RegionPosition {
         let mu = libm::fabsf(mu_bar);
-        let interval = self.interval(mu);
+        let u = self.fraction(mu);
+        let below = Self::nodes_at_or_below(u);
+        let interval = self.interval_at(mu, u, below);
         let at_mu = interval.unwrap_or((eta, eta));
         let inside = interval.is_some() & (eta < at_mu.0) & (eta > at_mu.1);
-        // First node k ≥ 1 past μ̄ (μ̄_k > μ̄) with a margin ≤ 0, i.e. not strictly inside
-        // (none: the region reaches the table's end): the nodes past μ̄ from `first`, the nodes
-        // not inside as a bit mask, the lowest bit of both. The same work at every point.
-        let node_mu = |k: usize| self.mu_bar_max * NODE_FRACTIONS[k.min(BOUNDARY_NODES - 1)];
-        let mut first = 1;
+        // η in code units: a node's entry code e is above η iff e ≥ ⌊η / unit⌋ + 1 = `lo`, its
+        // exit code x below iff x ≤ ⌈η / unit⌉ − 1 = `hi` (both clamped beyond the codes'
+        // range; NaN η: no node strictly around it).
+        const BEYOND: i32 = 1 << 16;
+        let q = eta / ETA_UNIT;
+        let t = (q as i32).clamp(-BEYOND, BEYOND); // toward zero, saturating; NaN → 0
+        let lo = if q.is_nan() { BEYOND } else { t - i32::from((t as f32) > q) + 1 };
+        let hi = if q.is_nan() { -BEYOND } else { t + i32::from((t as f32) < q) - 1 };
+        // First node k ≥ 1 past μ̄ (fraction above u) not strictly inside (none: the region
+        // reaches the table's end): the nodes not inside as a bit mask, masked to those past μ̄,
+        // its lowest bit. The same work at every point.
+        let first = below + 1;
         let mut outside = 0u32;
         for k in 1..BOUNDARY_NODES {
-            first += usize::from(node_mu(k) <= mu);
-            let (e, x) = (self.eta_entry[k], self.eta_exit[k]);
-            // Non-short-circuit `&`: the same work at every node.
-            outside |= u32::from(!((e > eta) & (x < eta))) << k;
+            let (e, x) = (i32::from(self.entry[k]), i32::from(self.exit[k]));
+            // Negative (sign bit set) iff e < lo or x > hi: the node does not hold η inside.
+            outside |= (((e - lo) | (hi - x)) as u32 >> 31) << k;
         }
         let past = outside & (u32::MAX << first.min(BOUNDARY_NODES));
         let k = if past == 0 { BOUNDARY_NODES } else { past.trailing_zeros() as usize };
         let found = k < BOUNDARY_NODES;
-        // k ∈ [1, N − 1]; the `get`s cannot miss (they keep the path free of panics).
+        // k ∈ [1, N − 1]; `node` clamps (it keeps the path free of panics).
         let k = if found { k } else { BOUNDARY_NODES - 1 };
-        let node = |a: &[f32; BOUNDARY_NODES], j: usize| a.get(j).copied().unwrap_or(f32::NAN);
-        let m1 = node_mu(k);
-        let node_before = node_mu(k.saturating_sub(1));
+        let m1 = self.node_mu_bar(k);
+        let node_before = self.node_mu_bar(k.saturating_sub(1));
         // Margins at the segment's start m0 (positive when inside, by the choice of k) and at m1.
-        let (m0, (entry0, exit0)) = if node_before > mu {
-            (node_before, (node(&self.eta_entry, k.saturating_sub(1)), node(&self.eta_exit, k.saturating_sub(1))))
-        } else {
-            (mu, at_mu)
-        };
-        let (g1a, g1b) = (entry0 - eta, node(&self.eta_entry, k) - eta);
-        let (g2a, g2b) = (eta - exit0, eta - node(&self.eta_exit, k));
+        let (m0, (entry0, exit0)) =
+            if node_before > mu { (node_before, self.node(k.saturating_sub(1))) } else { (mu, at_mu) };
+        let (entry1, exit1) = self.node(k);
+        let (g1a, g1b) = (entry0 - eta, entry1 - eta);
+        let (g2a, g2b) = (eta - exit0, eta - exit1);
         let zero = |ga: f32, gb: f32| if gb <= 0.0 && ga > gb { m0 + (m1 - m0) * ga / (ga - gb) } else { m1 };
         let z = crate::support::math::min(zero(g1a, g1b), zero(g2a, g2b));
         let leave = if !found {

@@ -54,3 +54,24 @@ pub fn mu_bar(mu_bar: f32) -> (f32, Status) {
 pub fn ct(ct: f32) -> (f32, Status) {
     clamp_input(ct, CT_MIN, CT_MAX)
 }
+
+/// sqrt(C_T / 2) at [`CT_MIN`] and [`CT_MAX`] (the correctly rounded square roots: unit test).
+const ROOT_HALF_CT: (f32, f32) = (0.007_071_067_6, 0.158_113_88);
+
+/// sqrt(C_T / 2) of the clamped C_T from sqrt(2 C_T) of the raw one (`root_2ct`, which the
+/// monitor has as 2 V_h / ΩR): the square root is monotonic, so clamping it is clamping C_T.
+pub fn root_half_ct(root_2ct: f32) -> f32 {
+    clamp(0.5 * root_2ct, ROOT_HALF_CT.0, ROOT_HALF_CT.1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn root_half_ct_bounds_are_the_roots_of_the_ct_bounds() {
+        assert_eq!(ROOT_HALF_CT.0, libm::sqrtf(0.5 * CT_MIN));
+        assert_eq!(ROOT_HALF_CT.1, libm::sqrtf(0.5 * CT_MAX));
+        assert_eq!(root_half_ct(libm::sqrtf(2.0 * 0.01)), libm::sqrtf(0.5 * 0.01));
+    }
+}

@@ -238,15 +238,15 @@ impl HermiteTable {
     fn lookup_with<const SLOPES: bool>(&self, a: f32, b: f32) -> Sample {
         let ta = a / self.a.max;
         let tb = b / self.b.max;
-        if ta <= 1.0 && tb <= 1.0 {
-            let mut s = self.interpolate::<SLOPES>(a, b);
-            s.outside = b < self.b.min;
-            return s;
-        }
-        // Face of the domain the ray leaves through; dt/da, dt/db.
+        let inside = ta <= 1.0 && tb <= 1.0;
+        // Face of the domain the ray leaves through; dt/da, dt/db (inside: the point itself).
         let (t, dt_da, dt_db) = if ta >= tb { (ta, 1.0 / self.a.max, 0.0) } else { (tb, 0.0, 1.0 / self.b.max) };
-        let (u, v) = (a / t, b / t);
+        let (u, v) = if inside { (a, b) } else { (a / t, b / t) };
+        // One interpolation for both cases (one inlined copy).
         let g = self.interpolate::<SLOPES>(u, v);
+        if inside {
+            return Sample { outside: b < self.b.min, ..g };
+        }
         let inv_t = 1.0 / t;
         let inv_t3 = inv_t * inv_t * inv_t;
         // u = a/t, v = b/t: du/da = 1/t − a dt/da / t², etc.

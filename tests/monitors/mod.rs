@@ -35,3 +35,9 @@ pub fn dauphin() -> Monitor<'static> {
 pub fn dauphin_every_sample() -> Monitor<'static> {
     monitor(MonitorConfig { tracking: Tracking::EverySample, ..MonitorConfig::DAUPHIN })
 }
+
+/// The Dauphin's monitor without the velocity filter: for tests of the alert rules on the raw
+/// levels their samples place (the filter would average alternating or stepped inputs).
+pub fn dauphin_unfiltered() -> Monitor<'static> {
+    monitor(MonitorConfig { velocity_filter_s: 0.0, ..MonitorConfig::DAUPHIN })
+}

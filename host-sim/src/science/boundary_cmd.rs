@@ -104,7 +104,7 @@ fn table_out(rings: u8, t: &RegionTable, compute_ms: f64) -> BoundaryOut {
         Vec::new()
     } else {
         (0..BOUNDARY_NODES)
-            .map(|i| PointOut { mu_bar: t.node_mu_bar(i), eta_entry: t.eta_entry[i], eta_exit: t.eta_exit[i] })
+            .map(|i| PointOut { mu_bar: t.node_mu_bar(i), eta_entry: t.node(i).0, eta_exit: t.node(i).1 })
             .collect()
     };
     BoundaryOut {

@@ -8,7 +8,8 @@
 
 use clap::ValueEnum;
 use std::fmt::Write as _;
-use vrs_monitor::monitor::boundaries::{ETA_UNIT, REGION_WORDS};
+use vrs_monitor::monitor::boundaries::REGION_WORDS;
+use vrs_monitor::stability::boundary::ETA_UNIT;
 use vrs_monitor::{BoundaryTables, Rotor, RvmConstants, BOUNDARY_NODES, CT_NODES, TABLE_WORDS};
 
 /// The language of the emitted constant.

@@ -15,6 +15,7 @@ pub mod emit_tables;
 pub mod figures;
 pub mod inflow;
 pub mod kring;
+pub mod noise_study;
 pub mod power;
 pub mod profile;
 pub mod replay;

@@ -34,6 +34,10 @@ pub struct Args {
     /// Descent rate whose first exceedance ends the warning lead time, m/s (0 to 150).
     #[arg(long, default_value_t = 10.0, value_parser = crate::flags::in_range(0.0f32, 150.0))]
     pub descent_threshold_m_s: f32,
+    /// Time constant of the monitor's low-pass filter on V_x and V_z, s (0 to 5; 0: none;
+    /// the default is the product's, `MonitorConfig::DAUPHIN`).
+    #[arg(long, default_value_t = vrs_monitor::MonitorConfig::DAUPHIN.velocity_filter_s, value_parser = crate::flags::in_range(0.0f32, 5.0))]
+    pub velocity_filter_s: f32,
     /// Machine-readable summary on stdout.
     #[arg(long)]
     pub json: bool,
@@ -464,7 +468,12 @@ fn reject(s: &mut Summary, b: BadRow, on_bad: &mut impl FnMut(&BadRow)) {
 /// Runs the command; returns the exit code.
 pub fn run(a: &Args) -> Result<u8, String> {
     let rotor = presets::rotor(&a.rotor)?;
-    let monitor = crate::monitors::for_name(&rotor, &a.model)?;
+    let model = crate::model_spec::ModelSpec::parse(&a.model)?.model;
+    let filter = a.velocity_filter_s;
+    let monitor = crate::monitors::for_model_with(&rotor, &model, |c| vrs_monitor::MonitorConfig {
+        velocity_filter_s: filter,
+        ..c
+    })?;
     let size = std::fs::metadata(&a.file).map(|m| m.len()).unwrap_or(0);
     let progress = ProgressBar::new(size);
     progress.set_style(

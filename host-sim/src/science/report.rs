@@ -74,7 +74,9 @@ pub fn run(a: &Args) -> Result<(), String> {
         out: out.join("sensitivity"),
         json: false,
     })?;
-    figures::write(out)?;
+    let noise = crate::science::noise_study::compute(crate::science::noise_study::REPORT_SEEDS)?;
+    crate::science::noise_study::write_json(&noise, out)?;
+    figures::write(out, &noise)?;
     let mut html = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vrs-monitor report</title>\n\
          <style>body{font-family:sans-serif;max-width:960px;margin:2em auto;color:#222}figure{margin:2em 0}\

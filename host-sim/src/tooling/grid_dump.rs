@@ -49,7 +49,10 @@ pub fn dump() -> Result<Dump, String> {
     }
     let mut mon = crate::monitors::rvm(MonitorConfig::DAUPHIN)?;
     let (w, c) = (mon.boundaries().warning, mon.boundaries().caution);
-    let boundary_eta = [w.eta_entry, w.eta_exit, c.eta_entry, c.eta_exit].concat();
+    let edges = |t: &vrs_monitor::stability::boundary::RegionTable| {
+        t.nodes().map(|n| n.0).into_iter().chain(t.nodes().map(|n| n.1)).collect::<Vec<f32>>()
+    };
+    let boundary_eta = [edges(&w), edges(&c)].concat();
     let mut margins_m_s = Vec::new();
     for i in 0..canned::LEN {
         let (_, dt, inputs) = canned::sample(i);
