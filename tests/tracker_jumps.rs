@@ -1,4 +1,5 @@
-//! After a jump of the inputs — any two samples within the accepted ranges, the second held —
+//! After a jump of the inputs — any two samples within the accepted ranges, the second held,
+//! the monitor's velocity filter off so that the point itself jumps —
 //! each tracking of the monitor settles on a root of the ring equation (M3) or says it did not,
 //! and no criterion is shown unflagged while it is further from the root it settles on than
 //! the tables' budget.
@@ -67,7 +68,8 @@ const FLAGS: Status = Status::TRACKING.union(Status::STALE).union(Status::NOT_CO
 
 /// Holds `before`, jumps to `after` and holds it; checks the two properties.
 fn jump(tracking: Tracking, before: &Inputs, after: &Inputs) -> Result<Seen, String> {
-    let mut m = monitors::monitor(MonitorConfig { tracking, ..MonitorConfig::DAUPHIN });
+    // Without the velocity filter: the point itself jumps and is then held.
+    let mut m = monitors::monitor(MonitorConfig { tracking, velocity_filter_s: 0.0, ..MonitorConfig::DAUPHIN });
     for _ in 0..BEFORE {
         m.update(0.02, before);
     }
@@ -162,7 +164,7 @@ fn reported_two_cycles_settle() {
 fn criteria_of_the_old_point_are_flagged_stale() {
     let before = inputs(5.55, -34.98, 3500.0, 1.0, 1.225, 36.65);
     let after = inputs(5.55, -34.98, 17921.0, 1.0, 1.225, 36.65);
-    let mut m = monitors::dauphin();
+    let mut m = monitors::dauphin_unfiltered();
     for _ in 0..BEFORE {
         m.update(0.02, &before);
     }

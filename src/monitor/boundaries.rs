@@ -27,7 +27,7 @@ use crate::inflow::params::{Field as ParamField, ParamError, RvmConfig, RvmConst
 use crate::inflow::rvm::RingVortexModel;
 use crate::monitor::outputs::Criteria;
 use crate::rotor::Rotor;
-use crate::stability::boundary::{eta_of, RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX};
+use crate::stability::boundary::{eta_of, Eta, RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX};
 use crate::support::crc::Crc32;
 use crate::support::limits::{CT_MAX, CT_MIN};
 
@@ -179,17 +179,17 @@ fn float(w: u32) -> f32 {
 fn blend_codes<const SHIFT: u32>(
     (p, q): (&[u32; REGION_WORDS], &[u32; REGION_WORDS]),
     fq: i32,
-    into: &mut [i16; BOUNDARY_NODES],
+    into: &mut [Eta; BOUNDARY_NODES],
 ) {
     for (n, out) in into.iter_mut().enumerate() {
         let (a, b) = (i32::from((p[2 + n] >> SHIFT) as u16 as i16), i32::from((q[2 + n] >> SHIFT) as u16 as i16));
-        *out = (a + (((b - a) * fq + 16384) >> 15)) as i16;
+        *out = Eta::from_bits((a + (((b - a) * fq + 16384) >> 15)) as i16);
     }
 }
 
 /// The codes (η_entry, η_exit) of a node word.
-fn node_codes(w: u32) -> (i16, i16) {
-    (w as u16 as i16, (w >> 16) as u16 as i16)
+fn node_codes(w: u32) -> (Eta, Eta) {
+    (Eta::from_bits(w as u16 as i16), Eta::from_bits((w >> 16) as u16 as i16))
 }
 
 /// (η_entry, η_exit) of a node word.
@@ -207,7 +207,7 @@ fn region_words(t: &RegionTable) -> [u32; REGION_WORDS] {
     }
     w[0] = bits(t.mu_bar_max);
     for n in 0..BOUNDARY_NODES {
-        w[2 + n] = u32::from(t.entry[n] as u16) | (u32::from(t.exit[n] as u16) << 16);
+        w[2 + n] = u32::from(t.entry[n].to_bits() as u16) | (u32::from(t.exit[n].to_bits() as u16) << 16);
     }
     w
 }

@@ -14,9 +14,10 @@
 //!    η of the stability indicator (scan, then golden-section refinement), then bisection of
 //!    that minimum's sign for the μ̄ where the region closes.
 //! 3. [`BOUNDARY_NODES`] nodes in μ̄ ∈ [0, closes_at], at the fractions [`NODE_FRACTIONS`]
-//!    (dense toward the closing point), hold (η_entry, η_exit); between nodes the boundary is
-//!    interpolated linearly. At the last node the region has shrunk to the point where it
-//!    closes.
+//!    (dense toward μ̄ = 0 and toward the closing point), hold (η_entry, η_exit) as [`Eta`]
+//!    fixed point; between nodes the boundary is interpolated linearly. At the last node the
+//!    region has shrunk to the point where it closes. An unstable interval narrower than the
+//!    η step is found on either side of the indicator's minimum.
 
 use crate::inflow::InflowModel;
 use crate::inflow::{FlightPoint, RootChoice};
@@ -189,10 +190,15 @@ fn bisect<M: InflowModel>(model: &M, sigma_a: f32, ct: f32, mu_bar: f32, from: f
     0.5 * (a + b)
 }
 
-/// η of a table node is stored as a signed 16-bit multiple of this (three integer bits and
-/// thirteen fraction bits: η ∈ [−4, 4) to 1.2e-4, far inside the tables' 0.01 budget and the
-/// search's [`ETA_BOTTOM`], [`ETA_TOP`]); the ground tables store the same codes.
+/// The fixed-point type of a table node's η: three integer bits (sign included) and thirteen
+/// fraction bits in 16 bits, η ∈ [−4, 4) to [`ETA_UNIT`] = 1/8192 (1.2e-4, far inside the
+/// tables' 0.01 budget; the search's range is [`ETA_BOTTOM`], [`ETA_TOP`]). The ground tables
+/// store the same codes (its bits).
+pub type Eta = fixed::types::I3F13;
+
+/// The resolution of [`Eta`].
 pub const ETA_UNIT: f32 = 1.0 / 8192.0;
+const _: () = assert!(Eta::FRAC_NBITS == 13, "ETA_UNIT is 2^-13");
 
 /// How an η is rounded to its code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -203,27 +209,26 @@ pub(crate) enum Round {
 }
 
 /// η (finite, inside the search's range) as its code: to nearest, or to the code at or above
-/// (`Up`) or at or below (`Down`) it.
-pub(crate) fn eta_code(eta: f32, round: Round) -> i16 {
+/// (`Up`) or at or below (`Down`) it (saturating at the type's ends).
+pub(crate) fn eta_code(eta: f32, round: Round) -> Eta {
     let x = eta / ETA_UNIT;
     let t = x as i16; // toward zero, saturating
-    match round {
+    Eta::from_bits(match round {
         Round::Nearest => (if x < 0.0 { x - 0.5 } else { x + 0.5 }) as i16,
         Round::Up => t.saturating_add(i16::from(f32::from(t) < x)),
         Round::Down => t.saturating_sub(i16::from(f32::from(t) > x)),
-    }
+    })
 }
 
-/// The η of a code.
-pub(crate) fn eta_of(code: i16) -> f32 {
-    f32::from(code) * ETA_UNIT
+/// The η of a code (one conversion: the bits to f32, times 2^-13).
+pub(crate) fn eta_of(code: Eta) -> f32 {
+    f32::from(code.to_bits()) * ETA_UNIT
 }
 
 /// The boundary of one unstable region, as a table over μ̄: (η_entry, η_exit) at
-/// [`BOUNDARY_NODES`] nodes placed at [`NODE_FRACTIONS`] of its μ̄ range, each η a fixed-point
-/// code of [`ETA_UNIT`] (the monitor holds two tables blended at the sample's C_T: 112 bytes).
+/// [`BOUNDARY_NODES`] nodes placed at [`NODE_FRACTIONS`] of its μ̄ range, each η an [`Eta`]
+/// (the monitor holds two tables blended at the sample's C_T: 112 bytes).
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct RegionTable {
     /// μ̄ of the last node: where the region closes, or [`MU_BAR_SCAN_MAX`] if it does not.
     pub mu_bar_max: f32,
@@ -231,10 +236,24 @@ pub struct RegionTable {
     pub closes: bool,
     /// No unstable point was found at all.
     pub empty: bool,
-    /// η_entry (nearer hover) at the nodes, in units of [`ETA_UNIT`].
-    pub(crate) entry: [i16; BOUNDARY_NODES],
-    /// η_exit (faster descent) at the nodes, in units of [`ETA_UNIT`].
-    pub(crate) exit: [i16; BOUNDARY_NODES],
+    /// η_entry (nearer hover) at the nodes.
+    pub(crate) entry: [Eta; BOUNDARY_NODES],
+    /// η_exit (faster descent) at the nodes.
+    pub(crate) exit: [Eta; BOUNDARY_NODES],
+}
+
+#[cfg(feature = "defmt")]
+impl defmt::Format for RegionTable {
+    fn format(&self, f: defmt::Formatter) {
+        defmt::write!(
+            f,
+            "RegionTable {{ mu_bar_max: {}, closes: {}, empty: {}, nodes: {} }}",
+            self.mu_bar_max,
+            self.closes,
+            self.empty,
+            self.nodes()
+        );
+    }
 }
 
 impl RegionTable {
@@ -243,8 +262,8 @@ impl RegionTable {
         mu_bar_max: 0.0,
         closes: true,
         empty: true,
-        entry: [0; BOUNDARY_NODES],
-        exit: [0; BOUNDARY_NODES],
+        entry: [Eta::ZERO; BOUNDARY_NODES],
+        exit: [Eta::ZERO; BOUNDARY_NODES],
     };
 
     /// A table from its node values (η_entry, η_exit), each rounded to the nearest code.
@@ -354,8 +373,8 @@ impl RegionTable {
     fn lerp_at(&self, u: f32, n: usize) -> (f32, f32) {
         let i = n.min(BOUNDARY_NODES - 2);
         let f = (u - NODE_FRACTIONS[i]) * INVERSE_WIDTHS[i];
-        let lerp = |a: &[i16; BOUNDARY_NODES]| {
-            let (p, q) = (f32::from(a[i]), f32::from(a[i + 1]));
+        let lerp = |a: &[Eta; BOUNDARY_NODES]| {
+            let (p, q) = (f32::from(a[i].to_bits()), f32::from(a[i + 1].to_bits()));
             (p + (q - p) * f) * ETA_UNIT
         };
         (lerp(&self.entry), lerp(&self.exit))
@@ -464,7 +483,7 @@ impl RegionTable {
         let first = below + 1;
         let mut outside = 0u32;
         for k in 1..BOUNDARY_NODES {
-            let (e, x) = (i32::from(self.entry[k]), i32::from(self.exit[k]));
+            let (e, x) = (i32::from(self.entry[k].to_bits()), i32::from(self.exit[k].to_bits()));
             // Negative (sign bit set) iff e < lo or x > hi: the node does not hold η inside.
             outside |= (((e - lo) | (hi - x)) as u32 >> 31) << k;
         }
