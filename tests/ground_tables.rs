@@ -65,7 +65,7 @@ fn crc32_check_value() {
 fn the_layout_is_the_documented_one() {
     let t = dauphin();
     let w = t.words();
-    assert_eq!(w[..4], [u32::from_le_bytes(*b"VRSB"), 2, 16, 12]);
+    assert_eq!(w[..4], [u32::from_le_bytes(*b"VRSB"), 3, 16, 12]);
     let r = Rotor::DAUPHIN;
     let rotor =
         [r.radius_m.to_bits(), 4, r.solidity.to_bits(), 5.73f32.to_bits(), r.twist_rad.to_bits(), 36.65f32.to_bits()];
@@ -90,6 +90,15 @@ fn the_layout_is_the_documented_one() {
         // f32 arithmetic in sqrt, the lerp and the square: a few ulps (1e-6 relative).
         assert!((got - s * s).abs() <= 1e-6 * s * s, "node {k}: {got} vs {}", s * s);
     }
+    // After the 2 × 16 RVM region tables of 14 words: Johnson 2005's region, closing at V_xM =
+    // 0.95 with flags "closes", its axial node at the published points −0.45 and −1.5 (to the
+    // nearest 1/8192), its last node the midpoint −0.975.
+    let j = 34 + 2 * 16 * 14;
+    assert_eq!(TABLE_WORDS, j + 14 + 1);
+    assert_eq!((f32::from_bits(w[j]), w[j + 1]), (0.95, 1));
+    assert_eq!(w[j + 2], node(-0.45, -1.5));
+    assert_eq!(w[j + 13], node(-0.975, -0.975));
+    assert_eq!(t.johnson_2005(), vrs_monitor::monitor::boundaries::johnson_2005_region());
     assert_eq!(w[TABLE_WORDS - 1], independent_crc(&w));
     assert_eq!(t.stored_crc32(), t.checksum());
     assert_eq!(BoundaryTables::from_words(w), *t);
@@ -126,7 +135,7 @@ fn faults_with_a_valid_crc_are_refused_by_name() {
     assert!(Monitor::new(MonitorConfig::DAUPHIN, dauphin()).is_ok());
     let t = |e: fn(&mut [u32; TABLE_WORDS])| refuse(edited(e));
     assert!(matches!(t(|w| w[0] = 0), ConfigError::Tables(TablesError::Magic { found: 0 })));
-    assert!(matches!(t(|w| w[1] = 3), ConfigError::Tables(TablesError::Layout { version: 3, .. })));
+    assert!(matches!(t(|w| w[1] = 2), ConfigError::Tables(TablesError::Layout { version: 2, .. })));
     assert!(matches!(t(|w| w[3] = 11), ConfigError::Tables(TablesError::Layout { mu_nodes: 11, .. })));
     let mut w = good.words();
     w[40] ^= 1;
@@ -147,6 +156,10 @@ fn faults_with_a_valid_crc_are_refused_by_name() {
     assert_eq!(t(|w| w[34] = 0), malformed(34)); // a region with no μ̄ extent
     assert_eq!(t(|w| w[34] = f32::NAN.to_bits()), malformed(34));
     assert_eq!(t(|w| w[35] = 3), malformed(34)); // "no region" with nonzero words
+                                                 // Johnson 2005's region (words 482–495) is checked as the RVM's are.
+    assert_eq!(t(|w| w[483] = 4), malformed(483));
+    assert_eq!(t(|w| w[484] = node(-1.0, -0.5)), malformed(484));
+    assert_eq!(t(|w| w[482] = 0), malformed(482));
     assert_eq!(
         t(|w| w[4] = 5.5f32.to_bits()), // a valid radius, another rotor's
         ConfigError::Tables(TablesError::RotorMismatch)

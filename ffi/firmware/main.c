@@ -77,7 +77,7 @@ static uint32_t to_bits(float f) {
 }
 
 struct record {
-    uint32_t cls, ticks, level, nu_2, nu_3, caution, warning;
+    uint32_t cls, ticks, level, johnson_2005, nu_2, nu_3, caution, warning;
 };
 
 static struct record records[VRS_CANNED_LEN];
@@ -141,6 +141,7 @@ int main(void) {
         records[i] = (struct record){vrs_canned[i].cls,
                                      ticks > overhead ? ticks - overhead : 0,
                                      o.level,
+                                     o.johnson_2005_inside,
                                      to_bits(o.warning.nu),
                                      to_bits(o.caution.nu),
                                      to_bits(o.caution.descent_margin_m_s),
@@ -152,8 +153,8 @@ int main(void) {
     printf("O %lu\n", (unsigned long)overhead);
     for (uint32_t i = 0; i < VRS_CANNED_LEN; i++) {
         const struct record *r = &records[i];
-        printf("U %lu %lu %lu %lu %08lx %08lx", (unsigned long)i, (unsigned long)r->cls, (unsigned long)r->ticks,
-               (unsigned long)r->level, (unsigned long)r->nu_2, (unsigned long)r->nu_3);
+        printf("U %lu %lu %lu %lu %lu %08lx %08lx", (unsigned long)i, (unsigned long)r->cls, (unsigned long)r->ticks,
+               (unsigned long)r->level, (unsigned long)r->johnson_2005, (unsigned long)r->nu_2, (unsigned long)r->nu_3);
         print_margin(r->caution);
         print_margin(r->warning);
         printf("\n");

@@ -27,7 +27,7 @@
  * Version of this ABI (the header's `VRS_ABI_VERSION`; [`vrs_abi_version`] returns the
  * library's): changes whenever a type, a constant's meaning or a function's contract changes.
  */
-#define VRS_ABI_VERSION 2
+#define VRS_ABI_VERSION 3
 
 /**
  * Bytes of [`VrsMonitor`] (the C test checks `sizeof(VrsMonitor)`): the monitor's state and
@@ -43,7 +43,7 @@
 /**
  * 32-bit words of [`VrsBoundaryTables`] (layout: `vrs_monitor::BoundaryTables`).
  */
-#define VRS_TABLE_WORDS 483
+#define VRS_TABLE_WORDS 497
 
 /**
  * C_T nodes of the boundary tables.
@@ -422,6 +422,11 @@ typedef struct VrsOutputs {
    * Caution (N = 3) criteria.
    */
   struct VrsCriterion caution;
+  /**
+   * 1 inside Johnson 2005's zero-damping region (the tables' second criterion, beside the
+   * verdict; it does not set the level), else 0.
+   */
+  uint8_t johnson_2005_inside;
 } VrsOutputs;
 
 /**

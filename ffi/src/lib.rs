@@ -30,7 +30,7 @@ use vrs_monitor::{
 
 /// Version of this ABI (the header's `VRS_ABI_VERSION`; [`vrs_abi_version`] returns the
 /// library's): changes whenever a type, a constant's meaning or a function's contract changes.
-pub const VRS_ABI_VERSION: u32 = 2;
+pub const VRS_ABI_VERSION: u32 = 3;
 
 /// Bytes of [`VrsMonitor`] (the C test checks `sizeof(VrsMonitor)`): the monitor's state and
 /// the init's mark.
@@ -38,7 +38,7 @@ pub const VRS_MONITOR_SIZE: usize = 432;
 /// Alignment of [`VrsMonitor`], bytes.
 pub const VRS_MONITOR_ALIGN: usize = 8;
 /// 32-bit words of [`VrsBoundaryTables`] (layout: `vrs_monitor::BoundaryTables`).
-pub const VRS_TABLE_WORDS: usize = 483;
+pub const VRS_TABLE_WORDS: usize = 497;
 /// C_T nodes of the boundary tables.
 pub const VRS_CT_NODES: usize = 16;
 /// μ̄ nodes of each boundary table.
@@ -270,6 +270,9 @@ pub struct VrsOutputs {
     pub warning: VrsCriterion,
     /// Caution (N = 3) criteria.
     pub caution: VrsCriterion,
+    /// 1 inside Johnson 2005's zero-damping region (the tables' second criterion, beside the
+    /// verdict; it does not set the level), else 0.
+    pub johnson_2005_inside: u8,
 }
 
 /// Details of a refused init.
@@ -569,6 +572,7 @@ fn outputs(o: &Outputs) -> VrsOutputs {
         time_to_warning_s: o.time_to_warning_s.unwrap_or(f32::NAN),
         warning: criterion(&o.criteria.warning),
         caution: criterion(&o.criteria.caution),
+        johnson_2005_inside: u8::from(o.johnson_2005_inside),
     }
 }
 
@@ -642,6 +646,7 @@ fn unusable() -> VrsOutputs {
         time_to_warning_s: f32::NAN,
         warning: invalid,
         caution: invalid,
+        johnson_2005_inside: 0,
     }
 }
 

@@ -4,14 +4,14 @@
 // preset: calibrated
 // C_T range: 0.0024495383 .. 0.030858831 (from the envelope: mass 2000..5500 kg, density 0.7..1.4 kg/m3, load factor 0.8..1.5, rotor speed 0.95..1.05 x 36.65 rad/s; 16 nodes, uniform in sqrt(C_T))
 // generator: host-sim 0.1.0
-// CRC-32 (IEEE) of the contents: 0xbd5a54ee
+// CRC-32 (IEEE) of the contents: 0xaec18a2f
 
 #include "vrs_monitor.h"
 
 /* The boundary tables (see the header; the layout: vrs_monitor.h). */
 const VrsBoundaryTables VRS_BOUNDARY_TABLES = { {
-    /* header: magic "VRSB", layout version 2, 16 C_T nodes, 12 mu_bar nodes */
-    0x42535256u, 0x00000002u, 0x00000010u, 0x0000000cu,
+    /* header: magic "VRSB", layout version 3, 16 C_T nodes, 12 mu_bar nodes */
+    0x42535256u, 0x00000003u, 0x00000010u, 0x0000000cu,
     /* rotor: radius_m 5.6, blades 4, solidity 0.083, lift_slope_per_rad 5.73, twist_rad -0.17802359, rotor_speed_rad_s 36.65 */
     0x40b33333u, 0x00000004u, 0x3da9fbe7u, 0x40b75c29u, 0xbe364bd1u, 0x4212999au,
     /* constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset, in_plane_transport = 0.20003, 3.1659, -1.73107, 0.0512, 2.26753, 0.9992, 0.5, 1.0 */
@@ -115,6 +115,9 @@ const VrsBoundaryTables VRS_BOUNDARY_TABLES = { {
     /* Caution (N = 3) at C_T 0.030858831: mu_bar_max 0.77948, closes; (entry, exit) per mu_bar node, eta_entry -0.46057, -0.46106, -0.46472, -0.47351, -0.48914, -0.51257, -0.54370, -0.58252, -0.62817, -0.67932, -0.73572, -0.79346; eta_exit -1.70520, -1.70105, -1.67615, -1.61145, -1.50366, -1.37378, -1.24243, -1.12256, -1.01941, -0.93311, -0.85974, -0.79346 */
     0x3f478c00u, 0x00000001u, 0xc96ff143u, 0xc991f13fu, 0xca5df121u, 0xcc6ff0d9u, 0xcfe2f059u, 0xd40aef99u,
     0xd83eee9au, 0xdc14ed5cu, 0xdf61ebe6u, 0xe224ea43u, 0xe47de875u, 0xe69ce69cu,
+    /* Johnson 2005 zero-damping region (published constants, every C_T): mu_bar_max 0.95; eta_entry -0.44995, -0.45044, -0.45312, -0.45972, -0.47083, -0.48767, -0.51074, -0.54138, -0.58167, -0.63562, -0.71497, -0.97498; eta_exit -1.50000, -1.49670, -1.47668, -1.43176, -1.36218, -1.27563, -1.18384, -1.10022, -1.03528, -0.99487, -0.97766, -0.97498 */
+    0x3f733333u, 0x00000001u, 0xd000f19au, 0xd01bf196u, 0xd0bff180u, 0xd22ff14au, 0xd469f0efu, 0xd72ef065u,
+    0xda1eefa8u, 0xdccbeeadu, 0xdedfed63u, 0xe02aeba9u, 0xe0b7e91fu, 0xe0cde0cdu,
     /* CRC-32 */
-    0xbd5a54eeu,
+    0xaec18a2fu,
 } };

@@ -156,9 +156,9 @@ int main(void) {
             .rotor_speed_rad_s = from_hex(v[7]),
         };
         VrsOutputs out = vrs_monitor_update(&monitor, from_hex(v[0]), &in);
-        printf("%d %d %d %08x %08x %08x %08x %08x\n", (int)out.level, (int)out.raw_level, (int)out.input_flags,
+        printf("%d %d %d %08x %08x %08x %08x %08x %d\n", (int)out.level, (int)out.raw_level, (int)out.input_flags,
                to_hex(out.warning.nu), to_hex(out.caution.nu), to_hex(out.caution.descent_margin_m_s),
-               to_hex(out.warning.descent_margin_m_s), to_hex(out.eta));
+               to_hex(out.warning.descent_margin_m_s), to_hex(out.eta), (int)out.johnson_2005_inside);
     }
     return 0;
 }

@@ -69,12 +69,12 @@ int main() {
         in.density_kg_m3 = from_bits(v[6]);
         in.rotor_speed_rad_s = from_bits(v[7]);
         const VrsOutputs o = monitor.update(from_bits(v[0]), in);
-        std::printf("%d %d %d %08x %08x %08x %08x %08x\n", static_cast<int>(o.level), static_cast<int>(o.raw_level),
+        std::printf("%d %d %d %08x %08x %08x %08x %08x %d\n", static_cast<int>(o.level), static_cast<int>(o.raw_level),
                     static_cast<int>(o.input_flags), static_cast<unsigned>(to_bits(o.warning.nu)),
                     static_cast<unsigned>(to_bits(o.caution.nu)),
                     static_cast<unsigned>(to_bits(o.caution.descent_margin_m_s)),
                     static_cast<unsigned>(to_bits(o.warning.descent_margin_m_s)),
-                    static_cast<unsigned>(to_bits(o.eta)));
+                    static_cast<unsigned>(to_bits(o.eta)), static_cast<int>(o.johnson_2005_inside));
     }
     return 0;
 }

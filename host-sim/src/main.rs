@@ -1,22 +1,10 @@
 //! host-sim: the std harness of vrs-monitor. Evaluates the no_std model, compares it with the
 //! f64 reference, and writes curves and plots. `host-sim --help` lists the commands.
 
-mod flags;
-mod lines;
-mod model_spec;
-mod monitors;
-mod plot;
-mod presets;
-mod science;
-mod table;
-mod tooling;
-mod written;
-
-use science::{
-    bemt_boundary, boundary_cmd, calibrate, closure_study, curve, dauphin, inflow, kring, noise_study, power, profile,
-    replay, report, scatter, sensitivity, simulate, validate,
+use host_sim::{
+    bemt_boundary, boundary_cmd, c_abi, calibrate, callgrind, closure_study, curve, dauphin, grid_dump, inflow, kring,
+    noise_study, power, profile, replay, report, scatter, sensitivity, simulate, target_bench, validate,
 };
-use tooling::{c_abi, callgrind, grid_dump, target_bench};
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;

@@ -354,6 +354,20 @@ fn profile_then_replay() {
     assert_eq!(v["rows_rejected"], 0);
     assert!(v["first_warning_s"].as_f64().unwrap() > v["first_caution_s"].as_f64().unwrap());
     assert!(v["warning_lead_s"].as_f64().unwrap() > 0.0);
+    // The second criterion beside the levels: the axial ramp passes through Johnson 2005's
+    // zero-damping region (η −0.45 … −1.5 at μ̄ = 0) and so is inside it for a while, and the
+    // rows say when (column johnson_2005_inside, 1 inside): as long as the summary's time.
+    let inside = v["time_johnson_2005_s"].as_f64().unwrap();
+    assert!(inside > 1.0, "{v}");
+    let o = dir.join("o.csv");
+    let (_, _, err) = host_sim(&["replay", p.to_str().unwrap(), "-o", o.to_str().unwrap()]);
+    let mut r = csv::Reader::from_path(&o).unwrap_or_else(|e| panic!("{e}: {err}"));
+    let col = r.headers().unwrap().iter().position(|h| h == "johnson_2005_inside").expect("the column");
+    let rows: Vec<csv::StringRecord> = r.records().map(Result::unwrap).collect();
+    let n = rows.iter().filter(|x| &x[col] == "1").count();
+    let dt = rows[1][1].parse::<f64>().unwrap() - rows[0][1].parse::<f64>().unwrap();
+    // Each inside row carries one step (the first row's dt is 0): within one step of the sum.
+    assert!((n as f64 * dt - inside).abs() <= dt + 1e-9, "{n} rows × {dt} s against {inside} s");
     std::fs::remove_dir_all(&dir).ok();
 }
 

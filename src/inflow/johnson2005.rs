@@ -1,5 +1,8 @@
-//! Johnson's 2005 VRS model (NASA TP-2005-213477, MODEL.md §7): so far only its zero-damping
-//! points, the published stand-in for the flight-test VRS boundary (calibration target).
+//! Johnson's 2005 VRS model (NASA TP-2005-213477, MODEL.md §7): its zero-damping points, the
+//! published stand-in for the flight-test VRS boundary (the calibration's target) and the
+//! monitor's second criterion (the region in the boundary tables,
+//! [`crate::monitor::boundaries::johnson_2005_region`]). The model's inflow is
+//! `inflow::models::Johnson2005` (feature `comparison-models`).
 
 /// V_zN / V_h: upper zero-damping point in axial flight (Table 4).
 pub const V_ZN: f32 = -0.45;

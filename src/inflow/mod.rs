@@ -20,7 +20,6 @@
 //! flagged. The shared types live here, so the models depend on this module and not on each
 //! other.
 
-#[cfg(feature = "comparison-models")]
 pub mod johnson2005;
 #[cfg(feature = "comparison-models")]
 pub mod models;

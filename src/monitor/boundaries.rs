@@ -2,7 +2,10 @@
 //! Caution (N = 3) regions at [`CT_NODES`] thrust coefficients, generated on the ground
 //! ([`BoundaryTables::compute`], `host-sim boundary --emit rust|c`) and compiled into firmware
 //! as a constant. The monitor interpolates them at each sample's C_T, so the verdict follows
-//! weight, altitude and load factor.
+//! weight, altitude and load factor. Beside them the tables carry a second, independent
+//! criterion: Johnson 2005's zero-damping region (MODEL.md §7, its published constants; one
+//! table, the same at every C_T), which the monitor reports beside its verdict
+//! ([`crate::Outputs::johnson_2005_inside`]).
 //!
 //! ## Layout
 //! The tables are a plain array of [`TABLE_WORDS`] 32-bit words (any bit pattern is a value of
@@ -18,16 +21,18 @@
 //! | 10–17 | the RVM constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset, in_plane_transport |
 //! | 18–33 | C_T at the nodes, ascending |
 //! | 34– | the Warning tables at each C_T node, then the Caution tables; each [`REGION_WORDS`] words: μ̄ at the last μ̄ node, flags (bit 0: the region closes there; bit 1: no region), then per μ̄ node one word: η_entry in its low 16 bits, η_exit in its high 16 bits, each a two's-complement integer in units of [`crate::stability::boundary::ETA_UNIT`] |
+//! | next [`REGION_WORDS`] | Johnson 2005's zero-damping region, one table of the same form |
 //! | last | CRC-32 (IEEE) |
 //!
 //! η to 1/8192 (a quantisation of at most 6.1e-5, far inside the tables' error budget)
 //! halves the flash of f32 storage, which buys twice the C_T nodes.
 
+use crate::inflow::johnson2005::{zero_damping_points, V_XM, V_ZN, V_ZX};
 use crate::inflow::params::{Field as ParamField, ParamError, RvmConfig, RvmConstants};
 use crate::inflow::rvm::RingVortexModel;
 use crate::monitor::outputs::Criteria;
 use crate::rotor::Rotor;
-use crate::stability::boundary::{eta_of, Eta, RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX};
+use crate::stability::boundary::{eta_of, Eta, RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX, NODE_FRACTIONS};
 use crate::support::crc::Crc32;
 use crate::support::limits::{CT_MAX, CT_MIN};
 
@@ -50,18 +55,19 @@ const CONSTANTS_WORDS: usize = 8;
 
 /// Words of the tables (the C ABI's `VRS_TABLE_WORDS`).
 pub const TABLE_WORDS: usize =
-    HEADER_WORDS + ROTOR_WORDS + CONSTANTS_WORDS + CT_NODES + 2 * CT_NODES * REGION_WORDS + 1;
+    HEADER_WORDS + ROTOR_WORDS + CONSTANTS_WORDS + CT_NODES + 2 * CT_NODES * REGION_WORDS + REGION_WORDS + 1;
 
 /// First word of the tables: `"VRSB"` as little-endian bytes.
 pub const TABLES_MAGIC: u32 = u32::from_le_bytes(*b"VRSB");
 
 /// Second word: the version of the layout described in the module docs.
-pub const TABLES_LAYOUT_VERSION: u32 = 2;
+pub const TABLES_LAYOUT_VERSION: u32 = 3;
 
 const ROTOR_AT: usize = HEADER_WORDS;
 const CONSTANTS_AT: usize = ROTOR_AT + ROTOR_WORDS;
 const CT_AT: usize = CONSTANTS_AT + CONSTANTS_WORDS;
 const REGIONS_AT: usize = CT_AT + CT_NODES;
+const JOHNSON_AT: usize = REGIONS_AT + 2 * CT_NODES * REGION_WORDS;
 const CRC_AT: usize = TABLE_WORDS - 1;
 
 const FLAG_CLOSES: u32 = 1;
@@ -81,6 +87,8 @@ pub struct BoundaryTables {
     ct: [u32; CT_NODES],
     /// Warning (index 0) and Caution (1) tables at each C_T node.
     regions: [[[u32; REGION_WORDS]; CT_NODES]; 2],
+    /// Johnson 2005's zero-damping region.
+    johnson_2005: [u32; REGION_WORDS],
     crc32: u32,
 }
 
@@ -198,6 +206,20 @@ fn node_etas(w: u32) -> (f32, f32) {
     (eta_of(e), eta_of(x))
 }
 
+/// Johnson 2005's zero-damping region (MODEL.md §7; [`zero_damping_points`], its published
+/// constants) as a region table: nodes at the [`BOUNDARY_NODES`] fractions of its μ̄ range
+/// [0, V_xM], closing at V_xM where N' = X'. The same at every C_T (the points are in η and μ̄,
+/// already normalised by the sample's V_h).
+pub fn johnson_2005_region() -> RegionTable {
+    let mid = 0.5 * (V_ZN + V_ZX);
+    let nodes = core::array::from_fn(|i| {
+        let mu = V_XM * NODE_FRACTIONS[i];
+        // The last node is the closing point (N' = X' there; the closed form has no region at V_xM).
+        zero_damping_points(mu).filter(|_| i < BOUNDARY_NODES - 1).unwrap_or((mid, mid))
+    });
+    RegionTable::from_nodes(V_XM, true, &nodes)
+}
+
 /// The words of one region table (an empty one: all zero but its flags).
 fn region_words(t: &RegionTable) -> [u32; REGION_WORDS] {
     let mut w = [0u32; REGION_WORDS];
@@ -252,6 +274,27 @@ fn each(at: usize, words: &[u32], ok: fn(u32) -> bool) -> Result<(), TablesError
     }
 }
 
+/// The format checks of one region table at word `at`: flags 0–3 with no other bit, an empty
+/// region all zeros, else μ̄ finite inside the search's range and each node's η inside it,
+/// entry above exit.
+fn check_region(at: usize, w: &[u32; REGION_WORDS]) -> Result<(), TablesError> {
+    let etas_ok: fn(u32) -> bool = |w| {
+        let (e, x) = node_etas(w);
+        (ETA_BOTTOM..=ETA_TOP).contains(&e) && (ETA_BOTTOM..=ETA_TOP).contains(&x) && e >= x
+    };
+    if w[1] & !(FLAG_CLOSES | FLAG_EMPTY) != 0 {
+        return Err(TablesError::Malformed { word: (at + 1) as u16 });
+    }
+    if w[1] & FLAG_EMPTY != 0 {
+        // No region: μ̄ and η all zero, as the search writes an empty table.
+        each(at, &w[..1], |v| v == 0)?;
+        return each(at + 2, &w[2..], |v| v == 0);
+    }
+    each(at, &w[..1], |v| float(v) > 0.0 && float(v) <= MU_BAR_SCAN_MAX)?;
+    // Each node's η inside the search's range, entry above exit.
+    each(at + 2, &w[2..], etas_ok)
+}
+
 impl BoundaryTables {
     /// Computes the tables for `rotor` and `constants` at [`CT_NODES`] C_T uniform in
     /// sqrt(C_T) over [`ct_lo`, `ct_hi`], with their CRC. Ground or host use: two boundary
@@ -286,6 +329,7 @@ impl BoundaryTables {
             ],
             ct: [0; CT_NODES],
             regions: [[[0; REGION_WORDS]; CT_NODES]; 2],
+            johnson_2005: region_words(&johnson_2005_region()),
             crc32: 0,
         };
         let (s_lo, s_hi) = (crate::support::math::sqrt(ct_lo), crate::support::math::sqrt(ct_hi));
@@ -318,6 +362,7 @@ impl BoundaryTables {
             constants: [0; CONSTANTS_WORDS],
             ct: [0; CT_NODES],
             regions: [[[0; REGION_WORDS]; CT_NODES]; 2],
+            johnson_2005: [0; REGION_WORDS],
             crc32: words[CRC_AT],
         };
         let mut i = 0;
@@ -331,6 +376,8 @@ impl BoundaryTables {
                 t.constants[i - CONSTANTS_AT] = w;
             } else if i < REGIONS_AT {
                 t.ct[i - CT_AT] = w;
+            } else if i >= JOHNSON_AT {
+                t.johnson_2005[i - JOHNSON_AT] = w;
             } else {
                 let r = i - REGIONS_AT;
                 let (table, rest) = (r / (CT_NODES * REGION_WORDS), r % (CT_NODES * REGION_WORDS));
@@ -349,6 +396,7 @@ impl BoundaryTables {
             .chain(self.constants.iter())
             .chain(self.ct.iter())
             .chain(self.regions.iter().flatten().flatten())
+            .chain(self.johnson_2005.iter())
             .chain(core::iter::once(&self.crc32))
     }
 
@@ -467,28 +515,28 @@ impl BoundaryTables {
                 return Err(bad(CT_AT + k));
             }
         }
-        let etas_ok: fn(u32) -> bool = |w| {
-            let (e, x) = node_etas(w);
-            (ETA_BOTTOM..=ETA_TOP).contains(&e) && (ETA_BOTTOM..=ETA_TOP).contains(&x) && e >= x
-        };
-        for (table, nodes) in self.regions.iter().enumerate() {
-            for (k, w) in nodes.iter().enumerate() {
-                let at = REGIONS_AT + (table * CT_NODES + k) * REGION_WORDS;
-                if w[1] & !(FLAG_CLOSES | FLAG_EMPTY) != 0 {
-                    return Err(bad(at + 1));
-                }
-                if w[1] & FLAG_EMPTY != 0 {
-                    // No region: μ̄ and η all zero, as the search writes an empty table.
-                    each(at, &w[..1], |v| v == 0)?;
-                    each(at + 2, &w[2..], |v| v == 0)?;
-                    continue;
-                }
-                each(at, &w[..1], |v| float(v) > 0.0 && float(v) <= MU_BAR_SCAN_MAX)?;
-                // Each node's η inside the search's range, entry above exit.
-                each(at + 2, &w[2..], etas_ok)?;
-            }
+        for (k, w) in self.regions.iter().flatten().enumerate() {
+            check_region(REGIONS_AT + k * REGION_WORDS, w)?;
         }
+        check_region(JOHNSON_AT, &self.johnson_2005)?;
         Ok(())
+    }
+
+    /// Whether (μ̄, η) lies inside Johnson 2005's zero-damping region as the tables carry it
+    /// (checked tables only). Fixed cost: one interval lookup, read from the words. Out of
+    /// line: the update stays one body the inliner sizes as before.
+    #[inline(never)]
+    pub(crate) fn inside_johnson_2005(&self, mu_bar: f32, eta: f32) -> bool {
+        let w = &self.johnson_2005;
+        let scalars = (float(w[0]), w[1] & FLAG_CLOSES != 0, w[1] & FLAG_EMPTY != 0);
+        // k ≤ BOUNDARY_NODES − 1 (the lookup's node interval): inside the words.
+        RegionTable::contains_stored(scalars, |k| node_codes(w[(2 + k).min(REGION_WORDS - 1)]), mu_bar, eta)
+    }
+
+    /// Johnson 2005's zero-damping region as the tables carry it (checked tables only).
+    #[cfg(feature = "model-api")]
+    pub fn johnson_2005(&self) -> RegionTable {
+        region_table(&self.johnson_2005)
     }
 
     /// Whether `ct` lies outside the tables' span.

@@ -127,6 +127,17 @@ impl Boundaries<'_> {
             Boundaries::Nominal(b) => (b, false),
         }
     }
+
+    /// Whether (μ̄, η) lies inside Johnson 2005's zero-damping region: the ground tables' (a
+    /// comparison model's monitor has none: the closed form of MODEL.md §7).
+    fn inside_johnson_2005(&self, mu_bar: f32, eta: f32) -> bool {
+        match self {
+            Boundaries::Ground { tables, .. } => tables.inside_johnson_2005(mu_bar, eta),
+            #[cfg(feature = "comparison-models")]
+            Boundaries::Nominal(_) => crate::inflow::johnson2005::zero_damping_points(libm::fabsf(mu_bar))
+                .is_some_and(|(n, x)| eta < n && eta > x),
+        }
+    }
 }
 
 const _: () = assert!(core::mem::size_of::<Monitor>() <= STATE_BUDGET_BYTES, "Monitor exceeds its 512-byte budget");
@@ -296,6 +307,7 @@ impl<'t> Monitor<'t> {
         } else {
             AlertLevel::Clear
         };
+        let johnson_2005_inside = self.boundaries.inside_johnson_2005(mu_bar, eta);
         self.filter_vz(dt.unwrap_or(0.0), vz);
         let shown = self.alert.step(dt, Some(raw));
         let time_to_warning_s = match warning.descent_margin_m_s {
@@ -312,6 +324,7 @@ impl<'t> Monitor<'t> {
             v_h_m_s: v_h,
             ct,
             criteria: Criteria { warning, caution },
+            johnson_2005_inside,
             vz_rate_m_s2: self.vz_rate,
             time_to_warning_s,
             input_flags: flags,
@@ -353,6 +366,7 @@ impl<'t> Monitor<'t> {
             v_h_m_s: f32::NAN,
             ct: f32::NAN,
             criteria: Criteria { warning: Criterion::UNKNOWN, caution: Criterion::UNKNOWN },
+            johnson_2005_inside: false,
             vz_rate_m_s2: f32::NAN,
             time_to_warning_s: None,
             input_flags: flags,

@@ -99,6 +99,11 @@ pub struct Outputs {
     /// also where `warning.inside` is (docs/monitor.md "Warning ⊆ Caution"); for a comparison
     /// model, the Caution criteria are the same model's with an empty region of their own.
     pub criteria: Criteria,
+    /// Whether (μ̄, η) lies inside Johnson 2005's zero-damping region (MODEL.md §7, its
+    /// published constants, carried in the boundary tables): a second, independent criterion
+    /// reported beside the verdict, so a display or a log shows where the two models agree. It
+    /// does not set the level. False for an unusable sample.
+    pub johnson_2005_inside: bool,
     /// Filtered dV_z/dt, m/s² (negative: descent rate increasing).
     pub vz_rate_m_s2: f32,
     /// Predicted time until Warning at the filtered vertical acceleration, s: 0 inside the

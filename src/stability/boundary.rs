@@ -362,24 +362,13 @@ impl RegionTable {
 
     /// The fraction of the μ̄ range at |μ̄| (clamped to [0, 1]; NaN → NaN).
     fn fraction(&self, mu: f32) -> f32 {
-        let u = if self.mu_bar_max > 0.0 { mu / self.mu_bar_max } else { 0.0 };
-        if u > 1.0 {
-            1.0
-        } else {
-            u
-        }
+        fraction_of(self.mu_bar_max, mu)
     }
 
     /// The node values interpolated linearly at the fraction `u` whose node count is `n`
     /// ([`RegionTable::nodes_at_or_below`]). Fixed cost.
     fn lerp_at(&self, u: f32, n: usize) -> (f32, f32) {
-        let i = n.min(BOUNDARY_NODES - 2);
-        let f = (u - NODE_FRACTIONS[i]) * INVERSE_WIDTHS[i];
-        let lerp = |a: &[Eta; BOUNDARY_NODES]| {
-            let (p, q) = (f32::from(a[i].to_bits()), f32::from(a[i + 1].to_bits()));
-            (p + (q - p) * f) * ETA_UNIT
-        };
-        (lerp(&self.entry), lerp(&self.exit))
+        lerp_nodes(u, n, |k| (self.entry[k], self.exit[k]))
     }
 
     /// The node values interpolated linearly at |μ̄| (clamped to the last node; NaN → NaN).
@@ -438,10 +427,24 @@ impl RegionTable {
 
     /// [`RegionTable::interval`] with the fraction and node count of |μ̄| = `mu` given.
     fn interval_at(&self, mu: f32, u: f32, n: usize) -> Option<(f32, f32)> {
-        let (entry, exit) = self.lerp_at(u, n);
-        // Non-short-circuit `&`: the same work whatever the operands.
-        let exists = !self.empty & mu.is_finite() & !(self.closes & (mu >= self.mu_bar_max));
-        (exists & (entry > exit)).then_some((entry, exit))
+        interval_between(self.lerp_at(u, n), (self.mu_bar_max, self.closes, self.empty), mu)
+    }
+
+    /// Whether (μ̄, η) lies inside a region stored elsewhere than in a table: its μ̄ range,
+    /// whether it closes and whether it is empty, and its node codes (η_entry, η_exit) at node
+    /// `k` from `node` (the boundary tables' words). The lookup of [`RegionTable::contains`]
+    /// without the copy into a table. Fixed cost.
+    #[inline(always)]
+    pub(crate) fn contains_stored(
+        scalars: (f32, bool, bool),
+        node: impl Fn(usize) -> (Eta, Eta),
+        mu_bar: f32,
+        eta: f32,
+    ) -> bool {
+        let mu = libm::fabsf(mu_bar);
+        let u = fraction_of(scalars.0, mu);
+        let interval = interval_between(lerp_nodes(u, Self::nodes_at_or_below(u), node), scalars, mu);
+        matches!(interval, Some((entry, exit)) if eta < entry && eta > exit)
     }
 
     /// Whether (μ̄, η) lies inside the region (η_exit < η < η_entry).
@@ -463,7 +466,10 @@ impl RegionTable {
     /// that margin's linear interpolant in it is the answer. Inside a region that does not close
     /// within the table and is not left before its end there is no answer (None). Fixed cost:
     /// every node is visited (its codes compared with η's as integers) and the tail runs
-    /// whether or not the point is inside.
+    /// whether or not the point is inside. Out of line: one copy for both thresholds, so the
+    /// update's own body stays small enough to be compiled as one (measured: the cheaper and
+    /// shallower layout on the Cortex-M4F, host-sim/figures/TARGET.md).
+    #[inline(never)]
     pub fn position(&self, mu_bar: f32, eta: f32) -> RegionPosition {
         let mu = libm::fabsf(mu_bar);
         let u = self.fraction(mu);
@@ -514,6 +520,45 @@ impl RegionTable {
         };
         RegionPosition { interval, inside, mu_bar_to_leave: if inside { leave } else { Some(mu) } }
     }
+}
+
+/// The fraction of a μ̄ range ending at `mu_bar_max` at |μ̄| = `mu` (clamped to [0, 1];
+/// NaN → NaN; an empty range → 0).
+#[inline(always)]
+fn fraction_of(mu_bar_max: f32, mu: f32) -> f32 {
+    let u = if mu_bar_max > 0.0 { mu / mu_bar_max } else { 0.0 };
+    if u > 1.0 {
+        1.0
+    } else {
+        u
+    }
+}
+
+/// The node codes (η_entry, η_exit) from `node`, interpolated linearly at the fraction `u`
+/// whose node count is `n` ([`RegionTable::nodes_at_or_below`]). Fixed cost.
+#[inline(always)]
+fn lerp_nodes(u: f32, n: usize, node: impl Fn(usize) -> (Eta, Eta)) -> (f32, f32) {
+    let i = n.min(BOUNDARY_NODES - 2);
+    let f = (u - NODE_FRACTIONS[i]) * INVERSE_WIDTHS[i];
+    let ((e0, x0), (e1, x1)) = (node(i), node(i + 1));
+    let lerp = |p: Eta, q: Eta| {
+        let (p, q) = (f32::from(p.to_bits()), f32::from(q.to_bits()));
+        (p + (q - p) * f) * ETA_UNIT
+    };
+    (lerp(e0, e1), lerp(x0, x1))
+}
+
+/// The interpolated (η_entry, η_exit) at |μ̄| = `mu` if a region of these scalars (μ̄ range,
+/// closes, empty) exists there (past the closing point of a closing region: none).
+#[inline(always)]
+fn interval_between(
+    (entry, exit): (f32, f32),
+    (mu_bar_max, closes, empty): (f32, bool, bool),
+    mu: f32,
+) -> Option<(f32, f32)> {
+    // Non-short-circuit `&`: the same work whatever the operands.
+    let exists = !empty & mu.is_finite() & !(closes & (mu >= mu_bar_max));
+    (exists & (entry > exit)).then_some((entry, exit))
 }
 
 /// A point's place relative to a [`RegionTable`] ([`RegionTable::position`]).

@@ -4,15 +4,15 @@
 // preset: calibrated
 // C_T range: 0.0024495383 .. 0.030858831 (from the envelope: mass 2000..5500 kg, density 0.7..1.4 kg/m3, load factor 0.8..1.5, rotor speed 0.95..1.05 x 36.65 rad/s; 16 nodes, uniform in sqrt(C_T))
 // generator: host-sim 0.1.0
-// CRC-32 (IEEE) of the contents: 0xbd5a54ee
+// CRC-32 (IEEE) of the contents: 0xaec18a2f
 
 use vrs_monitor::BoundaryTables;
 
 /// The boundary tables (see the header; the layout: `vrs_monitor::BoundaryTables`).
 #[rustfmt::skip]
 pub static VRS_BOUNDARY_TABLES: BoundaryTables = BoundaryTables::from_words([
-    // header: magic "VRSB", layout version 2, 16 C_T nodes, 12 mu_bar nodes
-    0x42535256, 0x00000002, 0x00000010, 0x0000000c,
+    // header: magic "VRSB", layout version 3, 16 C_T nodes, 12 mu_bar nodes
+    0x42535256, 0x00000003, 0x00000010, 0x0000000c,
     // rotor: radius_m 5.6, blades 4, solidity 0.083, lift_slope_per_rad 5.73, twist_rad -0.17802359, rotor_speed_rad_s 36.65
     0x40b33333, 0x00000004, 0x3da9fbe7, 0x40b75c29, 0xbe364bd1, 0x4212999a,
     // constants: k_gamma, nu_peak, eta_peak, core_radius, spacing_factor, axial_strength, in_plane_age_offset, in_plane_transport = 0.20003, 3.1659, -1.73107, 0.0512, 2.26753, 0.9992, 0.5, 1.0
@@ -116,6 +116,9 @@ pub static VRS_BOUNDARY_TABLES: BoundaryTables = BoundaryTables::from_words([
     // Caution (N = 3) at C_T 0.030858831: mu_bar_max 0.77948, closes; (entry, exit) per mu_bar node, eta_entry -0.46057, -0.46106, -0.46472, -0.47351, -0.48914, -0.51257, -0.54370, -0.58252, -0.62817, -0.67932, -0.73572, -0.79346; eta_exit -1.70520, -1.70105, -1.67615, -1.61145, -1.50366, -1.37378, -1.24243, -1.12256, -1.01941, -0.93311, -0.85974, -0.79346
     0x3f478c00, 0x00000001, 0xc96ff143, 0xc991f13f, 0xca5df121, 0xcc6ff0d9, 0xcfe2f059, 0xd40aef99,
     0xd83eee9a, 0xdc14ed5c, 0xdf61ebe6, 0xe224ea43, 0xe47de875, 0xe69ce69c,
+    // Johnson 2005 zero-damping region (published constants, every C_T): mu_bar_max 0.95; eta_entry -0.44995, -0.45044, -0.45312, -0.45972, -0.47083, -0.48767, -0.51074, -0.54138, -0.58167, -0.63562, -0.71497, -0.97498; eta_exit -1.50000, -1.49670, -1.47668, -1.43176, -1.36218, -1.27563, -1.18384, -1.10022, -1.03528, -0.99487, -0.97766, -0.97498
+    0x3f733333, 0x00000001, 0xd000f19a, 0xd01bf196, 0xd0bff180, 0xd22ff14a, 0xd469f0ef, 0xd72ef065,
+    0xda1eefa8, 0xdccbeead, 0xdedfed63, 0xe02aeba9, 0xe0b7e91f, 0xe0cde0cd,
     // CRC-32
-    0xbd5a54ee,
+    0xaec18a2f,
 ]);

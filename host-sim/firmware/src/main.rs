@@ -4,8 +4,9 @@
 //! with every-sample tracking. Output lines (semihosting):
 //!   `N <ticks>`: SysTick ticks of the start-up (`Monitor::new`: the tables' checks);
 //!   `O <ticks>`: ticks of an empty measurement (subtracted from each update);
-//!   `U <i> <class> <ticks> <level> <nu_2> <nu_3> <margin_caution> <margin_warning>`: one
-//!     update with staggered tracking, the floats as hex bit patterns (a missing margin is
+//!   `U <i> <class> <ticks> <level> <johnson_2005> <nu_2> <nu_3> <margin_caution>
+//!     <margin_warning>`: one update with staggered tracking (`johnson_2005` 1 inside Johnson
+//!     2005's zero-damping region, else 0), the floats as hex bit patterns (a missing margin is
 //!     `none`); `V ...`: the same with every-sample tracking;
 //!   `S <bytes>`, `SV <bytes>`: stack used by `update` (below the caller's SP; the updates'
 //!     records are buffered and printed afterwards, so formatting is not counted), staggered
@@ -98,6 +99,7 @@ struct Record {
     class: usize,
     ticks: u32,
     level: u8,
+    johnson_2005: bool,
     nu_2: u32,
     nu_3: u32,
     caution: Option<u32>,
@@ -109,7 +111,7 @@ struct Record {
 #[cfg(feature = "baseline")]
 #[entry]
 fn main() -> ! {
-    let empty = Record { class: 0, ticks: 0, level: 0, nu_2: 0, nu_3: 0, caution: None, warning: None };
+    let empty = Record { class: 0, ticks: 0, level: 0, johnson_2005: false, nu_2: 0, nu_3: 0, caution: None, warning: None };
     let mut records = [empty; canned::LEN];
     let sp = paint_stack();
     for (i, r) in records.iter_mut().enumerate() {
@@ -152,6 +154,7 @@ fn replay(m: &mut vrs_monitor::Monitor<'_>, overhead: u32, records: &mut [Record
             class,
             ticks: ticks24(a, b).saturating_sub(overhead),
             level: o.level as u8,
+            johnson_2005: o.johnson_2005_inside,
             nu_2: o.criteria.warning.nu.to_bits(),
             nu_3: o.criteria.caution.nu.to_bits(),
             caution: bits(o.criteria.caution.descent_margin_m_s),
@@ -164,12 +167,13 @@ fn replay(m: &mut vrs_monitor::Monitor<'_>, overhead: u32, records: &mut [Record
 fn print(tag: &str, records: &[Record; canned::LEN]) {
     for (i, r) in records.iter().enumerate() {
         hprintln!(
-            "{} {} {} {} {} {:08x} {:08x} {} {}",
+            "{} {} {} {} {} {} {:08x} {:08x} {} {}",
             tag,
             i,
             r.class,
             r.ticks,
             r.level,
+            u8::from(r.johnson_2005),
             r.nu_2,
             r.nu_3,
             Hex(r.caution),
@@ -214,7 +218,7 @@ fn main() -> ! {
     let overhead = ticks24(a, b);
     hprintln!("O {}", overhead);
 
-    let empty = Record { class: 0, ticks: 0, level: 0, nu_2: 0, nu_3: 0, caution: None, warning: None };
+    let empty = Record { class: 0, ticks: 0, level: 0, johnson_2005: false, nu_2: 0, nu_3: 0, caution: None, warning: None };
     let mut records = [empty; canned::LEN];
     let stack_update = replay(&mut m, overhead, &mut records);
     print("U", &records);

@@ -418,6 +418,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             a.iterations
         );
         t.push_str(&constants_text(&best));
+        t.push_str(&edges_text(&problem, &best));
         t.push_str(&residuals_text("calibrated", &residuals));
         t.push_str(&residuals_text("paper", &paper_residuals));
         print_summary(a, t);
@@ -436,6 +437,38 @@ fn constants_text(best: &[f64]) -> String {
         .enumerate()
         .map(|(i, n)| format!("  {n:15} = {:.5}   (search range [{}, {}])\n", best[i], LOWER[i], UPPER[i]))
         .collect()
+}
+
+/// A line for each fitted constant within 5 % of its search range's width from an end: the
+/// cost at that end and midway to it, the other constants held at the fit, against the cost at
+/// the fit. A cost that falls toward the end says the fit is pinned there (the range, or the
+/// tables behind it, is too narrow for what the data ask); one that rises says the minimum is
+/// inside.
+fn edges_text<P: BoxCost>(problem: &P, best: &[f64]) -> String {
+    let at = problem.cost_in_box(best);
+    let mut t = String::new();
+    for (i, n) in NAMES.iter().enumerate() {
+        let width = UPPER[i] - LOWER[i];
+        let end = if best[i] - LOWER[i] < 0.05 * width {
+            LOWER[i]
+        } else if UPPER[i] - best[i] < 0.05 * width {
+            UPPER[i]
+        } else {
+            continue;
+        };
+        let cost = |v: f64| {
+            let mut p = best.to_vec();
+            p[i] = v;
+            problem.cost_in_box(&p)
+        };
+        let (half, edge) = (cost(0.5 * (best[i] + end)), cost(end));
+        let verdict = if edge > at && half >= at { "the minimum is inside the range" } else { "pinned to the end" };
+        t.push_str(&format!(
+            "  {n} is within 5 % of its range's end {end}: cost {at:.6} at the fit, {half:.6} midway to the end, \
+             {edge:.6} at it ({verdict})\n"
+        ));
+    }
+    t
 }
 
 /// Two lines on `r`: the targets' residuals, the axial regions and closures.

@@ -56,6 +56,10 @@ pub struct DescentOut {
     pub first_caution_vz_m_s: Option<f32>,
     pub first_warning_s: Option<f64>,
     pub first_warning_vz_m_s: Option<f32>,
+    /// When the monitor's second criterion first holds (inside Johnson 2005's zero-damping
+    /// region), s, and V_z then.
+    pub first_johnson_2005_s: Option<f64>,
+    pub first_johnson_2005_vz_m_s: Option<f32>,
 }
 
 #[derive(Serialize, Clone, Debug, Default, PartialEq, Eq)]
@@ -170,6 +174,8 @@ fn descent(monitor: &Monitor<'static>, rotor: &presets::RotorPreset, vx_over_vh:
         first_caution_vz_m_s: None,
         first_warning_s: None,
         first_warning_vz_m_s: None,
+        first_johnson_2005_s: None,
+        first_johnson_2005_vz_m_s: None,
     };
     let mut prev = None;
     for (t, vx, vz) in profile::samples(&kind, v_h, RATE_HZ) {
@@ -190,6 +196,10 @@ fn descent(monitor: &Monitor<'static>, rotor: &presets::RotorPreset, vx_over_vh:
         if o.level == AlertLevel::Warning && d.first_warning_s.is_none() {
             d.first_warning_s = Some(t);
             d.first_warning_vz_m_s = Some(vz as f32);
+        }
+        if o.johnson_2005_inside && d.first_johnson_2005_s.is_none() {
+            d.first_johnson_2005_s = Some(t);
+            d.first_johnson_2005_vz_m_s = Some(vz as f32);
         }
     }
     d
@@ -520,14 +530,18 @@ pub fn run(a: &Args) -> Result<u8, String> {
         out.caution_closes_at_mu_bar.map_or("—".into(), |v| format!("{v:.2}"))
     );
     println!("Constant-V_x test descents (5 s hold, then +{RAMP_M_S2} m/s² of descent rate):");
-    println!("  {:>8} {:>8}  {:<24} {:<24}", "Vx/Vh", "Vx m/s", "first Caution (t, Vz)", "first Warning (t, Vz)");
+    println!(
+        "  {:>8} {:>8}  {:<24} {:<24} {:<24}",
+        "Vx/Vh", "Vx m/s", "first Caution (t, Vz)", "first Warning (t, Vz)", "in Johnson 2005 (t, Vz)"
+    );
     for d in &out.descents {
         println!(
-            "  {:>8.2} {:>8.2}  {:<24} {:<24}",
+            "  {:>8.2} {:>8.2}  {:<24} {:<24} {:<24}",
             d.vx_over_vh,
             d.vx_m_s,
             t(d.first_caution_s, d.first_caution_vz_m_s),
-            t(d.first_warning_s, d.first_warning_vz_m_s)
+            t(d.first_warning_s, d.first_warning_vz_m_s),
+            t(d.first_johnson_2005_s, d.first_johnson_2005_vz_m_s)
         );
     }
     if let Some(why) = &out.monitor_cannot_warn {

@@ -124,6 +124,17 @@ pub fn emit(lang: Language, name: &str, t: &BoundaryTables, provenance: &[(&str,
             ));
         }
     }
+    let johnson_at = regions_at + 2 * CT_NODES * region;
+    let r = &w[johnson_at..johnson_at + region];
+    groups.push((
+        format!(
+            "Johnson 2005 zero-damping region (published constants, every C_T): mu_bar_max {}; eta_entry {}; eta_exit {}",
+            f(f32::from_bits(r[0])),
+            etas(&r[2..2 + BOUNDARY_NODES], false),
+            etas(&r[2..2 + BOUNDARY_NODES], true)
+        ),
+        r,
+    ));
     groups.push(("CRC-32".to_string(), &w[TABLE_WORDS - 1..]));
     let mut body = String::new();
     for (comment, words) in &groups {

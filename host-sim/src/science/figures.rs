@@ -55,19 +55,23 @@ pub fn write(out: &Path, noise: &crate::science::noise_study::Study) -> Result<(
     .ok();
     md.push_str(
         "## Dauphin synthetic test descents (`host-sim dauphin`)\n\n\
-         | V_x/V_h | V_x m/s | first Caution s | at V_z m/s | first Warning s | at V_z m/s |\n\
-         |---|---|---|---|---|---|\n",
+         The monitor's levels, and its second criterion (inside Johnson 2005's zero-damping \
+         region, published constants) beside them.\n\n\
+         | V_x/V_h | V_x m/s | first Caution s | at V_z m/s | first Warning s | at V_z m/s | in Johnson 2005 from s | at V_z m/s |\n\
+         |---|---|---|---|---|---|---|---|\n",
     );
     for x in d["descents"].as_array().into_iter().flatten() {
         writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} |",
             num(&x["vx_over_vh"], 2),
             num(&x["vx_m_s"], 2),
             num(&x["first_caution_s"], 2),
             num(&x["first_caution_vz_m_s"], 2),
             num(&x["first_warning_s"], 2),
-            num(&x["first_warning_vz_m_s"], 2)
+            num(&x["first_warning_vz_m_s"], 2),
+            num(&x["first_johnson_2005_s"], 2),
+            num(&x["first_johnson_2005_vz_m_s"], 2)
         )
         .ok();
     }
@@ -116,11 +120,104 @@ pub fn write(out: &Path, noise: &crate::science::noise_study::Study) -> Result<(
         )
         .ok();
     }
+    md.push_str(&targets_section(&b, &d, &models));
     md.push_str(&noise_section(noise));
     let path = out.join("FIGURES.md");
     std::fs::write(&path, md).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     println!("wrote {}", path.display());
     Ok(())
+}
+
+/// The forward-flight boundary's figures against the targets the model is held to (the
+/// Dauphin flight tests' "no VRS beyond V_x/V_h = 1", Johnson 2005's axial zero-damping points,
+/// the Castles & Gray fit), each met or short by how much.
+fn targets_section(
+    b: &vrs_monitor::Criteria<vrs_monitor::stability::boundary::RegionTable>,
+    d: &Value,
+    models: &[Value],
+) -> String {
+    let mut md = String::from(
+        "\n## The forward-flight boundary against its targets\n\n\
+         From the tables above (Dauphin, calibrated constants) and the Castles & Gray run.\n\n\
+         | figure | target | measured | |\n|---|---|---|---|\n",
+    );
+    let mut row = |figure: &str, target: &str, measured: String, verdict: String| {
+        writeln!(md, "| {figure} | {target} | {measured} | {verdict} |").ok();
+    };
+    let short = |by: f64| if by <= 0.0 { "met".to_string() } else { format!("short by {by:.3}") };
+    let closes =
+        |t: &vrs_monitor::stability::boundary::RegionTable| (!t.empty && t.closes).then_some(f64::from(t.mu_bar_max));
+    let (w, c) = (closes(&b.warning), closes(&b.caution));
+    let text = |v: Option<f64>| v.map_or("does not close".to_string(), |v| format!("{v:.3}"));
+    row("Warning (N = 2) closes at V_x/V_h", "≥ 0.8", text(w), w.map_or("not met".into(), |v| short(0.8 - v)));
+    row(
+        "Caution (N = 3) closes at V_x/V_h",
+        "0.9 … 1.05",
+        text(c),
+        c.map_or("not met".into(), |v| short((0.9 - v).max(v - 1.05))),
+    );
+    // Warning ⊆ Caution: at every μ̄ of the Warning region (every 0.001), its interval inside
+    // the Caution's.
+    let wmax = w.unwrap_or(3.0);
+    let outside = (0..)
+        .map(|i| f64::from(i) * 0.001)
+        .take_while(|m| *m < wmax)
+        .filter(|m| match (b.warning.interval(*m as f32), b.caution.interval(*m as f32)) {
+            (Some((we, wx)), Some((ce, cx))) => we > ce || wx < cx,
+            (Some(_), None) => true,
+            _ => false,
+        })
+        .count();
+    row(
+        "Warning inside Caution",
+        "at every μ̄",
+        format!("{outside} μ̄ samples (every 0.001) outside"),
+        if outside == 0 { "met".into() } else { "not met".into() },
+    );
+    let beyond =
+        d["no_vrs_beyond_1_warning"].as_bool() == Some(true) && d["no_vrs_beyond_1_caution"].as_bool() == Some(true);
+    row(
+        "No region beyond V_x/V_h = 1",
+        "Warning and Caution",
+        format!("Warning {}, Caution {}", d["no_vrs_beyond_1_warning"], d["no_vrs_beyond_1_caution"]),
+        if beyond { "met".into() } else { "not met".into() },
+    );
+    let at_092 = d["descents"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .find(|x| (x["vx_over_vh"].as_f64().unwrap_or(0.0) - 0.92).abs() < 0.005);
+    let first = at_092.map(|x| &x["first_caution_s"]);
+    row(
+        "The test descent at V_x/V_h = 0.92",
+        "at least Caution",
+        first.map_or("no such descent".into(), |v| format!("first Caution at {} s", num(v, 2))),
+        if first.and_then(Value::as_f64).is_some() { "met".into() } else { "not met".into() },
+    );
+    let (entry, exit) = if b.warning.empty { (f32::NAN, f32::NAN) } else { b.warning.node(0) };
+    let within = |v: f32, at: f64, tol: f64| short((f64::from(v) - at).abs() - tol);
+    row("Warning's axial entry η", "−0.45 ± 0.1 (Johnson 2005)", format!("{entry:.3}"), within(entry, -0.45, 0.1));
+    row("Warning's axial exit η", "−1.5 ± 0.15 (Johnson 2005)", format!("{exit:.3}"), within(exit, -1.5, 0.15));
+    let model = |name: &str| models.iter().find(|m| m["name"] == name);
+    let rvm = model("rvm-calibrated");
+    let rms = rvm.and_then(|m| m["rms"].as_f64()).unwrap_or(f64::NAN);
+    row("Castles & Gray RMS of ν", "≤ 0.393", format!("{rms:.3}"), short(rms - 0.393));
+    let band = |m: Option<&Value>| {
+        m.and_then(|m| m["rms_by_range"].as_array()?.last().cloned())
+            .map(|r| (r["rms"].as_f64().unwrap_or(f64::NAN), r["mean_error"].as_f64().unwrap_or(f64::NAN)))
+            .unwrap_or((f64::NAN, f64::NAN))
+    };
+    let ((r, mean), (_, windmill)) = (band(rvm), band(model("augmented")));
+    row(
+        "Castles & Gray, λ2 ≥ 1.6",
+        "improved, or its cause shown",
+        format!("RMS {r:.3}, mean error {mean:+.3}"),
+        format!(
+            "cause: a bias, the model's inflow below the data's ({:.3} RMS left after it); the (P13) windmill branch alone has mean error {windmill:+.3} there",
+            (r * r - mean * mean).max(0.0).sqrt()
+        ),
+    );
+    md
 }
 
 /// The noise study's section: the summary the docs quote, then the whole table.

@@ -111,6 +111,11 @@ impl Samples {
     pub fn len(&self) -> u64 {
         self.n
     }
+
+    /// No rows at all.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
 }
 
 impl Iterator for Samples {

@@ -129,6 +129,11 @@ pub struct Summary {
     pub time_caution_s: f64,
     pub time_warning_s: f64,
     pub time_invalid_s: f64,
+    /// Time inside Johnson 2005's zero-damping region (the monitor's second criterion), s,
+    /// and how it overlaps the level shown (Caution or Warning).
+    pub time_johnson_2005_s: f64,
+    pub time_johnson_2005_and_alert_s: f64,
+    pub time_alert_only_s: f64,
     pub first_caution_s: Option<f64>,
     pub first_warning_s: Option<f64>,
     /// V_z (m/s) at the first Caution and first Warning.
@@ -263,7 +268,7 @@ fn parse_row(rec: &csv::StringRecord, c: &Columns, rotor: &RotorPreset) -> Resul
 }
 
 /// The output CSV header.
-pub const OUTPUT_HEADER: [&str; 17] = [
+pub const OUTPUT_HEADER: [&str; 18] = [
     "line",
     "time_s",
     "level",
@@ -280,6 +285,7 @@ pub const OUTPUT_HEADER: [&str; 17] = [
     "descent_margin_warning_m_s",
     "forward_speed_to_clear_m_s",
     "time_to_warning_s",
+    "johnson_2005_inside",
     "flags",
 ];
 
@@ -297,7 +303,7 @@ fn opt(v: Option<f32>) -> String {
     v.map(|x| x.to_string()).unwrap_or_default()
 }
 
-fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 17] {
+fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 18] {
     [
         line.to_string(),
         time.to_string(),
@@ -315,6 +321,7 @@ fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 17] {
         opt(o.criteria.warning.descent_margin_m_s),
         opt(o.criteria.caution.forward_speed_to_exit_m_s),
         opt(o.time_to_warning_s),
+        u8::from(o.johnson_2005_inside).to_string(),
         flag_names(o),
     ]
 }
@@ -361,6 +368,10 @@ impl Replayer<'_> {
             AlertLevel::Warning => s.time_warning_s += dt,
             AlertLevel::Invalid => s.time_invalid_s += dt,
         }
+        let alert = matches!(o.level, AlertLevel::Caution | AlertLevel::Warning);
+        s.time_johnson_2005_s += if o.johnson_2005_inside { dt } else { 0.0 };
+        s.time_johnson_2005_and_alert_s += if o.johnson_2005_inside && alert { dt } else { 0.0 };
+        s.time_alert_only_s += if alert && !o.johnson_2005_inside { dt } else { 0.0 };
         if matches!(o.level, AlertLevel::Caution | AlertLevel::Warning) && s.first_caution_s.is_none() {
             s.first_caution_s = Some(r.time);
             s.first_caution_vz_m_s = Some(r.inputs.vz_m_s);
@@ -675,6 +686,14 @@ pub fn summary_text(s: &Summary) -> String {
         o,
         "  time in level: clear {:.1} s, caution {:.1} s, warning {:.1} s, invalid {:.1} s",
         s.time_clear_s, s.time_caution_s, s.time_warning_s, s.time_invalid_s
+    );
+    let _ = writeln!(
+        o,
+        "  second criterion: inside Johnson 2005's zero-damping region {:.1} s ({:.1} s of it with a          caution or warning shown, {:.1} s without); caution or warning outside it {:.1} s",
+        s.time_johnson_2005_s,
+        s.time_johnson_2005_and_alert_s,
+        s.time_johnson_2005_s - s.time_johnson_2005_and_alert_s,
+        s.time_alert_only_s
     );
     let at = |v: Option<f32>| v.map_or(String::new(), |v| format!(" (V_z {v:.2} m/s)"));
     let _ = writeln!(

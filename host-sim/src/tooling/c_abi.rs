@@ -111,7 +111,7 @@ pub fn replay_cmd(a: &ReplayArgs) -> Result<u8, String> {
             let o = m.update(dt, &s);
             let none = f32::NAN;
             format!(
-                "{} {} {} {} {} {} {} {}",
+                "{} {} {} {} {} {} {} {} {}",
                 o.level as u8,
                 o.raw_level as u8,
                 o.input_flags.bits(),
@@ -119,7 +119,8 @@ pub fn replay_cmd(a: &ReplayArgs) -> Result<u8, String> {
                 hex(o.criteria.caution.nu),
                 hex(o.criteria.caution.descent_margin_m_s.unwrap_or(none)),
                 hex(o.criteria.warning.descent_margin_m_s.unwrap_or(none)),
-                hex(o.eta)
+                hex(o.eta),
+                u8::from(o.johnson_2005_inside)
             )
         })
         .collect();

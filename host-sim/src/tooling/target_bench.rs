@@ -269,7 +269,7 @@ fn parse_run(text: &str, tag: &str, tracking: Tracking, stack_bytes: u64) -> Res
     let hex = |v: Option<f32>| v.map_or("none".to_string(), |x| format!("{:08x}", x.to_bits()));
     for line in text.lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
-        if f.first() != Some(&tag) || f.len() != 9 {
+        if f.first() != Some(&tag) || f.len() != 10 {
             continue;
         }
         let i: usize = f[1].parse().map_err(|_| format!("bad line `{line}`"))?;
@@ -281,6 +281,7 @@ fn parse_run(text: &str, tag: &str, tracking: Tracking, stack_bytes: u64) -> Res
         let o: Outputs = m.update(dt, &inputs);
         let want = [
             (o.level as u8).to_string(),
+            u8::from(o.johnson_2005_inside).to_string(),
             format!("{:08x}", o.criteria.warning.nu.to_bits()),
             format!("{:08x}", o.criteria.caution.nu.to_bits()),
             hex(o.criteria.caution.descent_margin_m_s),
@@ -288,7 +289,7 @@ fn parse_run(text: &str, tag: &str, tracking: Tracking, stack_bytes: u64) -> Res
         ];
         for (k, (got, w)) in f[4..].iter().zip(want.iter()).enumerate() {
             if *got != w {
-                let name = ["level", "nu_2", "nu_3", "margin_caution", "margin_warning"][k];
+                let name = ["level", "johnson_2005", "nu_2", "nu_3", "margin_caution", "margin_warning"][k];
                 mismatches.push(format!("update {i} ({}): {name} target {got}, host {w}", canned::CLASSES[class]));
             }
         }
