@@ -232,6 +232,34 @@ fn emit_command(a: &Args, lang: emit_tables::Language, out: &std::path::Path) ->
 /// `--emit`: the tables across C_T, written to `--out`.
 fn emit(a: &Args, lang: emit_tables::Language) -> Result<(), String> {
     let path = a.out.as_ref().ok_or("--emit needs --out FILE")?;
+    let Emitted { text, tables: t, ct_range: (lo, hi), how } = emitted(a, lang, path)?;
+    if path.as_os_str() == "-" {
+        print!("{text}");
+        eprintln!("C_T range {lo} .. {hi} ({how}); CRC-32 {:#010x}", t.stored_crc32());
+        return Ok(());
+    }
+    let mut f = crate::science::replay::OutputFile::create(path, std::path::Path::new(""))?;
+    std::io::Write::write_all(&mut f, text.as_bytes()).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    f.persist()?;
+    println!("C_T range {lo} .. {hi} ({how})");
+    println!("wrote {} (CRC-32 {:#010x})", path.display(), t.stored_crc32());
+    Ok(())
+}
+
+/// An emitted tables file and what it holds.
+pub struct Emitted {
+    /// The file's text.
+    pub text: String,
+    /// The tables in it.
+    pub tables: vrs_monitor::BoundaryTables,
+    /// Its C_T range.
+    pub ct_range: (f32, f32),
+    /// How the range was chosen.
+    pub how: String,
+}
+
+/// The file `--emit LANG --out PATH` writes for `a` (its header names that command).
+pub fn emitted(a: &Args, lang: emit_tables::Language, path: &std::path::Path) -> Result<Emitted, String> {
     let r = presets::rotor(&a.rotor)?;
     let p = presets::model(&a.preset)?;
     let (lo, hi, how) = emit_range(a, &r);
@@ -249,17 +277,7 @@ fn emit(a: &Args, lang: emit_tables::Language) -> Result<(), String> {
         ("generator", format!("host-sim {}", env!("CARGO_PKG_VERSION"))),
     ];
     let text = emit_tables::emit(lang, &a.name, &t, &provenance);
-    if path.as_os_str() == "-" {
-        print!("{text}");
-        eprintln!("C_T range {lo} .. {hi} ({how}); CRC-32 {:#010x}", t.stored_crc32());
-        return Ok(());
-    }
-    let mut f = crate::science::replay::OutputFile::create(path, std::path::Path::new(""))?;
-    std::io::Write::write_all(&mut f, text.as_bytes()).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    f.persist()?;
-    println!("C_T range {lo} .. {hi} ({how})");
-    println!("wrote {} (CRC-32 {:#010x})", path.display(), t.stored_crc32());
-    Ok(())
+    Ok(Emitted { text, tables: t, ct_range: range, how })
 }
 
 pub fn run(a: &Args) -> Result<(), String> {

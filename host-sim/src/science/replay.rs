@@ -344,6 +344,7 @@ struct Replayer<'w> {
     fresh: Monitor<'static>,
     monitor: Monitor<'static>,
     writer: Option<csv::Writer<&'w mut dyn Write>>,
+    on_row: Option<&'w mut dyn FnMut(u64, f64, &Outputs)>,
     threshold: f32,
     s: Summary,
     last_time: Option<f64>,
@@ -386,6 +387,9 @@ impl Replayer<'_> {
         if let Some(w) = self.writer.as_mut() {
             w.write_record(output_row(r.line, r.time, &o)).map_err(|e| e.to_string())?;
         }
+        if let Some(f) = self.on_row.as_mut() {
+            f(r.line, r.time, &o);
+        }
         Ok(())
     }
 }
@@ -406,8 +410,11 @@ fn time_step_fault(t: f64, prev: f64) -> Option<String> {
 
 /// Where a replay's rows and rejections go.
 pub struct Sinks<'a> {
-    /// Output rows (none: the summary only).
+    /// Output rows as CSV (none: not written).
     pub out: Option<&'a mut dyn Write>,
+    /// Called with each good row's line, time and outputs, in order (the Python package's
+    /// arrays).
+    pub on_row: Option<&'a mut dyn FnMut(u64, f64, &Outputs)>,
     /// Called with each rejected row.
     pub on_bad: &'a mut dyn FnMut(&BadRow),
     pub progress: &'a ProgressBar,
@@ -431,13 +438,14 @@ pub fn replay(
     ignore: &[String],
     sinks: Sinks<'_>,
 ) -> Result<Summary, String> {
-    let Sinks { out, on_bad, progress } = sinks;
+    let Sinks { out, on_row, on_bad, progress } = sinks;
     let mut table = Table::new(input, &SCHEMA, ignore).map_err(|e| format!("{name}: {e}"))?;
     let cols = Columns::new(&table.header).map_err(|e| format!("{name}: line {} (header): {e}", table.header_line))?;
     let mut r = Replayer {
         fresh: monitor.clone(),
         monitor,
         writer: out.map(csv::Writer::from_writer),
+        on_row,
         threshold,
         s: Summary {
             file: name.to_string(),
@@ -532,13 +540,18 @@ fn reject(s: &mut Summary, on_bad: &mut dyn FnMut(&BadRow), b: BadRow) {
     }
 }
 
+/// The monitor a replay runs: `model` (a model name, `crate::model_spec`) on `rotor`, with the
+/// product's configuration but the velocity filter's time constant (s).
+pub fn monitor(rotor: &RotorPreset, model: &str, velocity_filter_s: f32) -> Result<Monitor<'static>, String> {
+    let spec = crate::model_spec::ModelSpec::parse(model)?;
+    let edit = |c| vrs_monitor::MonitorConfig { velocity_filter_s, ..c };
+    crate::monitors::for_model_with(rotor, &spec.model, edit)
+}
+
 /// Runs the command; returns the exit code.
 pub fn run(a: &Args) -> Result<u8, String> {
     let rotor = presets::rotor(&a.rotor)?;
-    let spec = crate::model_spec::ModelSpec::parse(&a.model)?;
-    let filter = a.velocity_filter_s;
-    let edit = |c| vrs_monitor::MonitorConfig { velocity_filter_s: filter, ..c };
-    let monitor = crate::monitors::for_model_with(&rotor, &spec.model, edit)?;
+    let monitor = monitor(&rotor, &a.model, a.velocity_filter_s)?;
     let cannot_warn =
         crate::monitors::cannot_warn(&monitor, &rotor.monitor_config(vrs_monitor::RvmConstants::CALIBRATED));
     let to_stdout = a.output.as_deref() == Some(Path::new("-"));
@@ -573,7 +586,7 @@ pub fn run(a: &Args) -> Result<u8, String> {
             progress.suspend(|| eprintln!("{l}"));
         }
     };
-    let sinks = Sinks { out, on_bad: &mut on_bad, progress: &progress };
+    let sinks = Sinks { out, on_row: None, on_bad: &mut on_bad, progress: &progress };
     let mut s = replay(input, &name, &rotor, monitor, a.descent_threshold_m_s, &a.ignore_columns, sinks)?;
     progress.finish_and_clear();
     for l in listing.finish() {

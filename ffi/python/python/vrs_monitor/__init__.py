@@ -1,0 +1,183 @@
+"""vrs-monitor from Python: the vortex-ring-state (VRS) monitor of a helicopter rotor.
+
+The ring vortex model (RVM) of Chen & Prasad, its heave-stability boundary and the onboard
+monitor, computed by the same no_std Rust crate the firmware links (single precision, the
+firmware's arithmetic), with host-sim's rules for presets, rotor files and replays. Conventions
+and equations: MODEL.md in the repository (η = V_z / V_h positive in climb, μ̄ = V_x / V_h,
+ν = V_i / V_h; SI units everywhere else, named in the keys: ``_m_s``, ``_kg``, ``_per_s``).
+
+- :func:`inflow` and :func:`heave_stability`: ν, ν_η, ν_μ and (M7) at arrays of (η, μ̄, C_T)
+  for any model (``"rvm"``, ``"rvm-paper"``, ``"rvm:FILE.toml"``, ``"mt"``, ``"augmented"``,
+  ``"johnson2005"``, ``"leishman"``, ``"young"``, ``"johnson1980"``).
+- :class:`GroundTables` and :func:`boundary`: the Warning (N = 2) and Caution (N = 3)
+  boundaries of a rotor and preset across C_T, as the firmware's ground tables hold them, and
+  the files ``host-sim boundary --emit`` writes.
+- :func:`replay` and :class:`Monitor`: the monitor over a recorded descent (host-sim's replay
+  itself: bad rows listed, every good row processed), or one sample at a time.
+- :func:`rotor` and :func:`preset`: rotor and model presets, built in or from TOML files.
+
+Bad input raises :class:`VrsError` (a ``ValueError``) naming the field and its accepted range.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _native
+from ._native import BOUNDARY_NODES, CT_NODES, LEVELS, GroundTables, Monitor, VrsError
+
+__all__ = [
+    "BOUNDARY_NODES",
+    "CT_NODES",
+    "LEVELS",
+    "GroundTables",
+    "Monitor",
+    "VrsError",
+    "boundary",
+    "heave_stability",
+    "inflow",
+    "level_names",
+    "preset",
+    "replay",
+    "rotor",
+]
+
+
+def _points(eta, mu_bar, ct):
+    """(η, μ̄, C_T) broadcast together, as contiguous float32 arrays, and the common shape."""
+    try:
+        e, m, c = np.broadcast_arrays(
+            np.asarray(eta, dtype=np.float32),
+            np.asarray(mu_bar, dtype=np.float32),
+            np.asarray(ct, dtype=np.float32),
+        )
+    except ValueError as exc:
+        raise VrsError(f"eta, mu_bar and ct do not broadcast together: {exc}") from None
+    shape = e.shape
+    flat = [np.ascontiguousarray(a.ravel()) for a in (e, m, c)]
+    return flat, shape
+
+
+def _reshape(result, shape):
+    return {k: v.reshape(shape) for k, v in result.items()}
+
+
+def inflow(eta, mu_bar=0.0, ct=0.006, *, model="rvm", rings=2, blades=4):
+    """Mean induced velocity of `model` at each (η, μ̄, C_T), broadcast together.
+
+    Returns a dict of arrays of the broadcast shape: ``nu`` (ν = V_i / V_h, (M3) for the
+    RVM), ``nu0`` (the (P13) baseline), ``eta_plus_nu``, ``nu_eta`` (∂ν/∂η), ``nu_mu``
+    (∂ν/∂μ̄) and ``status`` (the crate's ``Status`` bits: clamped inputs, tracking, ...). The
+    root is the one continuous with hover. `rings` is the RVM's ring count N (0–4), `blades`
+    the rotor's (2–12). Out-of-range points are clamped and flagged, never refused.
+    """
+    (e, m, c), shape = _points(eta, mu_bar, ct)
+    return _reshape(_native.inflow(e, m, c, model, int(rings), int(blades)), shape)
+
+
+def heave_stability(eta, mu_bar=0.0, ct=None, *, rotor="dauphin", density_kg_m3=None, model="rvm", rings=2):
+    """Quasi-steady heave stability (M7) of `rotor` at each (η, μ̄, C_T), broadcast together.
+
+    The thrust is C_T ρ A (Ω R)² at the rotor's speed and `density_kg_m3` (default the
+    rotor preset's), the mass its weight at 1 g; `ct` defaults to the rotor preset's nominal
+    C_T. Returns ``nu``, ``one_plus_nu_eta`` (negative: heave unstable), ``d`` (D of (M7)),
+    ``dthrust_dvz_n_per_m_s``, ``z_w_per_s`` (positive: unstable) and ``status``.
+    """
+    if ct is None:
+        ct = rotor_info(rotor)["ct"]
+    (e, m, c), shape = _points(eta, mu_bar, ct)
+    density = None if density_kg_m3 is None else float(density_kg_m3)
+    return _reshape(_native.heave_stability_at(e, m, c, rotor, density, model, int(rings)), shape)
+
+
+def rotor(spec="dauphin"):
+    """A rotor preset: ``"dauphin"``, ``"castles-gray"`` or a rotor TOML file (host-sim's
+    format). A dict: radius_m, blades, solidity, lift_slope_per_rad, twist_rad,
+    rotor_speed_rad_s, mass_kg and density_kg_m3 (the nominal condition), ct and v_h_m_s."""
+    return _native.rotor(str(spec))
+
+
+rotor_info = rotor
+
+
+def preset(spec="calibrated"):
+    """A model preset: ``"paper"``, ``"calibrated"`` or a preset TOML file (as
+    ``host-sim calibrate`` writes). A dict of the RVM constants by their MODEL.md names."""
+    return _native.preset(str(spec))
+
+
+def boundary(rotor="dauphin", preset="calibrated", ct=None):
+    """The Warning (N = 2) and Caution (N = 3) regions of `rotor` with `preset`'s constants at
+    thrust coefficient `ct` (default the rotor's nominal), as the monitor uses them: its ground
+    tables interpolated at `ct` (:class:`GroundTables`). Each region is a dict of its
+    ``BOUNDARY_NODES`` nodes (``mu_bar``, ``eta_entry``, ``eta_exit``: NaN for an empty
+    region), ``mu_bar_max``, ``closes`` and ``empty``; ``johnson_2005`` is Johnson 2005's
+    zero-damping region, the monitor's second criterion."""
+    if ct is None:
+        ct = rotor_info(rotor)["ct"]
+    return GroundTables(rotor, preset).at(float(ct))
+
+
+def replay(
+    time_s,
+    vx_m_s,
+    vz_m_s,
+    *,
+    thrust_n=None,
+    mass_kg=None,
+    load_factor=None,
+    density_kg_m3=None,
+    rotor_speed_rad_s=None,
+    rotor="dauphin",
+    model="rvm-calibrated",
+    velocity_filter_s=None,
+):
+    """The monitor over a recorded descent: host-sim's ``replay`` itself, on arrays.
+
+    One row per element of the equal-length 1-D arrays: `time_s` (s), `vx_m_s` and `vz_m_s`
+    (in-plane and axial airspeed, V_z positive up), and optionally the thrust (`thrust_n`) or
+    the weight (`mass_kg`, `load_factor`), `density_kg_m3` and `rotor_speed_rad_s`; a column
+    left out takes the rotor preset's value, as in a replay file without it. The rows are
+    checked as ``host-sim replay`` checks a file's (ranges, time increasing by at most 10 s; a
+    jump of the clock starts a fresh monitor): a bad row is not processed but listed in
+    ``rejected`` (dicts of ``index``, ``kind`` and ``reason``, which names the field and its
+    accepted range), and every good row is processed.
+
+    Returns a dict of arrays, one element per good row: ``index`` (its element in the inputs),
+    ``time_s``, ``level`` and ``raw_level`` (codes: :data:`LEVELS`), ``eta``, ``mu_bar``,
+    ``v_h_m_s``, ``ct``, ``vz_rate_m_s2``, ``time_to_warning_s``, ``johnson_2005_inside`` (the
+    second criterion), ``input_flags``, and per threshold (``warning``: N = 2, ``caution``:
+    N = 3) ``nu_*``, ``eta_plus_nu_*``, ``one_plus_nu_eta_*``, ``z_w_*_per_s``, ``inside_*``,
+    ``descent_margin_*_m_s``, ``forward_speed_to_exit_*_m_s``, ``status_*`` (a missing value is
+    NaN); and ``rejected``, ``clock_jumps``, ``monitor_cannot_warn``. The values are bit for
+    bit those of ``host-sim replay`` on the same rows.
+    """
+    time = np.ascontiguousarray(np.asarray(time_s, dtype=np.float64).ravel())
+
+    def f32(name, a):
+        if a is None:
+            return None
+        a = np.asarray(a, dtype=np.float32)
+        if a.ndim != 1:
+            raise VrsError(f"{name}: a 1-D array is needed, not of shape {a.shape}")
+        return np.ascontiguousarray(a)
+
+    return _native.replay(
+        time,
+        f32("vx_m_s", vx_m_s),
+        f32("vz_m_s", vz_m_s),
+        f32("thrust_n", thrust_n),
+        f32("mass_kg", mass_kg),
+        f32("load_factor", load_factor),
+        f32("density_kg_m3", density_kg_m3),
+        f32("rotor_speed_rad_s", rotor_speed_rad_s),
+        str(rotor),
+        str(model),
+        None if velocity_filter_s is None else float(velocity_filter_s),
+    )
+
+
+def level_names(codes):
+    """Level codes (``level``, ``raw_level``) as their names: clear, caution, warning, invalid."""
+    names = np.asarray(LEVELS)
+    return names[np.asarray(codes, dtype=np.intp)]
