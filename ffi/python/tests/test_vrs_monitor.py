@@ -71,6 +71,21 @@ def test_rvm_inflow_is_host_sims(host_sim, eta, mu_bar, ct):
         assert f32_bits(got[k]) == f32_bits(want[k]), k
 
 
+def test_a_preset_names_the_rvms_constants(tmp_path):
+    """`preset=` is the model name's preset: paper, calibrated, or a file (here the shipped
+    calibrated preset copied, which must give the calibrated model's values to the bit)."""
+    eta = np.linspace(-2.0, 0.5, 26)
+    paper = vm.inflow(eta, 0.2, 0.006, model="rvm", preset="paper")["nu"]
+    assert np.array_equal(f32_bits(paper), f32_bits(vm.inflow(eta, 0.2, 0.006, model="rvm-paper")["nu"]))
+    copy = tmp_path / "mine.toml"
+    copy.write_text((REPO / "host-sim/presets/calibrated.toml").read_text())
+    mine = vm.inflow(eta, 0.2, 0.006, model="rvm", preset=str(copy))["nu"]
+    assert np.array_equal(f32_bits(mine), f32_bits(vm.inflow(eta, 0.2, 0.006)["nu"]))
+    assert not np.array_equal(f32_bits(paper), f32_bits(mine))
+    with pytest.raises(vm.VrsError, match="applies to the RVM only"):
+        vm.inflow(eta, model="mt", preset="paper")
+
+
 def test_heave_stability_sign_is_the_flow_slope():
     """(M7): Z_w has the sign of −(1 + ν_η) (D > 0), hover stable, the VRS core unstable."""
     h = vm.heave_stability(np.array([0.0, -1.0]), 0.0)

@@ -344,7 +344,7 @@ struct Replayer<'w> {
     fresh: Monitor<'static>,
     monitor: Monitor<'static>,
     writer: Option<csv::Writer<&'w mut dyn Write>>,
-    on_row: Option<&'w mut dyn FnMut(u64, f64, &Outputs)>,
+    on_row: Option<RowSink<'w>>,
     threshold: f32,
     s: Summary,
     last_time: Option<f64>,
@@ -408,13 +408,16 @@ fn time_step_fault(t: f64, prev: f64) -> Option<String> {
     }
 }
 
+/// Called with each good row's line, time and outputs.
+pub type RowSink<'a> = &'a mut dyn FnMut(u64, f64, &Outputs);
+
 /// Where a replay's rows and rejections go.
 pub struct Sinks<'a> {
     /// Output rows as CSV (none: not written).
     pub out: Option<&'a mut dyn Write>,
     /// Called with each good row's line, time and outputs, in order (the Python package's
     /// arrays).
-    pub on_row: Option<&'a mut dyn FnMut(u64, f64, &Outputs)>,
+    pub on_row: Option<RowSink<'a>>,
     /// Called with each rejected row.
     pub on_bad: &'a mut dyn FnMut(&BadRow),
     pub progress: &'a ProgressBar,

@@ -58,36 +58,47 @@ def _points(eta, mu_bar, ct):
     return flat, shape
 
 
+def _model(model, preset):
+    """The model name for `model` with `preset`'s constants (the RVM only)."""
+    if preset is None:
+        return str(model)
+    if model != "rvm":
+        raise VrsError(f"preset = {preset!r} applies to the RVM only (model = 'rvm'), not to model = {model!r}")
+    return {"paper": "rvm-paper", "calibrated": "rvm-calibrated"}.get(str(preset), f"rvm:{preset}")
+
+
 def _reshape(result, shape):
     return {k: v.reshape(shape) for k, v in result.items()}
 
 
-def inflow(eta, mu_bar=0.0, ct=0.006, *, model="rvm", rings=2, blades=4):
+def inflow(eta, mu_bar=0.0, ct=0.006, *, model="rvm", preset=None, rings=2, blades=4):
     """Mean induced velocity of `model` at each (η, μ̄, C_T), broadcast together.
 
     Returns a dict of arrays of the broadcast shape: ``nu`` (ν = V_i / V_h, (M3) for the
     RVM), ``nu0`` (the (P13) baseline), ``eta_plus_nu``, ``nu_eta`` (∂ν/∂η), ``nu_mu``
     (∂ν/∂μ̄) and ``status`` (the crate's ``Status`` bits: clamped inputs, tracking, ...). The
     root is the one continuous with hover. `rings` is the RVM's ring count N (0–4), `blades`
-    the rotor's (2–12). Out-of-range points are clamped and flagged, never refused.
+    the rotor's (2–12); `preset` (``"paper"``, ``"calibrated"`` or a preset TOML file) gives
+    the RVM's constants (default: calibrated). Out-of-range points are clamped and flagged,
+    never refused.
     """
     (e, m, c), shape = _points(eta, mu_bar, ct)
-    return _reshape(_native.inflow(e, m, c, model, int(rings), int(blades)), shape)
+    return _reshape(_native.inflow(e, m, c, _model(model, preset), int(rings), int(blades)), shape)
 
 
-def heave_stability(eta, mu_bar=0.0, ct=None, *, rotor="dauphin", density_kg_m3=None, model="rvm", rings=2):
+def heave_stability(eta, mu_bar=0.0, ct=None, *, rotor="dauphin", density_kg_m3=None, model="rvm", preset=None, rings=2):
     """Quasi-steady heave stability (M7) of `rotor` at each (η, μ̄, C_T), broadcast together.
 
     The thrust is C_T ρ A (Ω R)² at the rotor's speed and `density_kg_m3` (default the
     rotor preset's), the mass its weight at 1 g; `ct` defaults to the rotor preset's nominal
-    C_T. Returns ``nu``, ``one_plus_nu_eta`` (negative: heave unstable), ``d`` (D of (M7)),
+    C_T; `model` and `preset` as for :func:`inflow`. Returns ``nu``, ``one_plus_nu_eta`` (negative: heave unstable), ``d`` (D of (M7)),
     ``dthrust_dvz_n_per_m_s``, ``z_w_per_s`` (positive: unstable) and ``status``.
     """
     if ct is None:
         ct = rotor_info(rotor)["ct"]
     (e, m, c), shape = _points(eta, mu_bar, ct)
     density = None if density_kg_m3 is None else float(density_kg_m3)
-    return _reshape(_native.heave_stability_at(e, m, c, rotor, density, model, int(rings)), shape)
+    return _reshape(_native.heave_stability_at(e, m, c, rotor, density, _model(model, preset), int(rings)), shape)
 
 
 def rotor(spec="dauphin"):
@@ -130,6 +141,7 @@ def replay(
     rotor_speed_rad_s=None,
     rotor="dauphin",
     model="rvm-calibrated",
+    preset=None,
     velocity_filter_s=None,
 ):
     """The monitor over a recorded descent: host-sim's ``replay`` itself, on arrays.
@@ -141,7 +153,9 @@ def replay(
     checked as ``host-sim replay`` checks a file's (ranges, time increasing by at most 10 s; a
     jump of the clock starts a fresh monitor): a bad row is not processed but listed in
     ``rejected`` (dicts of ``index``, ``kind`` and ``reason``, which names the field and its
-    accepted range), and every good row is processed.
+    accepted range), and every good row is processed. `model` is the monitor's (host-sim's
+    names; a comparison model's verdict is its own region at the nominal C_T), `preset` the
+    RVM's constants (with ``model="rvm"``).
 
     Returns a dict of arrays, one element per good row: ``index`` (its element in the inputs),
     ``time_s``, ``level`` and ``raw_level`` (codes: :data:`LEVELS`), ``eta``, ``mu_bar``,
@@ -172,7 +186,7 @@ def replay(
         f32("density_kg_m3", density_kg_m3),
         f32("rotor_speed_rad_s", rotor_speed_rad_s),
         str(rotor),
-        str(model),
+        _model(model, preset),
         None if velocity_filter_s is None else float(velocity_filter_s),
     )
 

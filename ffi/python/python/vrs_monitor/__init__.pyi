@@ -12,7 +12,9 @@ from ._native import VrsError as VrsError
 
 ArrayLike = npt.ArrayLike
 
-def inflow(eta: ArrayLike, mu_bar: ArrayLike = 0.0, ct: ArrayLike = 0.006, *, model: str = "rvm", rings: int = 2, blades: int = 4) -> dict[str, np.ndarray]: ...
+def inflow(
+    eta: ArrayLike, mu_bar: ArrayLike = 0.0, ct: ArrayLike = 0.006, *, model: str = "rvm", preset: Optional[str] = None, rings: int = 2, blades: int = 4
+) -> dict[str, np.ndarray]: ...
 def heave_stability(
     eta: ArrayLike,
     mu_bar: ArrayLike = 0.0,
@@ -21,6 +23,7 @@ def heave_stability(
     rotor: str = "dauphin",
     density_kg_m3: Optional[float] = None,
     model: str = "rvm",
+    preset: Optional[str] = None,
     rings: int = 2,
 ) -> dict[str, np.ndarray]: ...
 def rotor(spec: str = "dauphin") -> dict[str, Any]: ...
@@ -38,6 +41,7 @@ def replay(
     rotor_speed_rad_s: Optional[ArrayLike] = None,
     rotor: str = "dauphin",
     model: str = "rvm-calibrated",
+    preset: Optional[str] = None,
     velocity_filter_s: Optional[float] = None,
 ) -> dict[str, Any]: ...
 def level_names(codes: ArrayLike) -> npt.NDArray[np.str_]: ...
