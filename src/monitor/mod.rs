@@ -104,9 +104,10 @@ enum Boundaries<'t> {
         /// Next stage.
         stage: u8,
     },
-    /// A comparison model's region, searched at start-up for the nominal C_T.
+    /// A comparison model's region, searched at start-up for the nominal C_T, and Johnson
+    /// 2005's region for the second criterion, made at start-up as the ground makes it.
     #[cfg(feature = "comparison-models")]
-    Nominal(Criteria<RegionTable>),
+    Nominal(Criteria<RegionTable>, RegionTable),
 }
 
 impl Boundaries<'_> {
@@ -124,18 +125,18 @@ impl Boundaries<'_> {
                 (current, tables.outside(ct))
             }
             #[cfg(feature = "comparison-models")]
-            Boundaries::Nominal(b) => (b, false),
+            Boundaries::Nominal(b, _) => (b, false),
         }
     }
 
     /// Whether (μ̄, η) lies inside Johnson 2005's zero-damping region: the ground tables' (a
-    /// comparison model's monitor has none: the closed form of MODEL.md §7).
+    /// comparison model's monitor: the same table, made at start-up, so every monitor answers
+    /// alike).
     fn inside_johnson_2005(&self, mu_bar: f32, eta: f32) -> bool {
         match self {
             Boundaries::Ground { tables, .. } => tables.inside_johnson_2005(mu_bar, eta),
             #[cfg(feature = "comparison-models")]
-            Boundaries::Nominal(_) => crate::inflow::johnson2005::zero_damping_points(libm::fabsf(mu_bar))
-                .is_some_and(|(n, x)| eta < n && eta > x),
+            Boundaries::Nominal(_, johnson) => johnson.contains(mu_bar, eta),
         }
     }
 }
@@ -181,7 +182,8 @@ impl<'t> Monitor<'t> {
         let configured = model.configure(0, config.rotor.blades)?;
         let warning = RegionTable::compute(&configured, config.rotor.disk().sigma_a, ct);
         check_clear_of_hover(&warning)?;
-        let boundaries = Boundaries::Nominal(Criteria { warning, caution: RegionTable::EMPTY });
+        let nominal = Criteria { warning, caution: RegionTable::EMPTY };
+        let boundaries = Boundaries::Nominal(nominal, boundaries::johnson_2005_region());
         let tracker = Tracker::Comparison(tracker::ComparisonTracker::new(configured));
         Ok(Monitor::assemble(&config, ct, tracker, boundaries))
     }
@@ -214,7 +216,7 @@ impl<'t> Monitor<'t> {
         match self.boundaries {
             Boundaries::Ground { tables, .. } => tables.at(ct),
             #[cfg(feature = "comparison-models")]
-            Boundaries::Nominal(b) => (b, false),
+            Boundaries::Nominal(b, _) => (b, false),
         }
     }
 

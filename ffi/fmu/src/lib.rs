@@ -246,6 +246,13 @@ const fn str_eq(a: &str, b: &str) -> bool {
     true
 }
 
+/// The value reference of a variable by name, resolved at compile time.
+macro_rules! at {
+    ($name:literal) => {
+        const { vr($name) }
+    };
+}
+
 /// The units the variables use, as FMI 2.0 base-unit exponents (kg, m, s, rad).
 const UNITS: &[(&str, [i32; 4])] = &[
     ("m", [0, 1, 0, 0]),
@@ -347,42 +354,43 @@ pub fn model_description() -> String {
 
 /// The configuration the parameters in `values` give.
 fn config(values: &[f64]) -> MonitorConfig {
-    let f = |name: &str| values[VARIABLES.iter().position(|v| v.name == name).unwrap_or(0)] as f32;
-    let pair = |a: &str, b: &str| (f(a), f(b));
-    const BLADES: usize = vr("blades");
-    const EVERY_SAMPLE: usize = vr("every_sample_tracking");
-    let blades = values[BLADES];
+    let f = |i: usize| values[i] as f32;
+    let blades = values[at!("blades")];
     MonitorConfig {
         rotor: Rotor {
-            radius_m: f("radius_m"),
+            radius_m: f(at!("radius_m")),
             // Out of u8's range: 0, which the rotor's check refuses by name.
             blades: if (0.0..=255.0).contains(&blades) { blades as u8 } else { 0 },
-            solidity: f("solidity"),
-            lift_slope_per_rad: f("lift_slope_per_rad"),
-            twist_rad: f("twist_rad"),
-            rotor_speed_rad_s: f("rotor_speed_nominal_rad_s"),
+            solidity: f(at!("solidity")),
+            lift_slope_per_rad: f(at!("lift_slope_per_rad")),
+            twist_rad: f(at!("twist_rad")),
+            rotor_speed_rad_s: f(at!("rotor_speed_nominal_rad_s")),
         },
         constants: RvmConstants {
-            k_gamma: f("k_gamma"),
-            nu_peak: f("nu_peak"),
-            eta_peak: f("eta_peak"),
-            core_radius: f("core_radius"),
-            spacing_factor: f("spacing_factor"),
-            axial_strength: f("axial_strength"),
-            in_plane_age_offset: f("in_plane_age_offset"),
-            in_plane_transport: f("in_plane_transport"),
+            k_gamma: f(at!("k_gamma")),
+            nu_peak: f(at!("nu_peak")),
+            eta_peak: f(at!("eta_peak")),
+            core_radius: f(at!("core_radius")),
+            spacing_factor: f(at!("spacing_factor")),
+            axial_strength: f(at!("axial_strength")),
+            in_plane_age_offset: f(at!("in_plane_age_offset")),
+            in_plane_transport: f(at!("in_plane_transport")),
         },
-        tracking: if values[EVERY_SAMPLE] != 0.0 { Tracking::EverySample } else { Tracking::Staggered },
-        nominal_mass_kg: f("nominal_mass_kg"),
-        nominal_density_kg_m3: f("nominal_density_kg_m3"),
-        hysteresis: Hysteresis { entry_s: f("entry_s"), exit_s: f("exit_s"), invalid_hold_s: f("invalid_hold_s") },
-        velocity_filter_s: f("velocity_filter_s"),
-        accel_filter_s: f("accel_filter_s"),
+        tracking: if values[at!("every_sample_tracking")] != 0.0 { Tracking::EverySample } else { Tracking::Staggered },
+        nominal_mass_kg: f(at!("nominal_mass_kg")),
+        nominal_density_kg_m3: f(at!("nominal_density_kg_m3")),
+        hysteresis: Hysteresis {
+            entry_s: f(at!("entry_s")),
+            exit_s: f(at!("exit_s")),
+            invalid_hold_s: f(at!("invalid_hold_s")),
+        },
+        velocity_filter_s: f(at!("velocity_filter_s")),
+        accel_filter_s: f(at!("accel_filter_s")),
         operating: OperatingRange {
-            mass_kg: pair("mass_min_kg", "mass_max_kg"),
-            density_kg_m3: pair("density_min_kg_m3", "density_max_kg_m3"),
-            load_factor: pair("load_factor_min", "load_factor_max"),
-            rotor_speed_fraction: pair("rotor_speed_fraction_min", "rotor_speed_fraction_max"),
+            mass_kg: (f(at!("mass_min_kg")), f(at!("mass_max_kg"))),
+            density_kg_m3: (f(at!("density_min_kg_m3")), f(at!("density_max_kg_m3"))),
+            load_factor: (f(at!("load_factor_min")), f(at!("load_factor_max"))),
+            rotor_speed_fraction: (f(at!("rotor_speed_fraction_min")), f(at!("rotor_speed_fraction_max"))),
         },
     }
 }
@@ -426,35 +434,33 @@ fn write_outputs(values: &mut [f64], o: &Outputs) {
     let nan = |v: Option<f32>| v.map_or(f64::NAN, f64::from);
     let b = |x: bool| if x { 1.0 } else { 0.0 };
     let (w, c) = (&o.criteria.warning, &o.criteria.caution);
-    for (name, value) in [
-        ("level", f64::from(o.level as u8)),
-        ("raw_level", f64::from(o.raw_level as u8)),
-        ("eta", f64::from(o.eta)),
-        ("mu_bar", f64::from(o.mu_bar)),
-        ("v_h_m_s", f64::from(o.v_h_m_s)),
-        ("ct", f64::from(o.ct)),
-        ("vz_rate_m_s2", f64::from(o.vz_rate_m_s2)),
-        ("time_to_warning_s", nan(o.time_to_warning_s)),
-        ("johnson_2005_inside", b(o.johnson_2005_inside)),
-        ("input_flags", f64::from(o.input_flags.bits())),
-        ("nu_warning", f64::from(w.nu)),
-        ("one_plus_nu_eta_warning", f64::from(w.one_plus_nu_eta)),
-        ("z_w_warning_per_s", f64::from(w.z_w_per_s)),
-        ("inside_warning", b(w.inside)),
-        ("descent_margin_warning_m_s", nan(w.descent_margin_m_s)),
-        ("forward_speed_to_exit_warning_m_s", nan(w.forward_speed_to_exit_m_s)),
-        ("status_warning", f64::from(w.status.bits())),
-        ("nu_caution", f64::from(c.nu)),
-        ("one_plus_nu_eta_caution", f64::from(c.one_plus_nu_eta)),
-        ("z_w_caution_per_s", f64::from(c.z_w_per_s)),
-        ("inside_caution", b(c.inside)),
-        ("descent_margin_caution_m_s", nan(c.descent_margin_m_s)),
-        ("forward_speed_to_exit_caution_m_s", nan(c.forward_speed_to_exit_m_s)),
-        ("status_caution", f64::from(c.status.bits())),
+    for (i, value) in [
+        (at!("level"), f64::from(o.level as u8)),
+        (at!("raw_level"), f64::from(o.raw_level as u8)),
+        (at!("eta"), f64::from(o.eta)),
+        (at!("mu_bar"), f64::from(o.mu_bar)),
+        (at!("v_h_m_s"), f64::from(o.v_h_m_s)),
+        (at!("ct"), f64::from(o.ct)),
+        (at!("vz_rate_m_s2"), f64::from(o.vz_rate_m_s2)),
+        (at!("time_to_warning_s"), nan(o.time_to_warning_s)),
+        (at!("johnson_2005_inside"), b(o.johnson_2005_inside)),
+        (at!("input_flags"), f64::from(o.input_flags.bits())),
+        (at!("nu_warning"), f64::from(w.nu)),
+        (at!("one_plus_nu_eta_warning"), f64::from(w.one_plus_nu_eta)),
+        (at!("z_w_warning_per_s"), f64::from(w.z_w_per_s)),
+        (at!("inside_warning"), b(w.inside)),
+        (at!("descent_margin_warning_m_s"), nan(w.descent_margin_m_s)),
+        (at!("forward_speed_to_exit_warning_m_s"), nan(w.forward_speed_to_exit_m_s)),
+        (at!("status_warning"), f64::from(w.status.bits())),
+        (at!("nu_caution"), f64::from(c.nu)),
+        (at!("one_plus_nu_eta_caution"), f64::from(c.one_plus_nu_eta)),
+        (at!("z_w_caution_per_s"), f64::from(c.z_w_per_s)),
+        (at!("inside_caution"), b(c.inside)),
+        (at!("descent_margin_caution_m_s"), nan(c.descent_margin_m_s)),
+        (at!("forward_speed_to_exit_caution_m_s"), nan(c.forward_speed_to_exit_m_s)),
+        (at!("status_caution"), f64::from(c.status.bits())),
     ] {
-        if let Some(i) = VARIABLES.iter().position(|v| v.name == name) {
-            values[i] = value;
-        }
+        values[i] = value;
     }
 }
 
@@ -465,17 +471,17 @@ fn initial_outputs(values: &mut [f64]) {
             *v = f64::NAN;
         }
     }
-    for (name, value) in [
-        ("level", 3.0),
-        ("raw_level", 3.0),
-        ("input_flags", 0.0),
-        ("status_warning", 0.0),
-        ("status_caution", 0.0),
-        ("johnson_2005_inside", 0.0),
-        ("inside_warning", 0.0),
-        ("inside_caution", 0.0),
+    for (i, value) in [
+        (at!("level"), 3.0),
+        (at!("raw_level"), 3.0),
+        (at!("input_flags"), 0.0),
+        (at!("status_warning"), 0.0),
+        (at!("status_caution"), 0.0),
+        (at!("johnson_2005_inside"), 0.0),
+        (at!("inside_warning"), 0.0),
+        (at!("inside_caution"), 0.0),
     ] {
-        values[VARIABLES.iter().position(|v| v.name == name).unwrap_or(0)] = value;
+        values[i] = value;
     }
 }
 
@@ -597,18 +603,18 @@ impl Instance {
         if !(step.is_finite() && step >= 0.0) || self.last_time.is_some_and(|p| time <= p) {
             return self.fail(ERROR, &format!("fmi2DoStep at t = {time} with h = {step}: time must increase"));
         }
-        let x = |name: &str| self.values[VARIABLES.iter().position(|v| v.name == name).unwrap_or(0)] as f32;
-        let thrust_n = x("thrust_n");
+        let x = |i: usize| self.values[i] as f32;
+        let thrust_n = x(at!("thrust_n"));
         let inputs = Inputs {
-            vx_m_s: x("vx_m_s"),
-            vz_m_s: x("vz_m_s"),
+            vx_m_s: x(at!("vx_m_s")),
+            vz_m_s: x(at!("vz_m_s")),
             thrust: if thrust_n == 0.0 {
-                Thrust::Weight { mass_kg: x("mass_kg"), load_factor: x("load_factor") }
+                Thrust::Weight { mass_kg: x(at!("mass_kg")), load_factor: x(at!("load_factor")) }
             } else {
                 Thrust::Newtons(thrust_n)
             },
-            density_kg_m3: x("density_kg_m3"),
-            rotor_speed_rad_s: x("rotor_speed_rad_s"),
+            density_kg_m3: x(at!("density_kg_m3")),
+            rotor_speed_rad_s: x(at!("rotor_speed_rad_s")),
         };
         let dt = self.last_time.map_or(0.0, |p| (time - p) as f32);
         self.last_time = Some(time);

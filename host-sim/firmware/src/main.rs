@@ -11,7 +11,8 @@
 //!   `S <bytes>`, `SV <bytes>`: stack used by `update` (below the caller's SP; the updates'
 //!     records are buffered and printed afterwards, so formatting is not counted), staggered
 //!     and every sample;
-//!   `SN <bytes>`: stack used by `Monitor::new` below its caller's SP; `E`: end. Exits through
+//!   `SN <bytes>`: stack used by `Monitor::new` below its caller's SP; `M <bytes>`: the size of
+//!   the monitor's state on this target (0 in the baseline image); `E`: end. Exits through
 //!   semihosting (status 0).
 //! SysTick runs on the 25 MHz core clock; under `-icount shift=10` one instruction is 1024 ns
 //! of virtual time, so instructions = ticks · 40 / 1024.
@@ -128,6 +129,7 @@ fn main() -> ! {
     hprintln!("S {}", stack);
     hprintln!("SV {}", stack);
     hprintln!("SN {}", stack);
+    hprintln!("M 0");
     hprintln!("E");
     debug::exit(debug::EXIT_SUCCESS);
     loop {}
@@ -227,6 +229,7 @@ fn main() -> ! {
     hprintln!("S {}", stack_update);
     hprintln!("SV {}", stack_every);
     hprintln!("SN {}", stack_new);
+    hprintln!("M {}", core::mem::size_of::<vrs_monitor::Monitor<'static>>());
     hprintln!("E");
     debug::exit(debug::EXIT_SUCCESS);
     loop {}

@@ -334,8 +334,9 @@ fn image(name: &str, full: &Path, base: &Path, text: &str, runs: Vec<Run>, budge
     let (flash_full, ram_full) = sizes(full)?;
     let (flash_base, ram_base) = sizes(base)?;
     let flash_bytes = flash_full.saturating_sub(flash_base);
-    let ram_bytes = ram_full.saturating_sub(ram_base)
-        + if name == "Rust" { std::mem::size_of::<Monitor<'static>>() as u64 } else { 0 };
+    // The Rust image's monitor is a local of its `main`: its size as the target build has it
+    // (the `M` line); the C image's storage is the static `monitor`, counted in .bss.
+    let ram_bytes = ram_full.saturating_sub(ram_base) + if name == "Rust" { value(text, "M") } else { 0 };
     let budgeted = &runs[0];
     let within_budgets = budgeted.insns_max <= budgets.insns_max
         && budgeted.stack_bytes <= budgets.stack_bytes
