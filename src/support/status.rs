@@ -43,6 +43,9 @@ bitflags::bitflags! {
         /// [`crate::monitor::tracker::STALE_NU`] by the slopes, or η, μ̄ or C_T changed by more
         /// than the other bounds there. The verdict and margins are this sample's regardless.
         const STALE = 1 << 7;
+        /// The monitor's sample was unusable (its [`crate::InputFlags`] say which input and
+        /// why): the criteria carry no value (NaN, `None`), whatever the cause.
+        const INPUTS_UNUSABLE = 1 << 8;
     }
 }
 
