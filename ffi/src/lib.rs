@@ -631,7 +631,7 @@ fn unusable() -> VrsOutputs {
         z_w_per_s: f32::NAN,
         descent_margin_m_s: f32::NAN,
         forward_speed_to_exit_m_s: f32::NAN,
-        status: vrs_monitor::Status::INPUT_NOT_FINITE.bits(),
+        status: vrs_monitor::Status::INPUTS_UNUSABLE.bits(),
         inside: 0,
     };
     VrsOutputs {

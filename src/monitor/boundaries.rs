@@ -258,7 +258,10 @@ fn constant_word(e: &ParamError) -> usize {
             ParamField::SpacingFactor => 4,
             ParamField::AxialStrength => 5,
             ParamField::InPlaneAgeOffset => 6,
-            _ => 0,
+            ParamField::InPlaneTransport => 7,
+            // The ring count and the blades are not constants' words (the blades are checked
+            // as the rotor's word 5 first; the rings are 2 and 3, fixed).
+            ParamField::KGamma | ParamField::Rings | ParamField::Blades | ParamField::Kappa | ParamField::IncrementScale => 0,
         },
         // The loop gain N k_Γ k_ring(0, δ): k_Γ's word.
         ParamError::LoopGainTooLarge { .. } => 0,

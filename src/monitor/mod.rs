@@ -69,6 +69,9 @@ pub struct Monitor<'t> {
     velocity: (f32, f32),
     prev_vz: f32,
     vz_rate: f32,
+    /// The last valid time step, s (0 before the first: no clock). A sample whose dt is
+    /// invalid runs the filters on it, as the alert logic runs its timers.
+    period_s: f32,
 }
 
 /// The configuration values a sample uses (the rest is consumed at configuration).
@@ -206,6 +209,7 @@ impl<'t> Monitor<'t> {
             velocity: (f32::NAN, f32::NAN),
             prev_vz: f32::NAN,
             vz_rate: 0.0,
+            period_s: 0.0,
         }
     }
 
@@ -253,6 +257,9 @@ impl<'t> Monitor<'t> {
     pub fn update(&mut self, dt_s: f32, inputs: &Inputs) -> Outputs {
         let (mut flags, thrust_n) = inputs::check(dt_s, inputs, self.run.rotor_speed_rad_s);
         let dt = (!flags.contains(InputFlags::DT_INVALID)).then_some(dt_s);
+        // An invalid dt (NaN, zero, negative, too long) runs the filters on the last valid
+        // one, as the alert logic runs its timers (docs/monitor.md "Alert rules", rule 3).
+        self.period_s = dt.unwrap_or(self.period_s);
         if flags.is_unusable() {
             return self.unusable(dt, flags);
         }
@@ -260,7 +267,7 @@ impl<'t> Monitor<'t> {
         let omega = inputs.rotor_speed_rad_s;
         let v_h = self.disk.hover_induced_velocity_m_s(thrust_n, rho);
         let ct = self.disk.thrust_coefficient(thrust_n, rho, omega);
-        let (vx, vz) = self.filter_velocity(dt.unwrap_or(0.0), inputs.vx_m_s, inputs.vz_m_s);
+        let (vx, vz) = self.filter_velocity(self.period_s, inputs.vx_m_s, inputs.vz_m_s);
         let eta_raw = vz / v_h;
         let mu_raw = libm::fabsf(vx) / v_h;
         let mass = match inputs.thrust {
@@ -310,7 +317,7 @@ impl<'t> Monitor<'t> {
             AlertLevel::Clear
         };
         let johnson_2005_inside = self.boundaries.inside_johnson_2005(mu_bar, eta);
-        self.filter_vz(dt.unwrap_or(0.0), vz);
+        self.filter_vz(self.period_s, vz);
         let shown = self.alert.step(dt, Some(raw));
         let time_to_warning_s = match warning.descent_margin_m_s {
             Some(m) if m <= 0.0 => Some(0.0),
@@ -334,8 +341,9 @@ impl<'t> Monitor<'t> {
     }
 
     /// The velocities through the first-order low-pass filter ([`MonitorConfig::velocity_filter_s`]):
-    /// started at the first usable sample, then y ← y + dt / (τ + dt) (x − y); an unusable
-    /// sample between leaves it as it was.
+    /// started at the first usable sample, then y ← y + dt / (τ + dt) (x − y) with `dt` the last
+    /// valid time step (before any, no clock: the sample itself); an unusable sample between
+    /// leaves it as it was.
     fn filter_velocity(&mut self, dt: f32, vx: f32, vz: f32) -> (f32, f32) {
         let (fx, fz) = self.velocity;
         self.velocity = if fz.is_finite() && dt > 0.0 {

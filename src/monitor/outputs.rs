@@ -53,7 +53,7 @@ impl Criterion {
         inside: false,
         descent_margin_m_s: None,
         forward_speed_to_exit_m_s: None,
-        status: Status::INPUT_NOT_FINITE,
+        status: Status::INPUTS_UNUSABLE,
     };
 
     /// The Caution criteria made to contain the Warning region `inner` (docs/monitor.md
