@@ -74,6 +74,7 @@ mod monitor;
 pub mod rotor;
 #[cfg(not(feature = "model-api"))]
 mod rotor;
+pub mod schema;
 #[cfg(feature = "model-api")]
 pub mod stability;
 #[cfg(not(feature = "model-api"))]

@@ -8,8 +8,8 @@ use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::stability::boundary::RegionTable;
 use vrs_monitor::support::crc::Crc32;
 use vrs_monitor::{
-    BoundaryTables, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, Rotor, RvmConstants, TablesError, Thrust,
-    G, TABLE_WORDS,
+    BoundaryTables, ConfigError, InputFlags, Inputs, Monitor, MonitorConfig, ParamField, Rotor, RotorField,
+    RvmConstants, TablesError, Thrust, G, TABLE_WORDS,
 };
 
 mod monitors;
@@ -160,11 +160,16 @@ fn faults_with_a_valid_crc_are_refused_by_name() {
     assert_eq!(t(|w| w[483] = 4), malformed(483));
     assert_eq!(t(|w| w[484] = node(-1.0, -0.5)), malformed(484));
     assert_eq!(t(|w| w[482] = 0), malformed(482));
+    let r = Rotor::DAUPHIN;
     assert_eq!(
         t(|w| w[4] = 5.5f32.to_bits()), // a valid radius, another rotor's
-        ConfigError::Tables(TablesError::RotorMismatch)
+        ConfigError::Tables(TablesError::RotorMismatch { field: RotorField::RadiusM, tables: 5.5, config: r.radius_m })
     );
-    assert_eq!(t(|w| w[11] = 2.5f32.to_bits()), ConfigError::Tables(TablesError::ModelMismatch));
+    let k = RvmConstants::CALIBRATED;
+    assert_eq!(
+        t(|w| w[11] = 2.5f32.to_bits()),
+        ConfigError::Tables(TablesError::ModelMismatch { field: ParamField::NuPeak, tables: 2.5, config: k.nu_peak })
+    );
     assert!(matches!(
         t(|w| w[33] = (f32::from_bits(w[33]) * 0.99).to_bits()), // the span no longer covers the envelope
         ConfigError::Tables(TablesError::CtRange { .. })

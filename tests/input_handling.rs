@@ -186,20 +186,20 @@ fn every_rotor_and_constant_word_is_named() {
     let good = monitors::tables(&MonitorConfig::DAUPHIN).words();
     // A value outside each field's range: rotor words 4–9, constant words 10–17.
     let bad: [(usize, u32); 14] = [
-        (4, 0.05f32.to_bits()),   // radius_m below 0.1
-        (5, 1),                   // blades below 2
-        (6, 0.5f32.to_bits()),    // solidity above 0.3
-        (7, 9.0f32.to_bits()),    // lift slope above 7
-        (8, 0.3f32.to_bits()),    // twist above 0.2
-        (9, 0.5f32.to_bits()),    // rotor speed below 1
-        (10, 1.5f32.to_bits()),   // k_gamma above 1
-        (11, 0.1f32.to_bits()),   // nu_peak below 0.5
-        (12, 0.0f32.to_bits()),   // eta_peak above −0.5
-        (13, 2.0f32.to_bits()),   // core_radius above 1
-        (14, 0.1f32.to_bits()),   // spacing_factor below 0.25
-        (15, 1.5f32.to_bits()),   // axial_strength above 1
-        (16, 0.75f32.to_bits()),  // in_plane_age_offset above 0.5
-        (17, 0.2f32.to_bits()),   // in_plane_transport below 0.5
+        (4, 0.05f32.to_bits()),  // radius_m below 0.1
+        (5, 1),                  // blades below 2
+        (6, 0.5f32.to_bits()),   // solidity above 0.3
+        (7, 9.0f32.to_bits()),   // lift slope above 7
+        (8, 0.3f32.to_bits()),   // twist above 0.2
+        (9, 0.5f32.to_bits()),   // rotor speed below 1
+        (10, 1.5f32.to_bits()),  // k_gamma above 1
+        (11, 0.1f32.to_bits()),  // nu_peak below 0.5
+        (12, 0.0f32.to_bits()),  // eta_peak above −0.5
+        (13, 2.0f32.to_bits()),  // core_radius above 1
+        (14, 0.1f32.to_bits()),  // spacing_factor below 0.25
+        (15, 1.5f32.to_bits()),  // axial_strength above 1
+        (16, 0.75f32.to_bits()), // in_plane_age_offset above 0.5
+        (17, 0.2f32.to_bits()),  // in_plane_transport below 0.5
     ];
     for (word, value) in bad {
         let mut w = good;

@@ -125,8 +125,8 @@ int main(void) {
     uintptr_t sp_update = paint_stack();
     for (uint32_t i = 0; i < VRS_CANNED_LEN; i++) {
         const uint32_t *s = vrs_canned[i].words;
-        VrsInputs in = {from_bits(s[1]), from_bits(s[2]), from_bits(s[3]), from_bits(s[4]),
-                        from_bits(s[5]), from_bits(s[6]), from_bits(s[7])};
+        VrsInputs in = {from_bits(s[1]), from_bits(s[2]), s[3], from_bits(s[4]),
+                        from_bits(s[5]), from_bits(s[6]), from_bits(s[7]), from_bits(s[8])};
         float dt = from_bits(s[0]);
         uint32_t t_a = now();
 #ifndef VRS_BASELINE

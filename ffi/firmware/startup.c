@@ -15,21 +15,30 @@ static void Default_Handler(void) {
     }
 }
 
-/* Initial SP, reset, then the exceptions up to SysTick (15). */
-__attribute__((section(".vectors"), used)) static void (*const vectors[16])(void) = {
-    (void (*)(void))(&__stack_top),
-    Reset_Handler,
-    Default_Handler, /* NMI */
-    Default_Handler, /* HardFault */
-    Default_Handler, /* MemManage */
-    Default_Handler, /* BusFault */
-    Default_Handler, /* UsageFault */
-    0, 0, 0, 0,
-    Default_Handler, /* SVCall */
-    Default_Handler, /* DebugMonitor */
-    0,
-    Default_Handler, /* PendSV */
-    SysTick_Handler,
+/* Initial SP, reset, then the exceptions up to SysTick (15): the SP a data pointer, the rest
+ * handlers (a struct, so no object pointer is converted to a function pointer: ISO C). */
+typedef void (*handler)(void);
+struct vector_table {
+    const uint32_t *initial_sp;
+    handler exceptions[15];
+};
+
+__attribute__((section(".vectors"), used)) static const struct vector_table vectors = {
+    &__stack_top,
+    {
+        Reset_Handler,
+        Default_Handler, /* NMI */
+        Default_Handler, /* HardFault */
+        Default_Handler, /* MemManage */
+        Default_Handler, /* BusFault */
+        Default_Handler, /* UsageFault */
+        0, 0, 0, 0,
+        Default_Handler, /* SVCall */
+        Default_Handler, /* DebugMonitor */
+        0,
+        Default_Handler, /* PendSV */
+        SysTick_Handler,
+    },
 };
 
 void Reset_Handler(void) {

@@ -1,15 +1,15 @@
-//! host-sim as a library: the std harness of vrs-monitor (presets and rotor files, the
-//! monitors as firmware builds them, the strict CSV reader, the studies and the tools behind
-//! every `host-sim` command). The `host-sim` binary is its command line; the Python package
-//! (`ffi/python`) reads presets and rotor files and emits ground tables through it, so both
-//! read a file the same way.
+//! host-sim as a library: the std harness of vrs-monitor (the strict CSV reader, the studies
+//! and the tools behind every `host-sim` command). The `host-sim` binary is its command line.
+//! What the ground side shares with the Python package and the FMU — presets and rotor files,
+//! the monitors as firmware builds them, the boundary tables and their files, the replay's
+//! rules — is the ground library `vrs-ground` (host-sim/ground), re-exported here under its
+//! module names.
+
+pub use vrs_ground::{model_spec, monitors, presets};
 
 pub mod flags;
 pub mod lines;
-pub mod model_spec;
-pub mod monitors;
 pub mod plot;
-pub mod presets;
 pub mod science;
 pub mod table;
 pub mod tooling;

@@ -10,7 +10,6 @@
 //! lines are skipped. Both are counted. `-` as the path reads standard input.
 
 use crate::lines::{quote, split_fields, Line, PhysicalLines};
-use serde::Serialize;
 use std::collections::BTreeMap;
 use std::io::{self, BufRead, Read};
 use std::path::Path;
@@ -62,59 +61,7 @@ impl Header {
     }
 }
 
-/// Why a row was rejected, for counting by reason.
-#[derive(Serialize, Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-#[serde(rename_all = "snake_case")]
-pub enum Reason {
-    /// More or fewer fields than the header.
-    FieldCount,
-    /// An empty field where a value is needed.
-    EmptyField,
-    /// A field that does not parse as a number.
-    NotANumber,
-    /// NaN, an infinity, or beyond single precision.
-    NotFinite,
-    /// A number outside the accepted range.
-    OutOfRange,
-    /// A time that does not follow the previous good row.
-    Time,
-    /// A text value outside its accepted set.
-    BadValue,
-    /// Not UTF-8 text.
-    NotText,
-    /// Longer than [`crate::lines::MAX_LINE_BYTES`].
-    TooLong,
-}
-
-impl Reason {
-    pub fn name(self) -> &'static str {
-        match self {
-            Reason::FieldCount => "field count",
-            Reason::EmptyField => "empty field",
-            Reason::NotANumber => "not a number",
-            Reason::NotFinite => "not finite",
-            Reason::OutOfRange => "out of range",
-            Reason::Time => "time",
-            Reason::BadValue => "bad value",
-            Reason::NotText => "not UTF-8 text",
-            Reason::TooLong => "too long",
-        }
-    }
-}
-
-/// One rejected row: its physical line, the reason's kind and the message.
-#[derive(Serialize, Clone, Debug, PartialEq)]
-pub struct BadRow {
-    pub line: u64,
-    pub kind: Reason,
-    pub reason: String,
-}
-
-impl BadRow {
-    pub fn new(line: u64, kind: Reason, reason: impl Into<String>) -> BadRow {
-        BadRow { line, kind, reason: reason.into() }
-    }
-}
+pub use vrs_ground::rows::{BadRow, Reason};
 
 /// Opens `path` (`-`: standard input), refusing compressed and UTF-16 files with a message
 /// that says what they are.

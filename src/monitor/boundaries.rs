@@ -31,7 +31,7 @@ use crate::inflow::johnson2005::{zero_damping_points, V_XM, V_ZN, V_ZX};
 use crate::inflow::params::{Field as ParamField, ParamError, RvmConfig, RvmConstants};
 use crate::inflow::rvm::RingVortexModel;
 use crate::monitor::outputs::Criteria;
-use crate::rotor::Rotor;
+use crate::rotor::{Rotor, RotorField};
 use crate::stability::boundary::{eta_of, Eta, RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX, NODE_FRACTIONS};
 use crate::support::crc::Crc32;
 use crate::support::limits::{CT_MAX, CT_MIN};
@@ -94,6 +94,23 @@ pub struct BoundaryTables {
 
 const _: () = assert!(core::mem::size_of::<BoundaryTables>() == 4 * TABLE_WORDS, "the tables have padding");
 
+/// The state of the tables' re-verification while the monitor runs
+/// ([`BoundaryTables::reverify_step`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub(crate) struct Reverification {
+    crc: Crc32,
+    /// The next word.
+    next: u16,
+    /// A pass has failed.
+    failed: bool,
+}
+
+impl Reverification {
+    /// A pass from word 0, nothing failed.
+    pub(crate) const NEW: Reverification = Reverification { crc: Crc32::new(), next: 0, failed: false };
+}
+
 /// Why boundary tables were refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -125,10 +142,27 @@ pub enum TablesError {
         /// Index of the first offending word (layout: the module docs).
         word: u16,
     },
-    /// The tables are for another rotor.
-    RotorMismatch,
-    /// The tables are for other model constants.
-    ModelMismatch,
+    /// The tables are for another rotor: the first field that differs, its value in the
+    /// tables and in the configuration (compared exactly: one ulp is another rotor; take the
+    /// rotor from the tables with [`BoundaryTables::rotor`]).
+    RotorMismatch {
+        /// The field.
+        field: RotorField,
+        /// Its value in the tables.
+        tables: f32,
+        /// Its value in the configuration.
+        config: f32,
+    },
+    /// The tables are for other model constants: the first constant that differs, as for
+    /// [`TablesError::RotorMismatch`] ([`BoundaryTables::constants`] gives the tables').
+    ModelMismatch {
+        /// The constant.
+        field: ParamField,
+        /// Its value in the tables.
+        tables: f32,
+        /// Its value in the configuration.
+        config: f32,
+    },
     /// The tables' C_T span [`lo`, `hi`] does not cover the configuration's C_T range
     /// [`need_lo`, `need_hi`].
     CtRange {
@@ -160,8 +194,18 @@ impl core::fmt::Display for TablesError {
             TablesError::Malformed { word } => {
                 write!(f, "boundary tables: word {word} is outside its field's range")
             }
-            TablesError::RotorMismatch => f.write_str("boundary tables: generated for another rotor"),
-            TablesError::ModelMismatch => f.write_str("boundary tables: generated for other model constants"),
+            TablesError::RotorMismatch { field, tables, config } => write!(
+                f,
+                "boundary tables: generated for another rotor: {} is {tables:?} in the tables, {config:?} in the \
+                 configuration (compared exactly)",
+                field.name()
+            ),
+            TablesError::ModelMismatch { field, tables, config } => write!(
+                f,
+                "boundary tables: generated for other model constants: {} is {tables:?} in the tables, {config:?} in \
+                 the configuration (compared exactly)",
+                field.name()
+            ),
             TablesError::CtRange { lo, hi, need_lo, need_hi } => write!(
                 f,
                 "boundary tables: C_T span [{lo}, {hi}] does not cover the configuration's [{need_lo}, {need_hi}]"
@@ -261,7 +305,11 @@ fn constant_word(e: &ParamError) -> usize {
             ParamField::InPlaneTransport => 7,
             // The ring count and the blades are not constants' words (the blades are checked
             // as the rotor's word 5 first; the rings are 2 and 3, fixed).
-            ParamField::KGamma | ParamField::Rings | ParamField::Blades | ParamField::Kappa | ParamField::IncrementScale => 0,
+            ParamField::KGamma
+            | ParamField::Rings
+            | ParamField::Blades
+            | ParamField::Kappa
+            | ParamField::IncrementScale => 0,
         },
         // The loop gain N k_Γ k_ring(0, δ): k_Γ's word.
         ParamError::LoopGainTooLarge { .. } => 0,
@@ -413,6 +461,46 @@ impl BoundaryTables {
         out
     }
 
+    /// Word `i` of the layout (0 past the end). Fixed cost: a few comparisons.
+    fn word(&self, i: usize) -> u32 {
+        let at = |a: &[u32], from: usize| a.get(i.wrapping_sub(from)).copied().unwrap_or(0);
+        if i < ROTOR_AT {
+            at(&self.header, 0)
+        } else if i < CONSTANTS_AT {
+            at(&self.rotor, ROTOR_AT)
+        } else if i < CT_AT {
+            at(&self.constants, CONSTANTS_AT)
+        } else if i < REGIONS_AT {
+            at(&self.ct, CT_AT)
+        } else if i < JOHNSON_AT {
+            let r = i - REGIONS_AT;
+            let (t, k) = (r / (CT_NODES * REGION_WORDS), r % (CT_NODES * REGION_WORDS) / REGION_WORDS);
+            let table = &self.regions[t.min(1)][k.min(CT_NODES - 1)];
+            at(table, REGIONS_AT + t * CT_NODES * REGION_WORDS + k * REGION_WORDS)
+        } else if i < CRC_AT {
+            at(&self.johnson_2005, JOHNSON_AT)
+        } else {
+            self.crc32
+        }
+    }
+
+    /// One step of the tables' re-verification while the monitor runs: the next word into the
+    /// running CRC-32, or, after the last word before the CRC, the comparison with the stored
+    /// CRC-32 (then a new pass). A pass takes [`TABLE_WORDS`] steps; a corruption is found at
+    /// the end of the first pass that reads the corrupted word, at most 2 × [`TABLE_WORDS`] − 1
+    /// steps after it happened. Returns true once a pass has failed (latched). Fixed cost.
+    pub(crate) fn reverify_step(&self, v: &mut Reverification) -> bool {
+        let i = usize::from(v.next);
+        if i < CRC_AT {
+            v.crc.update_word(self.word(i));
+            v.next += 1;
+        } else {
+            v.failed |= v.crc.finish() != self.crc32;
+            *v = Reverification { failed: v.failed, ..Reverification::NEW };
+        }
+        v.failed
+    }
+
     /// CRC-32 (IEEE) of the little-endian bytes of every word but the last.
     pub fn checksum(&self) -> u32 {
         let mut crc = Crc32::new();
@@ -473,11 +561,31 @@ impl BoundaryTables {
         (ct_lo, ct_hi): (f32, f32),
     ) -> Result<(), TablesError> {
         self.check_words()?;
-        if self.rotor() != *rotor {
-            return Err(TablesError::RotorMismatch);
+        let (t, c) = (self.rotor(), rotor);
+        let rotor_fields = [
+            (RotorField::RadiusM, t.radius_m, c.radius_m),
+            (RotorField::Blades, f32::from(t.blades), f32::from(c.blades)),
+            (RotorField::Solidity, t.solidity, c.solidity),
+            (RotorField::LiftSlopePerRad, t.lift_slope_per_rad, c.lift_slope_per_rad),
+            (RotorField::TwistRad, t.twist_rad, c.twist_rad),
+            (RotorField::RotorSpeedRadS, t.rotor_speed_rad_s, c.rotor_speed_rad_s),
+        ];
+        if let Some(&(field, tables, config)) = rotor_fields.iter().find(|(_, a, b)| a != b) {
+            return Err(TablesError::RotorMismatch { field, tables, config });
         }
-        if self.constants() != *constants {
-            return Err(TablesError::ModelMismatch);
+        let (t, c) = (self.constants(), constants);
+        let constant_fields = [
+            (ParamField::KGamma, t.k_gamma, c.k_gamma),
+            (ParamField::NuPeak, t.nu_peak, c.nu_peak),
+            (ParamField::EtaPeak, t.eta_peak, c.eta_peak),
+            (ParamField::CoreRadius, t.core_radius, c.core_radius),
+            (ParamField::SpacingFactor, t.spacing_factor, c.spacing_factor),
+            (ParamField::AxialStrength, t.axial_strength, c.axial_strength),
+            (ParamField::InPlaneAgeOffset, t.in_plane_age_offset, c.in_plane_age_offset),
+            (ParamField::InPlaneTransport, t.in_plane_transport, c.in_plane_transport),
+        ];
+        if let Some(&(field, tables, config)) = constant_fields.iter().find(|(_, a, b)| a != b) {
+            return Err(TablesError::ModelMismatch { field, tables, config });
         }
         let (lo, hi) = (float(self.ct[0]), float(self.ct[CT_NODES - 1]));
         if lo > ct_lo || hi < ct_hi {
@@ -486,7 +594,13 @@ impl BoundaryTables {
         Ok(())
     }
 
-    /// The format checks of [`BoundaryTables::check`] (everything but the identity and span).
+    /// The format checks of [`BoundaryTables::check`], everything but the identity and the span:
+    /// magic, layout, CRC-32, every field's range. Tables that pass them may be decoded
+    /// ([`BoundaryTables::rotor`], [`BoundaryTables::constants`], [`BoundaryTables::ct_nodes`]).
+    pub fn validate(&self) -> Result<(), TablesError> {
+        self.check_words()
+    }
+
     #[inline(never)]
     fn check_words(&self) -> Result<(), TablesError> {
         let [magic, version, ct_nodes, mu_nodes] = self.header;

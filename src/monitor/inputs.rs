@@ -4,20 +4,50 @@
 
 use crate::monitor::G;
 
-/// Thrust input: measured, or from mass and load factor.
+/// Thrust input: measured, or from mass and load factor. The caller says which; a measured
+/// thrust is checked as such (0, negative, NaN or infinite: unusable), never replaced by the
+/// weight.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Thrust {
-    /// Rotor thrust, N.
+    /// Rotor thrust, N (source [`crate::schema::THRUST_MEASURED`]).
     Newtons(f32),
-    /// Thrust = mass · g · load factor.
+    /// Thrust = mass · g · load factor (source [`crate::schema::THRUST_WEIGHT`]).
     Weight {
         /// Mass, kg.
         mass_kg: f32,
         /// Load factor n (1 in steady flight).
         load_factor: f32,
     },
+    /// No valid thrust source was given (an interface's integer source code was neither
+    /// measured nor weight): the sample is unusable, flagged
+    /// [`InputFlags::THRUST_SOURCE_INVALID`].
+    Unknown,
+}
+
+impl Thrust {
+    /// The thrust that a source code of the flat schema gives
+    /// ([`crate::schema::THRUST_MEASURED`]: `thrust_n`; [`crate::schema::THRUST_WEIGHT`]:
+    /// `mass_kg` and `load_factor`; any other code: [`Thrust::Unknown`]). The C ABI and the FMU
+    /// read their integer field through this.
+    pub const fn from_source(source: u32, thrust_n: f32, mass_kg: f32, load_factor: f32) -> Thrust {
+        match source {
+            crate::schema::THRUST_MEASURED => Thrust::Newtons(thrust_n),
+            crate::schema::THRUST_WEIGHT => Thrust::Weight { mass_kg, load_factor },
+            _ => Thrust::Unknown,
+        }
+    }
+
+    /// The flat schema's (thrust_source, thrust_n, mass_kg, load_factor): NaN for the fields the
+    /// source does not use.
+    pub const fn to_source(self) -> (u32, f32, f32, f32) {
+        match self {
+            Thrust::Newtons(t) => (crate::schema::THRUST_MEASURED, t, f32::NAN, f32::NAN),
+            Thrust::Weight { mass_kg, load_factor } => (crate::schema::THRUST_WEIGHT, f32::NAN, mass_kg, load_factor),
+            Thrust::Unknown => (0, f32::NAN, f32::NAN, f32::NAN),
+        }
+    }
 }
 
 /// One sample of the monitor's inputs (SI; rotor frame, see [`crate::monitor::frames`]).
@@ -55,14 +85,15 @@ pub mod input_range {
     pub const DT_S: (f32, f32) = (1.0e-6, 10.0);
 }
 
-/// Which inputs were rejected, and why (a [`bitflags`] set over `u16`; serialised as the bits).
+/// Which inputs were rejected, and why (a [`bitflags`] set over `u32`; serialised as the bits,
+/// the C ABI's `VRS_INPUT_` constants and Python's `vrs_monitor.InputFlags`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct InputFlags(u16);
+pub struct InputFlags(u32);
 
 bitflags::bitflags! {
-    impl InputFlags: u16 {
+    impl InputFlags: u32 {
         /// V_x is NaN or infinite.
         const VX_NOT_FINITE = 1 << 0;
         /// |V_x| > 150 m/s.
@@ -96,12 +127,24 @@ bitflags::bitflags! {
         /// The sample's C_T lies outside the ground-generated tables' span: the boundary of
         /// the nearer end is used (the verdict stands, for a C_T the tables do not cover).
         const CT_OUTSIDE_TABLES = 1 << 13;
+        /// The thrust source was not one the interface defines (the C ABI's and the FMU's
+        /// `thrust_source` neither 1, measured, nor 2, weight): the sample is unusable.
+        const THRUST_SOURCE_INVALID = 1 << 14;
+        /// The boundary tables no longer match their CRC-32 (re-verified one word per update
+        /// while the monitor runs: a flash bit flip or a corruption of tables held in RAM):
+        /// from then on every sample is unusable (latched; configure the monitor again).
+        const TABLES_CORRUPTED = 1 << 15;
+        /// Set by the C ABI only: the storage passed to `vrs_monitor_update` holds no monitor
+        /// this library's `vrs_monitor_init` wrote (never initialised, a refused init, or
+        /// another build's or layout's storage): no verdict.
+        const MONITOR_NOT_INITIALISED = 1 << 16;
     }
 }
 
 impl InputFlags {
-    /// Flags that make a sample unusable.
-    const UNUSABLE: InputFlags = InputFlags(0x3FF);
+    /// Flags that make a sample unusable: every input's (bits 0–9), the thrust source, the
+    /// tables' corruption and uninitialised storage.
+    const UNUSABLE: InputFlags = InputFlags(0x3FF | 1 << 14 | 1 << 15 | 1 << 16);
 
     /// True when a flag that makes the sample unusable is set.
     pub const fn is_unusable(self) -> bool {
@@ -133,6 +176,10 @@ pub(crate) fn check(dt_s: f32, i: &Inputs, nominal_rad_s: f32) -> (InputFlags, f
                     || (load_factor.is_finite() && !within(load_factor, input_range::LOAD_FACTOR)),
             );
             mass_kg * G * load_factor
+        }
+        Thrust::Unknown => {
+            f.insert(InputFlags::THRUST_SOURCE_INVALID);
+            f32::NAN
         }
     };
     f.set(InputFlags::DENSITY_NOT_FINITE, !i.density_kg_m3.is_finite());

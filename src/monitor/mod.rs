@@ -106,6 +106,8 @@ enum Boundaries<'t> {
         at: (u8, f32),
         /// Next stage.
         stage: u8,
+        /// The tables' re-verification, one word per update.
+        reverify: boundaries::Reverification,
     },
     /// A comparison model's region, searched at start-up for the nominal C_T, and Johnson
     /// 2005's region for the second criterion, made at start-up as the ground makes it.
@@ -118,7 +120,7 @@ impl Boundaries<'_> {
     /// (and whether `ct` lies outside their span), or the nominal tables.
     fn step(&mut self, ct: f32) -> (&Criteria<RegionTable>, bool) {
         match self {
-            Boundaries::Ground { tables, current, at, stage } => {
+            Boundaries::Ground { tables, current, at, stage, .. } => {
                 if *stage == 0 {
                     let (i, f) = tables.interval(ct);
                     *at = (i as u8, f);
@@ -129,6 +131,17 @@ impl Boundaries<'_> {
             }
             #[cfg(feature = "comparison-models")]
             Boundaries::Nominal(b, _) => (b, false),
+        }
+    }
+
+    /// One step of the ground tables' re-verification (their CRC-32, one word per update):
+    /// true once it has failed. A comparison model's tables are made at start-up, in RAM the
+    /// monitor owns: nothing to re-verify.
+    fn corrupted(&mut self) -> bool {
+        match self {
+            Boundaries::Ground { tables, reverify, .. } => tables.reverify_step(reverify),
+            #[cfg(feature = "comparison-models")]
+            Boundaries::Nominal(..) => false,
         }
     }
 
@@ -164,7 +177,8 @@ impl<'t> Monitor<'t> {
             check_clear_of_hover(&c)?;
         }
         let (i, f) = tables.interval(ct);
-        let boundaries = Boundaries::Ground { tables, current, at: (i as u8, f), stage: 0 };
+        let reverify = boundaries::Reverification::NEW;
+        let boundaries = Boundaries::Ground { tables, current, at: (i as u8, f), stage: 0, reverify };
         Ok(Monitor::assemble(&config, ct, Tracker::Rvm(tracker), boundaries))
     }
 
@@ -253,9 +267,13 @@ impl<'t> Monitor<'t> {
     /// Processes one sample taken `dt_s` seconds after the previous one. Never panics. The
     /// level shown follows the alert rules (docs/monitor.md "Alert rules": per-threshold hysteresis;
     /// an unusable sample holds a Caution or Warning for at most `invalid_hold_s` and never
-    /// yields `Clear`; `Invalid` before the first usable sample).
+    /// yields `Clear`; `Invalid` before the first usable sample). Each update also re-verifies
+    /// one word of the tables' CRC-32: a corruption after start-up is flagged
+    /// ([`InputFlags::TABLES_CORRUPTED`], every later sample unusable) within
+    /// 2 × [`crate::TABLE_WORDS`] updates.
     pub fn update(&mut self, dt_s: f32, inputs: &Inputs) -> Outputs {
         let (mut flags, thrust_n) = inputs::check(dt_s, inputs, self.run.rotor_speed_rad_s);
+        flags.set(InputFlags::TABLES_CORRUPTED, self.boundaries.corrupted());
         let dt = (!flags.contains(InputFlags::DT_INVALID)).then_some(dt_s);
         // An invalid dt (NaN, zero, negative, too long) runs the filters on the last valid
         // one, as the alert logic runs its timers (docs/monitor.md "Alert rules", rule 3).
@@ -272,7 +290,7 @@ impl<'t> Monitor<'t> {
         let mu_raw = libm::fabsf(vx) / v_h;
         let mass = match inputs.thrust {
             Thrust::Weight { mass_kg, .. } => mass_kg,
-            Thrust::Newtons(_) => self.run.nominal_mass_kg,
+            Thrust::Newtons(_) | Thrust::Unknown => self.run.nominal_mass_kg,
         };
         // Finite inputs inside their ranges give a finite point; checked once here all the same.
         let Ok(point) = (FlightPoint { eta: eta_raw, mu_bar: mu_raw, ct }).check() else {

@@ -1,7 +1,7 @@
 //! CRC-32 (IEEE 802.3, the zlib / PNG checksum: reflected polynomial 0xEDB88320, initial and
 //! final XOR 0xFFFFFFFF; check value of "123456789" 0xCBF43926) by nibbles: a 16-entry table,
-//! 64 bytes of flash, about two table lookups per byte. Used once, at configuration, to check
-//! ground-generated tables.
+//! 64 bytes of flash, about two table lookups per byte. Checks ground-generated tables at
+//! configuration, and again one word per update while the monitor runs.
 
 const fn nibble_table() -> [u32; 16] {
     let mut t = [0u32; 16];
@@ -23,6 +23,7 @@ const TABLE: [u32; 16] = nibble_table();
 
 /// A running CRC-32.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Crc32(u32);
 
 impl Default for Crc32 {
@@ -46,6 +47,16 @@ impl Crc32 {
             c = TABLE[(c & 15) as usize] ^ (c >> 4);
             self.0 = c;
         }
+    }
+
+    /// Adds one word as its four little-endian bytes (the same digest as `update` of
+    /// `w.to_le_bytes()`: the reflected CRC takes the low byte first).
+    pub fn update_word(&mut self, w: u32) {
+        let mut c = self.0 ^ w;
+        for _ in 0..8 {
+            c = TABLE[(c & 15) as usize] ^ (c >> 4);
+        }
+        self.0 = c;
     }
 
     /// The checksum of everything added.

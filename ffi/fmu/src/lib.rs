@@ -5,10 +5,13 @@
 //! still partial in several of them; nothing here needs 3.0 (no clocks, no arrays).
 //!
 //! The model: the monitor of the no_std crate, [`vrs_monitor::Monitor`], with the ground tables
-//! computed from the parameters (rotor, envelope, RVM constants) when initialisation ends, as
-//! `host-sim boundary --emit` computes them. Its variables are [`VARIABLES`]; value references
-//! are their indices. Defaults are `MonitorConfig::DAUPHIN`'s, so with its defaults the FMU is
-//! the monitor `host-sim replay --rotor dauphin` runs.
+//! computed from the parameters (rotor, envelope, RVM constants) when initialisation ends, by
+//! the ground library as `host-sim boundary --emit` computes them. Its variables are the
+//! parameters, then the inputs and outputs of the monitor's one schema
+//! ([`vrs_monitor::schema::INPUTS`] without `dt_s`, [`vrs_monitor::schema::OUTPUTS`]): the same
+//! names, units and descriptions as the C header, Python and `host-sim replay`. Value
+//! references are their indices. Defaults are `MonitorConfig::DAUPHIN`'s, so with its defaults
+//! the FMU is the monitor `host-sim replay --rotor dauphin` runs.
 //!
 //! Sampling: `fmi2DoStep(t, h)` takes the inputs set for time t as one sample of the monitor,
 //! with dt = t − (the previous step's t) (0 at the first step), and its outputs are that
@@ -16,21 +19,27 @@
 //! as a discrete controller is. The outputs before the first step are the unusable sample's
 //! (level 3, NaN values).
 //!
-//! Every exported function catches panics and reports `fmi2Fatal`; none reads a clock.
+//! Soundness under any importer: live instances are registered, so a null, freed or foreign
+//! pointer gets fmi2Error and is never dereferenced, and a second fmi2FreeInstance is harmless;
+//! caller arrays are read and written one element at a time through raw pointers (overlapping
+//! arrays are no undefined behaviour); a null array with n > 0 is fmi2Error; a NaN or
+//! non-increasing time is fmi2Error; every export catches panics, and a caught panic moves the
+//! instance to the error state (fmi2Error); the logger is called only after the instance's
+//! borrow has ended, from messages queued during the call. None reads a clock.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::fmt::Write as _;
-use std::sync::Mutex;
+use std::sync::{Mutex, OnceLock};
+use vrs_monitor::schema::{self, Kind as SchemaKind};
 use vrs_monitor::{
-    BoundaryTables, Hysteresis, Inputs, Monitor, MonitorConfig, OperatingRange, Outputs, Rotor, RvmConstants, Thrust,
-    Tracking,
+    Hysteresis, Inputs, Monitor, MonitorConfig, OperatingRange, Outputs, Rotor, RvmConstants, Thrust, Tracking,
 };
 
 /// The model's identifier (the library's name inside the FMU).
 pub const MODEL_IDENTIFIER: &str = "vrs_monitor";
 /// The FMU's GUID (changes whenever a variable or its meaning changes).
-pub const GUID: &str = "{5f0e6c2a-3b1d-4e7a-9c21-vrs-monitor-3}";
+pub const GUID: &str = "{5f0e6c2a-3b1d-4e7a-9c21-vrs-monitor-4}";
 
 /// Type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -78,8 +87,8 @@ use Kind::{Boolean, Integer, Real};
 const D: MonitorConfig = MonitorConfig::DAUPHIN;
 const NAN: f64 = f64::NAN;
 
-/// Every variable, in value-reference order.
-pub const VARIABLES: &[Variable] = &[
+/// The parameters, value references 0 to `PARAMETERS.len() - 1`.
+pub const PARAMETERS: &[Variable] = &[
     // The rotor.
     v("radius_m", Real, Parameter, D.rotor.radius_m as f64, "m", "Rotor radius R"),
     v("blades", Integer, Parameter, D.rotor.blades as f64, "", "Number of blades N_b"),
@@ -170,65 +179,99 @@ pub const VARIABLES: &[Variable] = &[
         "Time constant of the V_x, V_z low-pass filter",
     ),
     v("accel_filter_s", Real, Parameter, D.accel_filter_s as f64, "s", "Time constant of the dV_z/dt filter"),
-    // Inputs.
-    v("vx_m_s", Real, Input, 0.0, "m/s", "In-plane airspeed V_x"),
-    v("vz_m_s", Real, Input, 0.0, "m/s", "Axial airspeed V_z (positive up)"),
-    v("thrust_n", Real, Input, 0.0, "N", "Measured thrust (0: the weight, mass_kg x g x load_factor)"),
-    v("mass_kg", Real, Input, D.nominal_mass_kg as f64, "kg", "Mass"),
-    v("load_factor", Real, Input, 1.0, "", "Load factor"),
-    v("density_kg_m3", Real, Input, D.nominal_density_kg_m3 as f64, "kg/m3", "Air density"),
-    v("rotor_speed_rad_s", Real, Input, D.rotor.rotor_speed_rad_s as f64, "rad/s", "Rotor speed"),
-    // Outputs.
-    v("level", Integer, Output, NAN, "", "Level shown: 0 clear, 1 caution, 2 warning, 3 invalid"),
-    v("raw_level", Integer, Output, NAN, "", "This sample's level (before hysteresis)"),
-    v("eta", Real, Output, NAN, "", "eta = V_z / V_h"),
-    v("mu_bar", Real, Output, NAN, "", "mu_bar = |V_x| / V_h"),
-    v("v_h_m_s", Real, Output, NAN, "m/s", "Hover induced velocity V_h"),
-    v("ct", Real, Output, NAN, "", "Thrust coefficient C_T"),
-    v("vz_rate_m_s2", Real, Output, NAN, "m/s2", "Filtered dV_z/dt"),
-    v("time_to_warning_s", Real, Output, NAN, "s", "Predicted time to Warning (NaN: none)"),
-    v("johnson_2005_inside", Boolean, Output, NAN, "", "Inside Johnson 2005's zero-damping region (second criterion)"),
-    v("input_flags", Integer, Output, NAN, "", "Input flags (vrs_monitor::InputFlags bits)"),
-    v("nu_warning", Real, Output, NAN, "", "nu of the Warning (N = 2) criteria"),
-    v("one_plus_nu_eta_warning", Real, Output, NAN, "", "1 + nu_eta, N = 2 (negative: unstable)"),
-    v("z_w_warning_per_s", Real, Output, NAN, "1/s", "Heave eigenvalue Z_w, N = 2 (positive: unstable)"),
-    v("inside_warning", Boolean, Output, NAN, "", "Inside the Warning region"),
-    v("descent_margin_warning_m_s", Real, Output, NAN, "m/s", "Descent-rate increase until Warning (NaN: none)"),
-    v(
-        "forward_speed_to_exit_warning_m_s",
-        Real,
-        Output,
-        NAN,
-        "m/s",
-        "Forward-speed increase that leaves Warning (NaN: none)",
-    ),
-    v("status_warning", Integer, Output, NAN, "", "Model status flags, N = 2"),
-    v("nu_caution", Real, Output, NAN, "", "nu of the Caution (N = 3) criteria"),
-    v("one_plus_nu_eta_caution", Real, Output, NAN, "", "1 + nu_eta, N = 3"),
-    v("z_w_caution_per_s", Real, Output, NAN, "1/s", "Heave eigenvalue Z_w, N = 3"),
-    v("inside_caution", Boolean, Output, NAN, "", "Inside the Caution region"),
-    v("descent_margin_caution_m_s", Real, Output, NAN, "m/s", "Descent-rate increase until Caution (NaN: none)"),
-    v(
-        "forward_speed_to_exit_caution_m_s",
-        Real,
-        Output,
-        NAN,
-        "m/s",
-        "Forward-speed increase that leaves Caution (NaN: none)",
-    ),
-    v("status_caution", Integer, Output, NAN, "", "Model status flags, N = 3"),
 ];
 
-/// The value reference of `name` (a compile-time lookup: a wrong name does not build).
+/// First value reference of the inputs (the schema's, after the parameters).
+pub const INPUT_VR: usize = PARAMETERS.len();
+/// First value reference of the outputs (the schema's, after the inputs).
+pub const OUTPUT_VR: usize = INPUT_VR + schema::INPUTS.len() - 1;
+
+/// An input's start value: the Dauphin's nominal sample, the weight as the thrust source.
+const fn input_start(name: &str) -> f64 {
+    if str_eq(name, "thrust_source") {
+        schema::THRUST_WEIGHT as f64
+    } else if str_eq(name, "mass_kg") {
+        D.nominal_mass_kg as f64
+    } else if str_eq(name, "load_factor") {
+        1.0
+    } else if str_eq(name, "density_kg_m3") {
+        D.nominal_density_kg_m3 as f64
+    } else if str_eq(name, "rotor_speed_rad_s") {
+        D.rotor.rotor_speed_rad_s as f64
+    } else {
+        0.0
+    }
+}
+
+/// The FMU's variable kind of a schema kind: levels, flags and codes are Integers.
+const fn kind_of(k: SchemaKind) -> Kind {
+    match k {
+        SchemaKind::Real => Real,
+        SchemaKind::Bool => Boolean,
+        SchemaKind::Level | SchemaKind::Flags | SchemaKind::Code => Integer,
+    }
+}
+
+/// Every variable, in value-reference order: the parameters, then the schema's inputs (all
+/// but `dt_s`, which the FMU takes from the step times) and outputs.
+pub fn variables() -> &'static [Variable] {
+    static ALL: OnceLock<Vec<Variable>> = OnceLock::new();
+    ALL.get_or_init(|| {
+        let mut v: Vec<Variable> = PARAMETERS.to_vec();
+        for f in schema::INPUTS.iter().skip(1) {
+            v.push(Variable {
+                name: f.name,
+                kind: kind_of(f.kind),
+                causality: Input,
+                start: input_start(f.name),
+                unit: f.unit,
+                description: f.description,
+            });
+        }
+        for f in &schema::OUTPUTS {
+            v.push(Variable {
+                name: f.name,
+                kind: kind_of(f.kind),
+                causality: Output,
+                start: NAN,
+                unit: f.unit,
+                description: f.description,
+            });
+        }
+        v
+    })
+}
+
+/// The value reference of input `name` (a compile-time lookup: a wrong name does not build).
+const fn input(name: &str) -> usize {
+    let mut i = 1;
+    while i < schema::INPUTS.len() {
+        if str_eq(schema::INPUTS[i].name, name) {
+            return INPUT_VR + i - 1;
+        }
+        i += 1;
+    }
+    panic!("no such input")
+}
+
+/// The value reference of input `name`, resolved at compile time.
+macro_rules! input {
+    ($name:literal) => {
+        const { input($name) }
+    };
+}
+
+/// The value reference of parameter `name` (a compile-time lookup: a wrong name does not
+/// build).
 const fn vr(name: &str) -> usize {
     let mut i = 0;
-    while i < VARIABLES.len() {
-        if str_eq(VARIABLES[i].name, name) {
+    while i < PARAMETERS.len() {
+        if str_eq(PARAMETERS[i].name, name) {
             return i;
         }
         i += 1;
     }
-    panic!("no such variable")
+    panic!("no such parameter")
 }
 
 const fn str_eq(a: &str, b: &str) -> bool {
@@ -246,7 +289,7 @@ const fn str_eq(a: &str, b: &str) -> bool {
     true
 }
 
-/// The value reference of a variable by name, resolved at compile time.
+/// The value reference of a parameter by name, resolved at compile time.
 macro_rules! at {
     ($name:literal) => {
         const { vr($name) }
@@ -300,7 +343,7 @@ pub fn model_description() -> String {
     let _ = writeln!(x, "  </UnitDefinitions>");
     let _ = writeln!(x, "  <DefaultExperiment startTime=\"0\" stopTime=\"60\" stepSize=\"0.05\"/>");
     let _ = writeln!(x, "  <ModelVariables>");
-    for (i, var) in VARIABLES.iter().enumerate() {
+    for (i, var) in variables().iter().enumerate() {
         let (causality, variability) = match var.causality {
             Parameter => ("parameter", "fixed"),
             Input => ("input", if var.kind == Real { "continuous" } else { "discrete" }),
@@ -336,7 +379,7 @@ pub fn model_description() -> String {
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
     let outputs: Vec<usize> =
-        VARIABLES.iter().enumerate().filter(|(_, v)| v.causality == Output).map(|(i, _)| i + 1).collect();
+        variables().iter().enumerate().filter(|(_, v)| v.causality == Output).map(|(i, _)| i + 1).collect();
     let _ = writeln!(x, "    <Outputs>");
     for i in &outputs {
         let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
@@ -395,28 +438,12 @@ fn config(values: &[f64]) -> MonitorConfig {
     }
 }
 
-/// The ground tables of each configuration met in this process, computed once (about 0.2 s)
-/// and kept for the process's life (a monitor borrows its tables).
-type Cache = Vec<(Rotor, RvmConstants, (f32, f32), &'static BoundaryTables)>;
-static TABLES: Mutex<Cache> = Mutex::new(Vec::new());
-
-/// The monitor of `c`, or the configuration's error (naming the field and its range).
+/// The monitor of `c`, or the configuration's error (naming the field and its range): the
+/// ground tables computed by the ground library (once per configuration in this process, as
+/// host-sim and Python compute them).
 pub fn monitor(c: MonitorConfig) -> Result<Monitor<'static>, String> {
     c.validate().map_err(|e| e.to_string())?;
-    let key = (c.rotor, c.constants, c.ct_range());
-    let tables = {
-        let mut cache = TABLES.lock().unwrap_or_else(|e| e.into_inner());
-        match cache.iter().find(|(r, k, range, _)| (*r, *k, *range) == key) {
-            Some(&(.., t)) => t,
-            None => {
-                let t = BoundaryTables::compute(&c.rotor, c.constants, key.2).map_err(|e| e.to_string())?;
-                let t: &'static BoundaryTables = Box::leak(Box::new(t));
-                cache.push((key.0, key.1, key.2, t));
-                t
-            }
-        }
-    };
-    Monitor::new(c, tables).map_err(|e| e.to_string())
+    vrs_ground::monitors::rvm(c)
 }
 
 /// Where an instance is in FMI's state machine.
@@ -426,63 +453,34 @@ enum Phase {
     Initialization,
     Stepping,
     Terminated,
+    /// After an error (or a caught panic): only getting values, fmi2Reset and fmi2FreeInstance.
     Error,
 }
 
-/// The outputs' values of `o`, by variable.
+/// The outputs' values of `o`, by variable: the schema's values in its order.
 fn write_outputs(values: &mut [f64], o: &Outputs) {
-    let nan = |v: Option<f32>| v.map_or(f64::NAN, f64::from);
-    let b = |x: bool| if x { 1.0 } else { 0.0 };
-    let (w, c) = (&o.criteria.warning, &o.criteria.caution);
-    for (i, value) in [
-        (at!("level"), f64::from(o.level as u8)),
-        (at!("raw_level"), f64::from(o.raw_level as u8)),
-        (at!("eta"), f64::from(o.eta)),
-        (at!("mu_bar"), f64::from(o.mu_bar)),
-        (at!("v_h_m_s"), f64::from(o.v_h_m_s)),
-        (at!("ct"), f64::from(o.ct)),
-        (at!("vz_rate_m_s2"), f64::from(o.vz_rate_m_s2)),
-        (at!("time_to_warning_s"), nan(o.time_to_warning_s)),
-        (at!("johnson_2005_inside"), b(o.johnson_2005_inside)),
-        (at!("input_flags"), f64::from(o.input_flags.bits())),
-        (at!("nu_warning"), f64::from(w.nu)),
-        (at!("one_plus_nu_eta_warning"), f64::from(w.one_plus_nu_eta)),
-        (at!("z_w_warning_per_s"), f64::from(w.z_w_per_s)),
-        (at!("inside_warning"), b(w.inside)),
-        (at!("descent_margin_warning_m_s"), nan(w.descent_margin_m_s)),
-        (at!("forward_speed_to_exit_warning_m_s"), nan(w.forward_speed_to_exit_m_s)),
-        (at!("status_warning"), f64::from(w.status.bits())),
-        (at!("nu_caution"), f64::from(c.nu)),
-        (at!("one_plus_nu_eta_caution"), f64::from(c.one_plus_nu_eta)),
-        (at!("z_w_caution_per_s"), f64::from(c.z_w_per_s)),
-        (at!("inside_caution"), b(c.inside)),
-        (at!("descent_margin_caution_m_s"), nan(c.descent_margin_m_s)),
-        (at!("forward_speed_to_exit_caution_m_s"), nan(c.forward_speed_to_exit_m_s)),
-        (at!("status_caution"), f64::from(c.status.bits())),
-    ] {
-        values[i] = value;
+    for (slot, v) in values.iter_mut().skip(OUTPUT_VR).zip(o.values()) {
+        *slot = v.to_f64();
     }
 }
 
-/// The outputs before any step: the unusable sample's.
+/// The outputs before any step: the unusable sample's (level 3, NaN values, no flag).
 fn initial_outputs(values: &mut [f64]) {
-    for (v, var) in values.iter_mut().zip(VARIABLES) {
-        if var.causality == Output {
-            *v = f64::NAN;
-        }
+    for (slot, f) in values.iter_mut().skip(OUTPUT_VR).zip(&schema::OUTPUTS) {
+        *slot = match f.kind {
+            SchemaKind::Level => 3.0,
+            SchemaKind::Real => f64::NAN,
+            SchemaKind::Bool | SchemaKind::Flags | SchemaKind::Code => 0.0,
+        };
     }
-    for (i, value) in [
-        (at!("level"), 3.0),
-        (at!("raw_level"), 3.0),
-        (at!("input_flags"), 0.0),
-        (at!("status_warning"), 0.0),
-        (at!("status_caution"), 0.0),
-        (at!("johnson_2005_inside"), 0.0),
-        (at!("inside_warning"), 0.0),
-        (at!("inside_caution"), 0.0),
-    ] {
-        values[i] = value;
-    }
+}
+
+/// A message for the environment's logger, queued while the instance is borrowed and sent
+/// after.
+struct Message {
+    status: c_int,
+    category: &'static str,
+    text: String,
 }
 
 /// One FMU instance.
@@ -495,6 +493,7 @@ pub struct Instance {
     values: Vec<f64>,
     monitor: Option<Monitor<'static>>,
     last_time: Option<f64>,
+    queued: Vec<Message>,
 }
 
 /// The environment's logger (`fmi2CallbackLogger`, variadic in C: called with a "%s" format).
@@ -510,7 +509,7 @@ pub const FATAL: c_int = 4;
 impl Instance {
     /// A fresh instance: parameters and inputs at their starts, outputs unusable.
     pub fn new(name: &str) -> Instance {
-        let mut values: Vec<f64> = VARIABLES.iter().map(|v| v.start).collect();
+        let mut values: Vec<f64> = variables().iter().map(|v| v.start).collect();
         initial_outputs(&mut values);
         Instance {
             name: name.into(),
@@ -521,26 +520,19 @@ impl Instance {
             values,
             monitor: None,
             last_time: None,
+            queued: Vec::new(),
         }
     }
 
-    fn log(&self, status: c_int, category: &str, message: &str) {
-        let Some(logger) = self.logger else { return };
+    /// Queues a message for the logger (sent once the call's borrow of the instance ends).
+    fn log(&mut self, status: c_int, category: &'static str, text: &str) {
         if status == OK && !self.logging {
             return;
         }
-        let (Ok(name), Ok(cat), Ok(msg)) =
-            (CString::new(self.name.clone()), CString::new(category), CString::new(message))
-        else {
-            return;
-        };
-        // SAFETY: the logger is the environment's fmi2CallbackLogger, called as FMI 2.0 defines
-        // it; every string is NUL-terminated and lives across the call; "%s" takes the one
-        // string argument passed.
-        unsafe { logger(self.environment, name.as_ptr(), status, cat.as_ptr(), c"%s".as_ptr(), msg.as_ptr()) };
+        self.queued.push(Message { status, category, text: text.into() });
     }
 
-    /// An error: logged, the status returned.
+    /// An error: logged, the status returned; fmi2Error and worse move to the error state.
     fn fail(&mut self, status: c_int, message: &str) -> c_int {
         self.log(status, "logStatusError", message);
         if status >= ERROR {
@@ -551,12 +543,13 @@ impl Instance {
 
     /// Sets variable `vr` to `value` where FMI 2.0 allows it in the current phase.
     pub fn set(&mut self, vr: usize, value: f64) -> c_int {
-        let Some(var) = VARIABLES.get(vr) else {
-            return self.fail(ERROR, &format!("value reference {vr} does not exist (0 to {})", VARIABLES.len() - 1));
+        let vars = variables();
+        let Some(var) = vars.get(vr) else {
+            return self.fail(ERROR, &format!("value reference {vr} does not exist (0 to {})", vars.len() - 1));
         };
         let allowed = match var.causality {
             Parameter => matches!(self.phase, Phase::Instantiated | Phase::Initialization),
-            Input => self.phase != Phase::Terminated && self.phase != Phase::Error,
+            Input => matches!(self.phase, Phase::Instantiated | Phase::Initialization | Phase::Stepping),
             Output => false,
         };
         if !allowed {
@@ -595,26 +588,29 @@ impl Instance {
         }
     }
 
-    /// One sample: the inputs as set for `time`, dt from the previous step's time.
+    /// One sample: the inputs as set for `time`, dt from the previous step's time. The time
+    /// must be finite and later than the previous step's, the step size finite and ≥ 0.
     pub fn step(&mut self, time: f64, step: f64) -> c_int {
         if self.phase != Phase::Stepping {
             return self.fail(ERROR, "fmi2DoStep: not after fmi2ExitInitializationMode");
         }
-        if !(step.is_finite() && step >= 0.0) || self.last_time.is_some_and(|p| time <= p) {
-            return self.fail(ERROR, &format!("fmi2DoStep at t = {time} with h = {step}: time must increase"));
+        if !time.is_finite() || !(step.is_finite() && step >= 0.0) || self.last_time.is_some_and(|p| time <= p) {
+            let after = self.last_time.map_or(String::new(), |p| format!(" (the previous step at t = {p})"));
+            return self.fail(
+                ERROR,
+                &format!("fmi2DoStep at t = {time} with h = {step}: the time must be finite and increase{after}"),
+            );
         }
         let x = |i: usize| self.values[i] as f32;
-        let thrust_n = x(at!("thrust_n"));
+        let source = self.values[input!("thrust_source")];
+        // An integer variable holds an exact integer; anything else is no source.
+        let source = if (0.0..=f64::from(u32::MAX)).contains(&source) { source as u32 } else { 0 };
         let inputs = Inputs {
-            vx_m_s: x(at!("vx_m_s")),
-            vz_m_s: x(at!("vz_m_s")),
-            thrust: if thrust_n == 0.0 {
-                Thrust::Weight { mass_kg: x(at!("mass_kg")), load_factor: x(at!("load_factor")) }
-            } else {
-                Thrust::Newtons(thrust_n)
-            },
-            density_kg_m3: x(at!("density_kg_m3")),
-            rotor_speed_rad_s: x(at!("rotor_speed_rad_s")),
+            vx_m_s: x(input!("vx_m_s")),
+            vz_m_s: x(input!("vz_m_s")),
+            thrust: Thrust::from_source(source, x(input!("thrust_n")), x(input!("mass_kg")), x(input!("load_factor"))),
+            density_kg_m3: x(input!("density_kg_m3")),
+            rotor_speed_rad_s: x(input!("rotor_speed_rad_s")),
         };
         let dt = self.last_time.map_or(0.0, |p| (time - p) as f32);
         self.last_time = Some(time);
@@ -626,9 +622,62 @@ impl Instance {
 
     pub fn reset(&mut self) {
         let (name, logger, environment, logging) = (self.name.clone(), self.logger, self.environment, self.logging);
+        let queued = std::mem::take(&mut self.queued);
         *self = Instance::new(&name);
-        (self.logger, self.environment, self.logging) = (logger, environment, logging);
+        (self.logger, self.environment, self.logging, self.queued) = (logger, environment, logging, queued);
     }
+}
+
+// ---- the registry of live instances -----------------------------------------------------------
+
+/// The addresses of the live instances (each a `Box<Instance>` leaked by fmi2Instantiate):
+/// a pointer not in it was never an instance, or was freed, and is never dereferenced.
+static LIVE: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+fn live() -> std::sync::MutexGuard<'static, Vec<usize>> {
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Sends queued messages to the logger; called with no borrow of the instance alive.
+///
+/// # Safety
+/// `logger` is the environment's fmi2CallbackLogger (or None).
+unsafe fn send(logger: Option<Logger>, environment: *mut c_void, name: &str, messages: Vec<Message>) {
+    let Some(logger) = logger else { return };
+    let Ok(name) = CString::new(name) else { return };
+    for m in messages {
+        let (Ok(cat), Ok(msg)) = (CString::new(m.category), CString::new(m.text)) else { continue };
+        // SAFETY: the logger is the environment's fmi2CallbackLogger, called as FMI 2.0 defines
+        // it; every string is NUL-terminated and lives across the call; "%s" takes the one
+        // string argument passed. No reference into an instance is alive.
+        unsafe { logger(environment, name.as_ptr(), m.status, cat.as_ptr(), c"%s".as_ptr(), msg.as_ptr()) };
+    }
+}
+
+/// Runs `f` on the instance `c`: a null, freed or foreign pointer gets fmi2Error without a
+/// dereference; a panic is caught, the instance moved to the error state, fmi2Error returned;
+/// the messages `f` queued go to the logger after the instance's borrow has ended.
+///
+/// # Safety
+/// `c` is any pointer (FMI 2.0: one thread at a time per instance).
+unsafe fn with(c: *mut c_void, f: impl FnOnce(&mut Instance) -> c_int) -> c_int {
+    if c.is_null() || !live().contains(&(c as usize)) {
+        return ERROR;
+    }
+    let (status, logger, environment, name, messages) = {
+        // SAFETY: registered, so a live `Box<Instance>` from fmi2Instantiate not yet freed;
+        // FMI 2.0 calls one instance from one thread at a time, and no other reference to it
+        // exists during the call.
+        let inst = unsafe { &mut *c.cast::<Instance>() };
+        let status = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(&mut *inst))) {
+            Ok(s) => s,
+            Err(_) => inst.fail(ERROR, "internal error (a panic, caught): the instance is in the error state"),
+        };
+        (status, inst.logger, inst.environment, inst.name.clone(), std::mem::take(&mut inst.queued))
+    };
+    // SAFETY: the environment's logger; the instance is no longer borrowed.
+    unsafe { send(logger, environment, &name, messages) };
+    status
 }
 
 // ---- the FMI 2.0 C functions ----------------------------------------------------------------
@@ -643,20 +692,6 @@ pub struct CallbackFunctions {
     component_environment: *mut c_void,
 }
 
-/// Runs `f` on the instance `c` (null or freed: fmi2Error), catching panics (fmi2Fatal).
-///
-/// # Safety
-/// `c` is null or a pointer `fmi2Instantiate` returned and `fmi2FreeInstance` has not freed,
-/// used by one thread at a time (FMI 2.0's rule).
-unsafe fn with(c: *mut c_void, f: impl FnOnce(&mut Instance) -> c_int) -> c_int {
-    if c.is_null() {
-        return ERROR;
-    }
-    // SAFETY: by the caller's guarantee, `c` is a live instance from `Box::into_raw`.
-    let inst = unsafe { &mut *c.cast::<Instance>() };
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(inst))).unwrap_or(FATAL)
-}
-
 /// A C string, or "" for null.
 ///
 /// # Safety
@@ -667,30 +702,6 @@ unsafe fn text(s: *const c_char) -> String {
     }
     // SAFETY: non-null and NUL-terminated by the caller's guarantee.
     unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned()
-}
-
-/// `n` elements at `p` as a slice (empty for n = 0 or null).
-///
-/// # Safety
-/// `p` is null or points to `n` valid elements.
-unsafe fn elements<'a, T>(p: *const T, n: usize) -> &'a [T] {
-    if p.is_null() || n == 0 {
-        return &[];
-    }
-    // SAFETY: `n` valid elements at `p` by the caller's guarantee.
-    unsafe { std::slice::from_raw_parts(p, n) }
-}
-
-/// `n` writable elements at `p` (empty for n = 0 or null).
-///
-/// # Safety
-/// `p` is null or points to `n` writable elements.
-unsafe fn elements_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
-    if p.is_null() || n == 0 {
-        return &mut [];
-    }
-    // SAFETY: `n` writable elements at `p` by the caller's guarantee.
-    unsafe { std::slice::from_raw_parts_mut(p, n) }
 }
 
 #[no_mangle]
@@ -704,11 +715,12 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 }
 
 /// The modelDescription.xml of this library (what `build_fmu.py` writes into the FMU), as a
-/// NUL-terminated string owned by the library.
+/// NUL-terminated string owned by the library (null if it could not be made).
 #[no_mangle]
 pub extern "C" fn vrs_fmu_model_description() -> *const c_char {
-    static XML: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
-    XML.get_or_init(|| CString::new(model_description()).unwrap_or_default()).as_ptr()
+    static XML: OnceLock<CString> = OnceLock::new();
+    std::panic::catch_unwind(|| XML.get_or_init(|| CString::new(model_description()).unwrap_or_default()).as_ptr())
+        .unwrap_or(std::ptr::null())
 }
 
 /// # Safety
@@ -724,39 +736,59 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: c_int,
     logging_on: c_int,
 ) -> *mut c_void {
-    // SAFETY: null or NUL-terminated by the caller's guarantee.
-    let (name, guid) = unsafe { (text(instance_name), text(guid)) };
-    // SAFETY: null or valid by the caller's guarantee.
-    let callbacks = unsafe { functions.as_ref() };
-    let mut inst = Instance::new(&name);
-    if let Some(cb) = callbacks {
-        (inst.logger, inst.environment) = (cb.logger, cb.component_environment);
-    }
-    inst.logging = logging_on != 0;
-    const CO_SIMULATION: c_int = 1;
-    if fmu_type != CO_SIMULATION {
-        inst.log(ERROR, "logStatusError", "this FMU is for co-simulation only (fmi2CoSimulation)");
-        return std::ptr::null_mut();
-    }
-    if guid != GUID {
-        inst.log(ERROR, "logStatusError", &format!("GUID {guid} is not this FMU's {GUID}"));
-        return std::ptr::null_mut();
-    }
-    Box::into_raw(Box::new(inst)).cast()
+    let made = std::panic::catch_unwind(|| {
+        // SAFETY: null or NUL-terminated by the caller's guarantee.
+        let (name, guid) = unsafe { (text(instance_name), text(guid)) };
+        // SAFETY: null or valid by the caller's guarantee.
+        let callbacks = unsafe { functions.as_ref() };
+        let mut inst = Instance::new(&name);
+        if let Some(cb) = callbacks {
+            (inst.logger, inst.environment) = (cb.logger, cb.component_environment);
+        }
+        inst.logging = logging_on != 0;
+        const CO_SIMULATION: c_int = 1;
+        let refused = if fmu_type != CO_SIMULATION {
+            Some("this FMU is for co-simulation only (fmi2CoSimulation)".to_string())
+        } else if guid != GUID {
+            Some(format!("GUID {guid} is not this FMU's {GUID}"))
+        } else {
+            None
+        };
+        if let Some(why) = refused {
+            let (logger, env) = (inst.logger, inst.environment);
+            // SAFETY: the environment's logger; the instance is not registered or borrowed.
+            unsafe { send(logger, env, &name, vec![Message { status: ERROR, category: "logStatusError", text: why }]) };
+            return std::ptr::null_mut();
+        }
+        let p = Box::into_raw(Box::new(inst));
+        live().push(p as usize);
+        p.cast::<c_void>()
+    });
+    made.unwrap_or(std::ptr::null_mut())
 }
 
+/// Frees an instance; a null, freed or foreign pointer is ignored (a second free is harmless).
+///
 /// # Safety
-/// `c` is null or an instance not yet freed.
+/// `c` is any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-    if !c.is_null() {
-        // SAFETY: from Box::into_raw in fmi2Instantiate, freed once by the caller's guarantee.
-        drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
-    }
+    let _ = std::panic::catch_unwind(|| {
+        let registered = {
+            let mut l = live();
+            let at = l.iter().position(|&p| p == c as usize);
+            at.map(|i| l.swap_remove(i)).is_some()
+        };
+        if registered {
+            // SAFETY: it was registered, so a live Box<Instance> from fmi2Instantiate; removed
+            // from the registry first, so freed once and never reached again.
+            drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
+        }
+    });
 }
 
 /// # Safety
-/// `c` as for every function: null or a live instance.
+/// `c` is any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: *mut c_void,
@@ -764,7 +796,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     _n: usize,
     _categories: *const *const c_char,
 ) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe {
         with(c, |i| {
             i.logging = on != 0;
@@ -774,7 +806,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` is any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: *mut c_void,
@@ -784,7 +816,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _stop_time_defined: c_int,
     _stop_time: f64,
 ) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe {
         with(c, |i| {
             if i.phase == Phase::Instantiated {
@@ -797,39 +829,43 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 }
 
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` is any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe { with(c, Instance::enter_initialization) }
 }
 
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` is any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe { with(c, Instance::exit_initialization) }
 }
 
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` is any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe {
         with(c, |i| {
-            i.phase = Phase::Terminated;
-            OK
+            if matches!(i.phase, Phase::Stepping | Phase::Initialization) {
+                i.phase = Phase::Terminated;
+                OK
+            } else {
+                i.fail(ERROR, "fmi2Terminate: not initialised or stepping")
+            }
         })
     }
 }
 
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` is any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe {
         with(c, |i| {
             i.reset();
@@ -838,10 +874,11 @@ pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> c_int {
     }
 }
 
-/// Reads `n` variables into `out`, converted by `conv`.
+/// Reads `n` variables into `out`, converted by `conv`, one element at a time through the raw
+/// pointers (arrays may overlap; null with n > 0 is an error).
 ///
 /// # Safety
-/// `c`: null or a live instance; `vrs` and `out` null or `n` elements.
+/// `c` any pointer; `vrs` and `out` null or `n` readable / writable elements.
 unsafe fn get_values<T>(
     c: *mut c_void,
     vrs: *const c_uint,
@@ -850,27 +887,34 @@ unsafe fn get_values<T>(
     kind: Kind,
     conv: fn(f64) -> T,
 ) -> c_int {
-    // SAFETY: as the caller guarantees.
-    let (vrs, out) = unsafe { (elements(vrs, n), elements_mut(out, n)) };
-    // SAFETY: as the caller guarantees.
-    unsafe {
-        with(c, |i| {
-            for (r, o) in vrs.iter().zip(out.iter_mut()) {
-                match (i.get(*r as usize), VARIABLES.get(*r as usize)) {
-                    (Some(v), Some(var)) if var.kind == kind => *o = conv(v),
-                    _ => return i.fail(ERROR, &format!("value reference {r} is not a {kind:?} variable")),
+    let body = |i: &mut Instance| {
+        if n > 0 && (vrs.is_null() || out.is_null()) {
+            return i.fail(ERROR, &format!("a null array for {n} {kind:?} values"));
+        }
+        for k in 0..n {
+            // SAFETY: k < n elements, non-null, valid by the caller's guarantee; unaligned and
+            // overlapping arrays are read and written as such.
+            let r = unsafe { vrs.add(k).read_unaligned() } as usize;
+            match (i.get(r), variables().get(r)) {
+                (Some(v), Some(var)) if var.kind == kind => {
+                    // SAFETY: as above.
+                    unsafe { out.add(k).write_unaligned(conv(v)) }
                 }
+                _ => return i.fail(ERROR, &format!("value reference {r} is not a {kind:?} variable")),
             }
-            OK
-        })
-    }
+        }
+        OK
+    };
+    // SAFETY: any pointer is checked against the registry.
+    unsafe { with(c, body) }
 }
 
-/// Sets `n` variables from `values`, converted by `conv`.
+/// Sets `n` variables from `values`, converted by `conv`, one element at a time (as
+/// [`get_values`]).
 ///
 /// # Safety
-/// `c`: null or a live instance; `vrs` and `values` null or `n` elements.
-unsafe fn set_values<T: Copy>(
+/// `c` any pointer; `vrs` and `values` null or `n` readable elements.
+unsafe fn set_values<T>(
     c: *mut c_void,
     vrs: *const c_uint,
     n: usize,
@@ -878,27 +922,29 @@ unsafe fn set_values<T: Copy>(
     kind: Kind,
     conv: fn(T) -> f64,
 ) -> c_int {
-    // SAFETY: as the caller guarantees.
-    let (vrs, values) = unsafe { (elements(vrs, n), elements(values, n)) };
-    // SAFETY: as the caller guarantees.
-    unsafe {
-        with(c, |i| {
-            for (r, v) in vrs.iter().zip(values) {
-                if VARIABLES.get(*r as usize).map(|x| x.kind) != Some(kind) {
-                    return i.fail(ERROR, &format!("value reference {r} is not a {kind:?} variable"));
-                }
-                let s = i.set(*r as usize, conv(*v));
-                if s != OK {
-                    return s;
-                }
+    let body = |i: &mut Instance| {
+        if n > 0 && (vrs.is_null() || values.is_null()) {
+            return i.fail(ERROR, &format!("a null array for {n} {kind:?} values"));
+        }
+        for k in 0..n {
+            // SAFETY: k < n elements, non-null, readable by the caller's guarantee.
+            let (r, v) = unsafe { (vrs.add(k).read_unaligned() as usize, values.add(k).read_unaligned()) };
+            if variables().get(r).map(|x| x.kind) != Some(kind) {
+                return i.fail(ERROR, &format!("value reference {r} is not a {kind:?} variable"));
             }
-            OK
-        })
-    }
+            let s = i.set(r, conv(v));
+            if s != OK {
+                return s;
+            }
+        }
+        OK
+    };
+    // SAFETY: any pointer is checked against the registry.
+    unsafe { with(c, body) }
 }
 
 /// # Safety
-/// FMI 2.0: `c` a live instance, `vr` and `value` `n` elements.
+/// `c` any pointer; `vr` and `value` null or `n` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(c: *mut c_void, vr: *const c_uint, n: usize, value: *mut f64) -> c_int {
     // SAFETY: as the caller guarantees.
@@ -906,7 +952,7 @@ pub unsafe extern "C" fn fmi2GetReal(c: *mut c_void, vr: *const c_uint, n: usize
 }
 
 /// # Safety
-/// FMI 2.0: `c` a live instance, `vr` and `value` `n` elements.
+/// `c` any pointer; `vr` and `value` null or `n` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetInteger(c: *mut c_void, vr: *const c_uint, n: usize, value: *mut c_int) -> c_int {
     // SAFETY: as the caller guarantees.
@@ -914,7 +960,7 @@ pub unsafe extern "C" fn fmi2GetInteger(c: *mut c_void, vr: *const c_uint, n: us
 }
 
 /// # Safety
-/// FMI 2.0: `c` a live instance, `vr` and `value` `n` elements.
+/// `c` any pointer; `vr` and `value` null or `n` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, value: *mut c_int) -> c_int {
     // SAFETY: as the caller guarantees.
@@ -922,7 +968,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(c: *mut c_void, vr: *const c_uint, n: us
 }
 
 /// # Safety
-/// FMI 2.0: `c` a live instance, `vr` and `value` `n` elements.
+/// `c` any pointer; `vr` and `value` null or `n` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetReal(c: *mut c_void, vr: *const c_uint, n: usize, value: *const f64) -> c_int {
     // SAFETY: as the caller guarantees.
@@ -930,7 +976,7 @@ pub unsafe extern "C" fn fmi2SetReal(c: *mut c_void, vr: *const c_uint, n: usize
 }
 
 /// # Safety
-/// FMI 2.0: `c` a live instance, `vr` and `value` `n` elements.
+/// `c` any pointer; `vr` and `value` null or `n` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetInteger(c: *mut c_void, vr: *const c_uint, n: usize, value: *const c_int) -> c_int {
     // SAFETY: as the caller guarantees.
@@ -938,7 +984,7 @@ pub unsafe extern "C" fn fmi2SetInteger(c: *mut c_void, vr: *const c_uint, n: us
 }
 
 /// # Safety
-/// FMI 2.0: `c` a live instance, `vr` and `value` `n` elements.
+/// `c` any pointer; `vr` and `value` null or `n` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, value: *const c_int) -> c_int {
     // SAFETY: as the caller guarantees.
@@ -948,16 +994,16 @@ pub unsafe extern "C" fn fmi2SetBoolean(c: *mut c_void, vr: *const c_uint, n: us
 /// OK for no variables, else an error: the model has no String variables.
 ///
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` any pointer.
 unsafe fn no_strings(c: *mut c_void, n: usize) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe { with(c, |i| if n == 0 { OK } else { i.fail(ERROR, "the model has no String variables") }) }
 }
 
 /// The model has no String variables.
 ///
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     c: *mut c_void,
@@ -972,7 +1018,7 @@ pub unsafe extern "C" fn fmi2GetString(
 /// The model has no String variables.
 ///
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     c: *mut c_void,
@@ -985,18 +1031,18 @@ pub unsafe extern "C" fn fmi2SetString(
 }
 
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(c: *mut c_void, time: f64, step: f64, _no_prior_state: c_int) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe { with(c, |i| i.step(time, step)) }
 }
 
 /// # Safety
-/// `c`: null or a live instance.
+/// `c` any pointer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> c_int {
-    // SAFETY: as the caller guarantees.
+    // SAFETY: any pointer is checked against the registry.
     unsafe { with(c, |i| i.fail(ERROR, "fmi2CancelStep: steps complete synchronously")) }
 }
 
@@ -1006,11 +1052,11 @@ macro_rules! not_provided {
         /// Not provided (see the model description's capability flags).
         ///
         /// # Safety
-        /// `c`: null or a live instance.
+        /// `c` any pointer.
         #[no_mangle]
         pub unsafe extern "C" fn $name(c: *mut c_void, $($arg: $ty),*) -> c_int {
             $(let _ = $arg;)*
-            // SAFETY: as the caller guarantees.
+            // SAFETY: any pointer is checked against the registry.
             unsafe { with(c, |i| i.fail(ERROR, concat!(stringify!($name), " is not provided"))) }
         }
     )*};
@@ -1039,9 +1085,23 @@ mod tests {
 
     #[test]
     fn every_name_is_unique_and_found() {
-        for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(VARIABLES.iter().position(|w| w.name == v.name), Some(i), "{}", v.name);
+        let vars = variables();
+        for (i, v) in vars.iter().enumerate() {
+            assert_eq!(vars.iter().position(|w| w.name == v.name), Some(i), "{}", v.name);
         }
+    }
+
+    /// The inputs and outputs are the schema's, in its order (the parameters before them).
+    #[test]
+    fn the_inputs_and_outputs_are_the_schemas() {
+        let vars = variables();
+        let inputs: Vec<&str> = vars.iter().filter(|v| v.causality == Input).map(|v| v.name).collect();
+        let want: Vec<&str> = schema::INPUTS.iter().skip(1).map(|f| f.name).collect();
+        assert_eq!(inputs, want);
+        let outputs: Vec<&str> = vars.iter().filter(|v| v.causality == Output).map(|v| v.name).collect();
+        let want: Vec<&str> = schema::OUTPUTS.iter().map(|f| f.name).collect();
+        assert_eq!(outputs, want);
+        assert_eq!(vars[OUTPUT_VR].name, "level");
     }
 
     /// The defaults are the product's configuration (so the FMU runs host-sim's Dauphin monitor).
@@ -1053,5 +1113,6 @@ mod tests {
         assert_eq!(c.constants, MonitorConfig::DAUPHIN.constants);
         assert_eq!(c.ct_range(), MonitorConfig::DAUPHIN.ct_range());
         assert_eq!((c.velocity_filter_s, c.nominal_mass_kg), (0.5, 3500.0));
+        assert_eq!(i.values[input!("thrust_source")], f64::from(schema::THRUST_WEIGHT));
     }
 }

@@ -2,8 +2,9 @@
 // command: host-sim boundary --rotor dauphin --preset calibrated --emit rust --name VRS_BOUNDARY_TABLES --out host-sim/firmware/src/dauphin_tables.rs
 // rotor: dauphin
 // preset: calibrated
+// envelope: mass_kg 2000.0..5500.0, density_kg_m3 0.7..1.4, load_factor 0.8..1.5, rotor_speed_fraction 0.95..1.05
 // C_T range: 0.0024495383 .. 0.030858831 (from the envelope: mass 2000..5500 kg, density 0.7..1.4 kg/m3, load factor 0.8..1.5, rotor speed 0.95..1.05 x 36.65 rad/s; 16 nodes, uniform in sqrt(C_T))
-// generator: host-sim 0.1.0
+// generator: vrs-ground 0.1.0
 // CRC-32 (IEEE) of the contents: 0xaec18a2f
 
 use vrs_monitor::BoundaryTables;

@@ -3,13 +3,12 @@
 
 use crate::plot::{palette, region_plot, Region};
 use crate::presets;
-use crate::science::emit_tables;
 use clap::Args as ClapArgs;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
+use vrs_ground::tables::{self as ground_tables, Language, Request, Span};
 use vrs_monitor::inflow::johnson2005;
-use vrs_monitor::monitor::MonitorConfig;
 use vrs_monitor::stability::boundary::{RegionTable, BOUNDARY_NODES};
 
 #[derive(ClapArgs, Debug)]
@@ -33,8 +32,8 @@ pub struct Args {
     /// Write the monitor's boundary tables across the C_T range (N = 2 and 3, the preset's
     /// constants) as a constant for firmware, in this language, to --out.
     #[arg(long, value_enum)]
-    pub emit: Option<emit_tables::Language>,
-    /// C_T range of the emitted tables, LO,HI (within 0.0005 to 0.05; default: the C_T range
+    pub emit: Option<Emit>,
+    /// C_T range of the emitted tables, LO,HI (within 0.0001 to 0.05, the model's range; default: the C_T range
     /// of the operating envelope, see --mass-kg ...).
     #[arg(long, value_parser = crate::flags::pair_in_range(vrs_monitor::support::limits::CT_MIN, vrs_monitor::support::limits::CT_MAX, false),
           conflicts_with_all = ["mass_kg", "density_kg_m3", "load_factor", "rotor_speed_fraction"])]
@@ -56,6 +55,25 @@ pub struct Args {
     /// Name of the emitted constant (a C and Rust identifier).
     #[arg(long, default_value = "VRS_BOUNDARY_TABLES", value_parser = crate::flags::identifier)]
     pub name: String,
+}
+
+/// The language of `--emit`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Emit {
+    /// A `pub static` of `vrs_monitor::BoundaryTables`.
+    Rust,
+    /// A `const VrsBoundaryTables` for the C ABI, linkable from C and C++.
+    C,
+}
+
+impl Emit {
+    /// The ground library's language.
+    pub fn language(self) -> Language {
+        match self {
+            Emit::Rust => Language::Rust,
+            Emit::C => Language::C,
+        }
+    }
 }
 
 #[derive(Serialize, Clone)]
@@ -175,114 +193,46 @@ pub fn regions(out: &Out) -> Vec<Region> {
     r
 }
 
-/// The C_T range of the emitted tables, and how it was chosen (for the output).
-fn emit_range(a: &Args, r: &presets::RotorPreset) -> (f32, f32, String) {
-    if let Some((lo, hi)) = a.ct_range {
-        return (lo, hi, "given".into());
+/// The span the flags give: `--ct-range`, or the envelope (each pair the rotor's default where
+/// not given).
+fn span(a: &Args, r: &vrs_ground::presets::RotorPreset) -> Span {
+    match a.ct_range {
+        Some((lo, hi)) => Span::CtRange(lo, hi),
+        None => Span::Envelope(ground_tables::envelope(
+            r,
+            a.mass_kg,
+            a.density_kg_m3,
+            a.load_factor,
+            a.rotor_speed_fraction,
+        )),
     }
-    let d = r.operating();
-    let envelope = vrs_monitor::OperatingRange {
-        mass_kg: a.mass_kg.unwrap_or(d.mass_kg),
-        density_kg_m3: a.density_kg_m3.unwrap_or(d.density_kg_m3),
-        load_factor: a.load_factor.unwrap_or(d.load_factor),
-        rotor_speed_fraction: a.rotor_speed_fraction.unwrap_or(d.rotor_speed_fraction),
-    };
-    let (lo, hi) =
-        MonitorConfig { operating: envelope, ..r.monitor_config(vrs_monitor::RvmConstants::CALIBRATED) }.ct_range();
-    let e = envelope;
-    let why = format!(
-        "from the envelope: mass {}..{} kg, density {}..{} kg/m3, load factor {}..{}, rotor speed {}..{} x {} rad/s",
-        e.mass_kg.0,
-        e.mass_kg.1,
-        e.density_kg_m3.0,
-        e.density_kg_m3.1,
-        e.load_factor.0,
-        e.load_factor.1,
-        e.rotor_speed_fraction.0,
-        e.rotor_speed_fraction.1,
-        r.rotor.rotor_speed_rad_s
-    );
-    (lo, hi, why)
-}
-
-/// The command line that writes exactly this file again (every flag that shapes it).
-fn emit_command(a: &Args, lang: emit_tables::Language, out: &std::path::Path) -> String {
-    let mut c = format!(
-        "host-sim boundary --rotor {} --preset {} --emit {}",
-        a.rotor,
-        a.preset,
-        format!("{lang:?}").to_lowercase()
-    );
-    let pair = |(lo, hi): (f32, f32)| format!("{lo:?},{hi:?}");
-    for (flag, v) in [
-        ("--ct-range", a.ct_range),
-        ("--mass-kg", a.mass_kg),
-        ("--density-kg-m3", a.density_kg_m3),
-        ("--load-factor", a.load_factor),
-        ("--rotor-speed-fraction", a.rotor_speed_fraction),
-    ] {
-        if let Some(v) = v {
-            c.push_str(&format!(" {flag} {}", pair(v)));
-        }
-    }
-    c.push_str(&format!(" --name {} --out {}", a.name, out.display()));
-    c
 }
 
 /// `--emit`: the tables across C_T, written to `--out`.
-fn emit(a: &Args, lang: emit_tables::Language) -> Result<(), String> {
+fn emit(a: &Args, lang: Language) -> Result<(), String> {
     let path = a.out.as_ref().ok_or("--emit needs --out FILE")?;
-    let Emitted { text, tables: t, ct_range: (lo, hi), how } = emitted(a, lang, path)?;
+    let rotor = presets::rotor(&a.rotor)?;
+    let request = Request::new(&a.rotor, &a.preset, Some(span(a, &rotor)))?;
+    eprintln!("boundary: computing the tables (two boundary searches at each of {} C_T nodes)", vrs_monitor::CT_NODES);
+    let e = request.emit(lang, &a.name, &path.display().to_string())?;
+    let (lo, hi) = e.ct_range;
     if path.as_os_str() == "-" {
-        print!("{text}");
-        eprintln!("C_T range {lo} .. {hi} ({how}); CRC-32 {:#010x}", t.stored_crc32());
+        print!("{}", e.text);
+        eprintln!("C_T range {lo} .. {hi} ({}); CRC-32 {:#010x}", e.how, e.tables.stored_crc32());
         return Ok(());
     }
     let mut f = crate::science::replay::OutputFile::create(path, std::path::Path::new(""))?;
-    std::io::Write::write_all(&mut f, text.as_bytes()).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    std::io::Write::write_all(&mut f, e.text.as_bytes())
+        .map_err(|err| format!("cannot write {}: {err}", path.display()))?;
     f.persist()?;
-    println!("C_T range {lo} .. {hi} ({how})");
-    println!("wrote {} (CRC-32 {:#010x})", path.display(), t.stored_crc32());
+    println!("C_T range {lo} .. {hi} ({})", e.how);
+    println!("wrote {} (CRC-32 {:#010x})", path.display(), e.tables.stored_crc32());
     Ok(())
-}
-
-/// An emitted tables file and what it holds.
-pub struct Emitted {
-    /// The file's text.
-    pub text: String,
-    /// The tables in it.
-    pub tables: vrs_monitor::BoundaryTables,
-    /// Its C_T range.
-    pub ct_range: (f32, f32),
-    /// How the range was chosen.
-    pub how: String,
-}
-
-/// The file `--emit LANG --out PATH` writes for `a` (its header names that command).
-pub fn emitted(a: &Args, lang: emit_tables::Language, path: &std::path::Path) -> Result<Emitted, String> {
-    let r = presets::rotor(&a.rotor)?;
-    let p = presets::model(&a.preset)?;
-    let (lo, hi, how) = emit_range(a, &r);
-    let (min, max) = (vrs_monitor::support::limits::CT_MIN, vrs_monitor::support::limits::CT_MAX);
-    if !(lo >= min && hi <= max && lo < hi) {
-        return Err(format!("C_T range {lo}..{hi} ({how}): the tables need {min} <= LO < HI <= {max}"));
-    }
-    let range = (lo, hi);
-    let t = emit_tables::compute(&r.rotor, p.constants, range)?;
-    let provenance = [
-        ("command", emit_command(a, lang, path)),
-        ("rotor", r.name.clone()),
-        ("preset", p.name.clone()),
-        ("C_T range", format!("{lo:?} .. {hi:?} ({how}; {} nodes, uniform in sqrt(C_T))", vrs_monitor::CT_NODES)),
-        ("generator", format!("host-sim {}", env!("CARGO_PKG_VERSION"))),
-    ];
-    let text = emit_tables::emit(lang, &a.name, &t, &provenance);
-    Ok(Emitted { text, tables: t, ct_range: range, how })
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
     if let Some(lang) = a.emit {
-        return emit(a, lang);
+        return emit(a, lang.language());
     }
     let out = compute(&a.rotor, &a.preset, &a.rings)?;
     if let Some(dir) = &a.out {

@@ -11,7 +11,6 @@ pub mod castles_gray;
 pub mod closure_study;
 pub mod curve;
 pub mod dauphin;
-pub mod emit_tables;
 pub mod figures;
 pub mod inflow;
 pub mod kring;

@@ -7,6 +7,9 @@
 //! - `steep-approach`: constant descent rate while decelerating from cruise to hover.
 //! - `segmented-approach` (noise abatement): a steep segment at constant speed, then a shallow
 //!   decelerating segment to hover.
+//! - `contract`: the descent every interface of the monitor is checked on (`vrs_canned::contract`:
+//!   a descent into the VRS and out with every kind of unusable sample, 50 Hz, the Dauphin; the
+//!   rate, noise and rotor options do not apply), with a measured thrust or the weight.
 
 use crate::flags::in_range;
 use crate::presets::{self, RotorPreset};
@@ -84,12 +87,60 @@ pub enum Kind {
         #[arg(long, default_value_t = 0.4, value_parser = in_range(0.01, 10.0))]
         decel_m_s2: f64,
     },
+    /// The interfaces' contract descent: into the VRS and out, with every kind of unusable
+    /// sample (the values written exactly: shortest round-trip, NaN and inf as such).
+    Contract {
+        /// The thrust given: `measured` (a thrust_n column) or `weight` (mass_kg, load_factor).
+        #[arg(long, value_enum, default_value = "measured")]
+        thrust: ContractThrustArg,
+    },
+}
+
+/// `profile contract --thrust`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ContractThrustArg {
+    Measured,
+    Weight,
+}
+
+/// Writes a contract descent (`vrs_canned::contract`) in the replay format, every value in its
+/// shortest round-trip form.
+pub fn write_contract(w: &mut dyn Write, thrust: ContractThrustArg) -> Result<(), String> {
+    use vrs_canned::ContractThrust;
+    let which = match thrust {
+        ContractThrustArg::Measured => ContractThrust::Measured,
+        ContractThrustArg::Weight => ContractThrust::Weight,
+    };
+    let mut c = csv::Writer::from_writer(w);
+    let thrust_columns: &[&str] = match which {
+        ContractThrust::Measured => &["thrust_n"],
+        ContractThrust::Weight => &["mass_kg", "load_factor"],
+    };
+    let header: Vec<&str> = ["time_s", "vx_m_s", "vz_m_s"]
+        .into_iter()
+        .chain(thrust_columns.iter().copied())
+        .chain(["density_kg_m3", "rotor_speed_rad_s"])
+        .collect();
+    c.write_record(&header).map_err(|e| e.to_string())?;
+    for i in 0..vrs_canned::CONTRACT_LEN {
+        let (t, x) = vrs_canned::contract(which, i);
+        let (_, thrust_n, mass, load) = x.thrust.to_source();
+        let mut row = vec![t.to_string(), x.vx_m_s.to_string(), x.vz_m_s.to_string()];
+        match which {
+            ContractThrust::Measured => row.push(thrust_n.to_string()),
+            ContractThrust::Weight => row.extend([mass.to_string(), load.to_string()]),
+        }
+        row.extend([x.density_kg_m3.to_string(), x.rotor_speed_rad_s.to_string()]);
+        c.write_record(&row).map_err(|e| e.to_string())?;
+    }
+    c.flush().map_err(|e| e.to_string())
 }
 
 /// (t, V_x, V_z) samples of a profile, without noise.
 pub fn samples(kind: &Kind, v_h: f64, rate_hz: f64) -> Samples {
     let dt = 1.0 / rate_hz;
     let duration = match *kind {
+        Kind::Contract { .. } => vrs_canned::CONTRACT_LEN as f64 * vrs_canned::CONTRACT_DT_S,
         Kind::ConstantVx { hold_s, ramp_m_s2, max_descent_m_s, .. } => hold_s + max_descent_m_s / ramp_m_s2 + 5.0,
         Kind::SteepApproach { start_speed_m_s, decel_m_s2, .. } => start_speed_m_s / decel_m_s2 + 10.0,
         Kind::SegmentedApproach { speed_m_s, steep_s, decel_m_s2, .. } => steep_s + speed_m_s / decel_m_s2 + 10.0,
@@ -147,6 +198,8 @@ impl Iterator for Samples {
                 let g = gamma.to_radians();
                 (t, v * g.cos(), -v * g.sin())
             }
+            // Written by `write_contract`, not through these rows.
+            Kind::Contract { .. } => (t, 0.0, 0.0),
         })
     }
 }
@@ -177,6 +230,19 @@ pub fn write(w: &mut dyn Write, rows: Samples, rotor: &RotorPreset, noise_m_s: f
 }
 
 pub fn run(a: &Args) -> Result<(), String> {
+    if let Kind::Contract { thrust } = a.kind {
+        return match a.output.as_ref().filter(|p| p.as_os_str() != "-") {
+            Some(p) => {
+                let mut f = std::io::BufWriter::new(
+                    std::fs::File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()))?,
+                );
+                write_contract(&mut f, thrust)?;
+                eprintln!("wrote {} rows to {}", vrs_canned::CONTRACT_LEN, p.display());
+                Ok(())
+            }
+            None => write_contract(&mut std::io::stdout().lock(), thrust),
+        };
+    }
     let rotor = presets::rotor(&a.rotor)?;
     let rows = samples(&a.kind, f64::from(rotor.v_h_m_s()), a.rate_hz);
     let n = rows.len();
@@ -190,6 +256,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             let mut f = std::io::BufWriter::new(
                 std::fs::File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()))?,
             );
+            eprintln!("profile: writing {n} rows to {}", p.display());
             write(&mut f, rows, &rotor, a.noise_m_s, a.seed)?;
             eprintln!("wrote {n} rows to {}", p.display());
         }

@@ -1,23 +1,26 @@
 //! `host-sim replay`: streams a recorded or synthetic descent profile through the monitor,
-//! one output row per good input row, in constant memory. Bad rows are reported with their
-//! line and reason and skipped; every good row is processed.
+//! one output row per sample, in constant memory, by the ground library's replay rules
+//! ([`vrs_ground::replay`]): every sample goes to the monitor as firmware would receive it (an
+//! unusable one is flagged and listed, its row written), rows that are not samples (a field
+//! that is not a number, a bad time) are listed with their line and reason and skipped.
 //!
 //! Input columns (by header name): `time_s`, `vx_m_s`, `vz_m_s` required; `thrust_n`, or
 //! `mass_kg` with an optional `load_factor`; `density_kg_m3`; `rotor_speed_rad_s` — optional,
-//! missing ones come from the rotor preset. The reading is [`crate::table`]'s: strict. Exit
-//! status: 0 all rows good, 3 some rows rejected, 1 the file could not be read at all or has no
-//! data rows.
+//! missing ones come from the rotor preset. The reading is [`crate::table`]'s: strict. Output
+//! columns: `line`, `time_s`, then the monitor's one schema ([`vrs_monitor::schema::OUTPUTS`]).
+//! Exit status: 0 all rows good; 3 some rows rejected or samples unusable; 1 the file could not
+//! be read at all or has no data rows; 2 bad command-line arguments.
 
 use crate::lines::quote;
 use crate::presets::{self, RotorPreset};
 use crate::table::{self, BadRow, Column, Header, Item, Reason, Rejections, Schema, Table};
 use clap::Args as ClapArgs;
 use indicatif::{ProgressBar, ProgressStyle};
-use serde::Serialize;
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
-use vrs_monitor::monitor::{AlertLevel, Inputs, Monitor, Outputs, Thrust};
-use vrs_monitor::Status;
+use vrs_ground::replay::{Replay, Sample, Sink, Summary, Unusable};
+use vrs_monitor::monitor::{Inputs, Outputs, Thrust};
+use vrs_monitor::schema::{Value, OUTPUTS};
 
 #[derive(ClapArgs, Debug)]
 #[command(after_long_help = REPLAY_HELP)]
@@ -30,7 +33,27 @@ pub struct Args {
     /// Inflow model: mt, augmented, rvm (= rvm-calibrated), rvm-paper, rvm-calibrated, rvm:FILE.toml, johnson2005, leishman, young, johnson1980 (leishman is refused: heave-unstable at hover).
     #[arg(long, default_value = "rvm-calibrated")]
     pub model: String,
-    /// Output CSV, one row per good input row (`-`: standard output, the summary then on
+    /// Boundary tables to use, a file `host-sim boundary --emit rust|c` wrote (the firmware's
+    /// own, so the replay is that firmware's bit for bit); its envelope is the one the file
+    /// records unless --mass-kg ... give one. The RVM only, with the tables' constants.
+    #[arg(long)]
+    pub tables: Option<PathBuf>,
+    /// Operating envelope of the monitor: mass range, kg, LO,HI (0.1 to 1e5; default: the
+    /// Dauphin's 2000,5500 scaled to the rotor preset's nominal mass). The tables are computed
+    /// for it (or, with --tables, must cover it).
+    #[arg(long, value_parser = crate::flags::pair_in_range(0.1, 1.0e5, true))]
+    pub mass_kg: Option<(f32, f32)>,
+    /// Envelope: air density range, kg/m³, LO,HI (0.3 to 1.5; default 0.7,1.4).
+    #[arg(long, value_parser = crate::flags::pair_in_range(0.3, 1.5, true))]
+    pub density_kg_m3: Option<(f32, f32)>,
+    /// Envelope: load factor range, LO,HI (0.2 to 4; default 0.8,1.5).
+    #[arg(long, value_parser = crate::flags::pair_in_range(0.2, 4.0, true))]
+    pub load_factor: Option<(f32, f32)>,
+    /// Envelope: rotor speed range as a fraction of the nominal, LO,HI (0.3 to 2; default
+    /// 0.95,1.05).
+    #[arg(long, value_parser = crate::flags::pair_in_range(0.3, 2.0, true))]
+    pub rotor_speed_fraction: Option<(f32, f32)>,
+    /// Output CSV, one row per processed sample (`-`: standard output, the summary then on
     /// standard error).
     #[arg(short = 'o', long)]
     pub output: Option<PathBuf>,
@@ -44,7 +67,8 @@ pub struct Args {
     /// Columns of the input to skip, comma-separated (any other unknown column is an error).
     #[arg(long, value_delimiter = ',')]
     pub ignore_columns: Vec<String>,
-    /// Rejected rows listed on standard error (0 to 1e9); the rest are counted by reason.
+    /// Rejected rows and unusable samples listed on standard error (0 to 1e9); the rest are
+    /// counted by reason.
     #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(0..=1_000_000_000))]
     pub list_rejected: u64,
     /// Machine-readable summary on stdout.
@@ -57,32 +81,38 @@ const REPLAY_HELP: &str = "\
 Input columns, by header name (any order; LF, CRLF or CR line endings; `,` between fields, `.`
 as the decimal mark, no quoting; lines starting with `#` are comments):
   time_s             required; increasing by at most 10 s per row; |time_s| <= 1e7
-  vx_m_s             required; in-plane airspeed, |vx| <= 150 m/s
-  vz_m_s             required; axial airspeed (positive up), |vz| <= 150 m/s
-  thrust_n           optional; 1e-3 to 1e7 N (else mass_kg x g x load_factor)
-  mass_kg            optional; 0.1 to 1e5 kg (else the rotor preset's mass)
+  vx_m_s             required; in-plane airspeed, accepted |vx| <= 150 m/s
+  vz_m_s             required; axial airspeed (positive up), accepted |vz| <= 150 m/s
+  thrust_n           optional; the measured thrust, accepted 1e-3 to 1e7 N
+  mass_kg            optional; 0.1 to 1e5 kg (the thrust is then the weight; default: the
+                     rotor preset's mass)
   load_factor        optional; 0.2 to 4 (default 1)
   density_kg_m3      optional; 0.3 to 1.5 (else the rotor preset's)
   rotor_speed_rad_s  optional; 0.3 to 2 x nominal (else nominal); alias: rotor_rad_s
-The names are those of the crate's Inputs and the C ABI's VrsInputs. A column not listed here,
-a column given twice, or thrust_n beside mass_kg/load_factor is an error naming it (skip
-columns with --ignore-columns). Every row must have the header's number of fields.
-Bad rows are listed on stderr as FILE:LINE: rejected: REASON (physical line numbers; the first
---list-rejected of them, then a count by reason) and skipped; every good row is processed. A
-row that jumps in time is held one row: a glitch if the next row follows the previous good row
-(rejected), a clock jump if it follows the held row (a new time segment with a fresh monitor,
-listed in the summary).
-Output columns (-o): line, time_s, level, raw_level, eta, mu_bar, v_h_m_s, nu_2, nu_3,
-  z_w_2_per_s, z_w_3_per_s, eta_plus_nu_2, descent_margin_caution_m_s,
-  descent_margin_warning_m_s, forward_speed_to_clear_m_s, time_to_warning_s, flags.
-Exit status: 0 every row good; 3 some rows rejected; 1 the input could not be read or has no
-data rows (nothing written); 2 bad command-line arguments.";
+The names are those of the monitor's one schema (vrs_monitor::schema, the C ABI's VrsInputs;
+the thrust source is the column given: thrust_n measured, mass_kg/load_factor the weight). A
+column not listed here, a column given twice, or thrust_n beside mass_kg/load_factor is an
+error naming it (skip columns with --ignore-columns). Every row must have the header's number
+of fields.
+Every sample goes to the monitor as firmware would receive it: a value outside its accepted
+range, NaN or inf (a measured thrust of 0 included) is flagged by the monitor (input_flags),
+its row is written, and it is listed on stderr as FILE:LINE: unusable: REASON. A row that is
+not a sample (an empty field, text that is not a number, a wrong field count) is listed as
+FILE:LINE: rejected: REASON and skipped. Listings: the first --list-rejected of them, then a
+count by reason. A row that jumps in time is held one row: a glitch if the next row follows
+the previous good row (rejected), a clock jump if it follows the held row (a new time segment
+with a fresh monitor, listed in the summary).
+Output columns (-o): line, time_s, then the schema's outputs: level, raw_level (codes: 0 clear,
+1 caution, 2 warning, 3 invalid), input_flags, eta, mu_bar, v_h_m_s, ct, vz_rate_m_s2,
+time_to_warning_s, then per threshold (warning, caution) nu_*, eta_plus_nu_*,
+one_plus_nu_eta_*, z_w_*_per_s, descent_margin_*_m_s, forward_speed_to_exit_*_m_s, status_*,
+inside_*, and johnson_2005_inside. No value is NaN; flags are their bits in decimal (the C
+header's VRS_INPUT_ and VRS_STATUS_ constants).
+Exit status: 0 every row good; 3 some rows rejected or samples unusable; 1 the input could not
+be read or has no data rows (nothing written); 2 bad command-line arguments.";
 
-/// Bad rows kept in the JSON summary (all are counted, by reason).
-pub const BAD_ROWS_KEPT: usize = 10_000;
-
-/// The replay format's columns, in [`Columns`] order: the names of [`Inputs`] (and of the C
-/// ABI's `VrsInputs`); `rotor_rad_s` is accepted for `rotor_speed_rad_s`.
+/// The replay format's columns, in [`Columns`] order: the schema's input names;
+/// `rotor_rad_s` is accepted for `rotor_speed_rad_s`.
 pub const SCHEMA: Schema = Schema {
     what: "replay",
     columns: &[
@@ -96,61 +126,6 @@ pub const SCHEMA: Schema = Schema {
         Column { name: "rotor_speed_rad_s", aliases: &["rotor_rad_s"], required: false },
     ],
 };
-
-/// A jump of the recording's clock: a new time segment from `line`.
-#[derive(Serialize, Clone, Debug, PartialEq)]
-pub struct ClockJump {
-    pub line: u64,
-    pub time_s: f64,
-    /// Time of the previous good row, s.
-    pub after_s: f64,
-}
-
-/// What a replay found.
-#[derive(Serialize, Debug, Default)]
-pub struct Summary {
-    pub file: String,
-    /// Set when the monitor has no region to alert in (its model's heave-stability regions are
-    /// empty over the C_T range): "never" then says nothing about the descent.
-    pub monitor_cannot_warn: Option<String>,
-    /// Header names read as another column's (`alias → name`).
-    pub aliases_used: Vec<String>,
-    /// Columns skipped at the user's request (--ignore-columns).
-    pub ignored_columns: Vec<String>,
-    pub rows_read: u64,
-    pub rows_processed: u64,
-    pub rows_rejected: u64,
-    /// Rejected rows by reason.
-    pub rejected_by_reason: std::collections::BTreeMap<&'static str, u64>,
-    pub blank_lines: u64,
-    pub comment_lines: u64,
-    /// Time spent in each level shown, s.
-    pub time_clear_s: f64,
-    pub time_caution_s: f64,
-    pub time_warning_s: f64,
-    pub time_invalid_s: f64,
-    /// Time inside Johnson 2005's zero-damping region (the monitor's second criterion), s,
-    /// and how it overlaps the level shown (Caution or Warning).
-    pub time_johnson_2005_s: f64,
-    pub time_johnson_2005_and_alert_s: f64,
-    pub time_alert_only_s: f64,
-    pub first_caution_s: Option<f64>,
-    pub first_warning_s: Option<f64>,
-    /// V_z (m/s) at the first Caution and first Warning.
-    pub first_caution_vz_m_s: Option<f32>,
-    pub first_warning_vz_m_s: Option<f32>,
-    pub descent_threshold_m_s: f32,
-    /// First time the descent rate exceeded the threshold.
-    pub threshold_exceeded_s: Option<f64>,
-    /// threshold_exceeded_s − first_warning_s (positive: the warning came first).
-    pub warning_lead_s: Option<f64>,
-    /// The first [`BAD_ROWS_KEPT`] rejected rows.
-    pub bad_rows: Vec<BadRow>,
-    pub bad_rows_truncated: bool,
-    /// Time segments: 1, plus one for each jump of the recording's clock (see [`replay`]).
-    pub time_segments: u64,
-    pub clock_jumps: Vec<ClockJump>,
-}
 
 /// Field indices of an input file.
 struct Columns {
@@ -188,379 +163,180 @@ impl Columns {
 
 type Bad = (Reason, String);
 
+/// A field as a number (NaN and infinities included: the monitor flags them).
 fn field(rec: &csv::StringRecord, i: usize, name: &str) -> Result<f32, Bad> {
     let s = rec.get(i).unwrap_or("").trim();
     if s.is_empty() {
         return Err((Reason::EmptyField, format!("field `{name}` is empty")));
     }
-    let v: f32 =
-        s.parse().map_err(|_| (Reason::NotANumber, format!("field `{name}` = `{}` is not a number", quote(s))))?;
-    if !v.is_finite() {
-        let why = if s.to_ascii_lowercase().contains("inf") || s.to_ascii_lowercase().contains("nan") {
-            "is not finite"
-        } else {
-            "overflows single precision"
-        };
-        return Err((Reason::NotFinite, format!("field `{name}` = `{}` {why}", quote(s))));
-    }
-    Ok(v)
+    s.parse().map_err(|_| (Reason::NotANumber, format!("field `{name}` = `{}` is not a number", quote(s))))
 }
 
-fn range(name: &str, v: f32, lo: f32, hi: f32, unit: &str) -> Result<f32, Bad> {
-    if v >= lo && v <= hi {
-        Ok(v)
-    } else {
-        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
-        Err((Reason::OutOfRange, format!("{name} = {}{unit} is implausible (accepted {lo} to {hi}{unit})", compact(v))))
-    }
-}
-
-/// A number as a reader wants it: plain in the usual range, in exponent form when very large
-/// or very small (not 31 digits for 1e30).
-fn compact(v: f32) -> String {
-    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
-/// Parses one row into (time, inputs), with the reason when it is bad.
-fn parse_row(rec: &csv::StringRecord, c: &Columns, rotor: &RotorPreset) -> Result<(f64, Inputs), Bad> {
+/// Parses one row into a sample (its values as recorded), or says why it is not one.
+fn parse_row(line: u64, rec: &csv::StringRecord, c: &Columns, rotor: &RotorPreset) -> Result<Sample, Bad> {
     let ts = rec.get(c.time).unwrap_or("").trim();
     if ts.is_empty() {
         return Err((Reason::EmptyField, "field `time_s` is empty".into()));
     }
-    let time = ts
+    let time_s = ts
         .parse::<f64>()
         .map_err(|_| (Reason::NotANumber, format!("field `time_s` = `{}` is not a number", quote(ts))))?;
-    if !time.is_finite() {
-        return Err((Reason::NotFinite, "field `time_s` is not finite".into()));
-    }
-    if time.abs() > TIME_LIMIT_S {
-        return Err((Reason::OutOfRange, format!("time_s = {time:e} s is implausible (accepted ±{TIME_LIMIT_S:e} s)")));
-    }
-    let vx = range("vx_m_s", field(rec, c.vx, "vx_m_s")?, -150.0, 150.0, "m/s")?;
-    let vz = range("vz_m_s", field(rec, c.vz, "vz_m_s")?, -150.0, 150.0, "m/s")?;
     let load_factor = match c.load {
-        Some(j) => range("load_factor", field(rec, j, "load_factor")?, 0.2, 4.0, "")?,
+        Some(j) => field(rec, j, "load_factor")?,
         None => 1.0,
     };
     let thrust = match (c.thrust, c.mass) {
-        (Some(i), _) => Thrust::Newtons(range("thrust_n", field(rec, i, "thrust_n")?, 1e-3, 1e7, "N")?),
-        (None, Some(i)) => {
-            Thrust::Weight { mass_kg: range("mass_kg", field(rec, i, "mass_kg")?, 0.1, 1e5, "kg")?, load_factor }
-        }
+        (Some(i), _) => Thrust::Newtons(field(rec, i, "thrust_n")?),
+        (None, Some(i)) => Thrust::Weight { mass_kg: field(rec, i, "mass_kg")?, load_factor },
         (None, None) => Thrust::Weight { mass_kg: rotor.mass_kg, load_factor },
     };
-    let density_kg_m3 = match c.density {
-        Some(i) => range("density_kg_m3", field(rec, i, "density_kg_m3")?, 0.3, 1.5, "kg/m3")?,
-        None => rotor.density_kg_m3,
+    let inputs = Inputs {
+        vx_m_s: field(rec, c.vx, "vx_m_s")?,
+        vz_m_s: field(rec, c.vz, "vz_m_s")?,
+        thrust,
+        density_kg_m3: match c.density {
+            Some(i) => field(rec, i, "density_kg_m3")?,
+            None => rotor.density_kg_m3,
+        },
+        rotor_speed_rad_s: match c.rotor {
+            Some(i) => field(rec, i, "rotor_speed_rad_s")?,
+            None => rotor.rotor.rotor_speed_rad_s,
+        },
     };
-    let nominal = rotor.rotor.rotor_speed_rad_s;
-    let rotor_speed_rad_s = match c.rotor {
-        Some(i) => {
-            range("rotor_speed_rad_s", field(rec, i, "rotor_speed_rad_s")?, 0.3 * nominal, 2.0 * nominal, "rad/s")?
-        }
-        None => nominal,
-    };
-    Ok((time, Inputs { vx_m_s: vx, vz_m_s: vz, thrust, density_kg_m3, rotor_speed_rad_s }))
+    Ok(Sample { line, time_s, inputs })
 }
 
-/// The output CSV header.
-pub const OUTPUT_HEADER: [&str; 18] = [
-    "line",
-    "time_s",
-    "level",
-    "raw_level",
-    "eta",
-    "mu_bar",
-    "v_h_m_s",
-    "nu_2",
-    "nu_3",
-    "z_w_2_per_s",
-    "z_w_3_per_s",
-    "eta_plus_nu_2",
-    "descent_margin_caution_m_s",
-    "descent_margin_warning_m_s",
-    "forward_speed_to_clear_m_s",
-    "time_to_warning_s",
-    "johnson_2005_inside",
-    "flags",
-];
-
-/// The input flags, then the model flags of either ring count (`tracking` while the
-/// fixed-cost tracker settles, `table_domain_left`, ...), `|`-separated.
-fn flag_names(o: &Outputs) -> String {
-    let model = o.criteria.warning.status | o.criteria.caution.status;
-    // A sample with unusable inputs has no model result: its `input_not_finite` is implied.
-    let model = if o.input_flags.is_unusable() { Status::OK } else { model };
-    let inputs = o.input_flags.iter_names().map(|(n, _)| n);
-    inputs.chain(model.iter_names().map(|(n, _)| n)).map(str::to_ascii_lowercase).collect::<Vec<_>>().join("|")
+/// The output CSV header: `line`, `time_s`, then the schema's outputs.
+pub fn output_header() -> Vec<&'static str> {
+    ["line", "time_s"].into_iter().chain(OUTPUTS.iter().map(|f| f.name)).collect()
 }
 
-fn opt(v: Option<f32>) -> String {
-    v.map(|x| x.to_string()).unwrap_or_default()
-}
-
-fn output_row(line: u64, time: f64, o: &Outputs) -> [String; 18] {
-    [
-        line.to_string(),
-        time.to_string(),
-        o.level.name().into(),
-        o.raw_level.name().into(),
-        o.eta.to_string(),
-        o.mu_bar.to_string(),
-        o.v_h_m_s.to_string(),
-        o.criteria.warning.nu.to_string(),
-        o.criteria.caution.nu.to_string(),
-        o.criteria.warning.z_w_per_s.to_string(),
-        o.criteria.caution.z_w_per_s.to_string(),
-        o.criteria.warning.eta_plus_nu.to_string(),
-        opt(o.criteria.caution.descent_margin_m_s),
-        opt(o.criteria.warning.descent_margin_m_s),
-        opt(o.criteria.caution.forward_speed_to_exit_m_s),
-        opt(o.time_to_warning_s),
-        u8::from(o.johnson_2005_inside).to_string(),
-        flag_names(o),
-    ]
-}
-
-/// Longest accepted step between consecutive rows, s (the monitor's longest dt).
-pub const MAX_GAP_S: f64 = 10.0;
-/// Accepted |time_s|, s (about 115 days).
-pub const TIME_LIMIT_S: f64 = 1.0e7;
-
-/// A good row: its line, time and inputs.
-struct Row {
-    line: u64,
-    time: f64,
-    inputs: Inputs,
-}
-
-/// The replay's running state: the monitor (and a fresh copy for a new time segment), the
-/// writer and the summary.
-struct Replayer<'w> {
-    fresh: Monitor<'static>,
-    monitor: Monitor<'static>,
-    writer: Option<csv::Writer<&'w mut dyn Write>>,
-    on_row: Option<RowSink<'w>>,
-    threshold: f32,
-    s: Summary,
-    last_time: Option<f64>,
-}
-
-impl Replayer<'_> {
-    /// Runs one good row through the monitor (`restart`: as the first row of a new segment).
-    fn process(&mut self, r: &Row, restart: bool) -> Result<(), String> {
-        if restart {
-            self.monitor = self.fresh.clone();
-            self.s.time_segments += 1;
-            self.last_time = None;
-        }
-        let dt = self.last_time.map_or(0.0, |p| r.time - p);
-        self.last_time = Some(r.time);
-        let o = self.monitor.update(dt as f32, &r.inputs);
-        let s = &mut self.s;
-        s.rows_processed += 1;
-        match o.level {
-            AlertLevel::Clear => s.time_clear_s += dt,
-            AlertLevel::Caution => s.time_caution_s += dt,
-            AlertLevel::Warning => s.time_warning_s += dt,
-            AlertLevel::Invalid => s.time_invalid_s += dt,
-        }
-        let alert = matches!(o.level, AlertLevel::Caution | AlertLevel::Warning);
-        s.time_johnson_2005_s += if o.johnson_2005_inside { dt } else { 0.0 };
-        s.time_johnson_2005_and_alert_s += if o.johnson_2005_inside && alert { dt } else { 0.0 };
-        s.time_alert_only_s += if alert && !o.johnson_2005_inside { dt } else { 0.0 };
-        if matches!(o.level, AlertLevel::Caution | AlertLevel::Warning) && s.first_caution_s.is_none() {
-            s.first_caution_s = Some(r.time);
-            s.first_caution_vz_m_s = Some(r.inputs.vz_m_s);
-        }
-        if o.level == AlertLevel::Warning && s.first_warning_s.is_none() {
-            s.first_warning_s = Some(r.time);
-            s.first_warning_vz_m_s = Some(r.inputs.vz_m_s);
-        }
-        if -r.inputs.vz_m_s > self.threshold && s.threshold_exceeded_s.is_none() {
-            s.threshold_exceeded_s = Some(r.time);
-        }
-        if let Some(w) = self.writer.as_mut() {
-            w.write_record(output_row(r.line, r.time, &o)).map_err(|e| e.to_string())?;
-        }
-        if let Some(f) = self.on_row.as_mut() {
-            f(r.line, r.time, &o);
-        }
-        Ok(())
+/// One value as the CSV writes it: a level's code, a single in its shortest round-trip form
+/// (`NaN` for no value), 0 or 1, flag bits in decimal.
+pub fn csv_value(v: Value) -> String {
+    match v {
+        Value::Level(c) => c.to_string(),
+        Value::Real(x) => x.to_string(),
+        Value::Bool(b) => u8::from(b).to_string(),
+        Value::Flags(f) => f.to_string(),
     }
 }
 
-/// Why `t` does not follow `prev` (None: it does: later, by at most [`MAX_GAP_S`]).
-fn time_step_fault(t: f64, prev: f64) -> Option<String> {
-    if t <= prev {
-        Some(format!("time_s = {t} does not increase (previous good row: {prev})"))
-    } else if t - prev > MAX_GAP_S {
-        Some(format!(
-            "time_s = {t} jumps {:.6} s after the previous good row ({prev}; at most {MAX_GAP_S} s)",
-            t - prev
-        ))
-    } else {
-        None
+fn output_row(line: u64, time: f64, o: &Outputs) -> Vec<String> {
+    [line.to_string(), time.to_string()].into_iter().chain(o.values().into_iter().map(csv_value)).collect()
+}
+
+/// Where the CLI's replay writes: the CSV rows, and the listing on stderr.
+struct CliSink<'a> {
+    writer: Option<csv::Writer<&'a mut dyn Write>>,
+    listing: Rejections,
+    unusable_listed: u64,
+    limit: u64,
+    name: String,
+    progress: &'a ProgressBar,
+}
+
+impl Sink for CliSink<'_> {
+    fn row(&mut self, line: u64, time_s: f64, o: &Outputs) -> Result<(), String> {
+        match self.writer.as_mut() {
+            Some(w) => w.write_record(output_row(line, time_s, o)).map_err(|e| e.to_string()),
+            None => Ok(()),
+        }
+    }
+    fn rejected(&mut self, row: &BadRow) {
+        if let Some(l) = self.listing.add(row) {
+            self.progress.suspend(|| eprintln!("{l}"));
+        }
+    }
+    fn unusable(&mut self, row: &Unusable) {
+        if self.unusable_listed < self.limit {
+            self.unusable_listed += 1;
+            let line = format!("{}:{}: unusable: {} ({})", self.name, row.line, row.reason, row.flags.join("|"));
+            self.progress.suspend(|| eprintln!("{line}"));
+        }
     }
 }
 
-/// Called with each good row's line, time and outputs.
-pub type RowSink<'a> = &'a mut dyn FnMut(u64, f64, &Outputs);
-
-/// Where a replay's rows and rejections go.
-pub struct Sinks<'a> {
-    /// Output rows as CSV (none: not written).
-    pub out: Option<&'a mut dyn Write>,
-    /// Called with each good row's line, time and outputs, in order (the Python package's
-    /// arrays).
-    pub on_row: Option<RowSink<'a>>,
-    /// Called with each rejected row.
-    pub on_bad: &'a mut dyn FnMut(&BadRow),
-    pub progress: &'a ProgressBar,
-}
-
-/// Replays the table read from `input` (named `name`) through `monitor`. Constant memory: one
-/// physical line at a time (LF, CRLF or CR endings; numbered as an editor numbers them); bad
-/// rows beyond [`BAD_ROWS_KEPT`] are counted, not kept.
-///
-/// Time rule: a row must come later than the previous good row by at most [`MAX_GAP_S`]. A
-/// row that does not is held back one row: if the next row follows the previous good row, the
-/// held row was a glitch and is rejected; if the next row follows the held row, the recording
-/// jumped, and the held row starts a new time segment (a fresh monitor: no hysteresis or
-/// filter state carries over the gap).
-pub fn replay(
+/// Replays the table read from `input` (named `name`) through `replay`, the rows to `out`.
+/// Constant memory: one physical line at a time (LF, CRLF or CR endings; numbered as an editor
+/// numbers them); rows beyond [`vrs_ground::replay::ROWS_KEPT`] are counted, not kept.
+fn replay_file(
     input: impl BufRead,
     name: &str,
     rotor: &RotorPreset,
-    monitor: Monitor<'static>,
-    threshold: f32,
+    mut replay: Replay,
     ignore: &[String],
-    sinks: Sinks<'_>,
+    sink: &mut CliSink<'_>,
 ) -> Result<Summary, String> {
-    let Sinks { out, on_row, on_bad, progress } = sinks;
     let mut table = Table::new(input, &SCHEMA, ignore).map_err(|e| format!("{name}: {e}"))?;
     let cols = Columns::new(&table.header).map_err(|e| format!("{name}: line {} (header): {e}", table.header_line))?;
-    let mut r = Replayer {
-        fresh: monitor.clone(),
-        monitor,
-        writer: out.map(csv::Writer::from_writer),
-        on_row,
-        threshold,
-        s: Summary {
-            file: name.to_string(),
-            descent_threshold_m_s: threshold,
-            time_segments: 1,
-            aliases_used: table.header.aliases_used.clone(),
-            ignored_columns: ignore.to_vec(),
-            ..Summary::default()
-        },
-        last_time: None,
-    };
-    if let Some(w) = r.writer.as_mut() {
-        w.write_record(OUTPUT_HEADER).map_err(|e| e.to_string())?;
+    {
+        let s = replay.summary_mut();
+        s.file = name.to_string();
+        s.aliases_used = table.header.aliases_used.clone();
+        s.ignored_columns = ignore.to_vec();
     }
-    let mut held: Option<Row> = None;
+    if let Some(w) = sink.writer.as_mut() {
+        w.write_record(output_header()).map_err(|e| e.to_string())?;
+    }
     let read_err = |e: std::io::Error| format!("cannot read {name}: {e}");
+    let mut rows = 0u64;
     loop {
-        let (line, parsed) = match table.next_item().map_err(read_err)? {
+        let parsed = match table.next_item().map_err(read_err)? {
             None => break,
-            Some(Item::Bad(b)) => (b.line, Err((b.kind, b.reason))),
-            Some(Item::Row(line, rec)) => (line, parse_row(rec, &cols, rotor)),
+            Some(Item::Bad(b)) => Err(b),
+            Some(Item::Row(line, rec)) => parse_row(line, rec, &cols, rotor).map_err(|(k, r)| BadRow::new(line, k, r)),
         };
-        r.s.rows_read += 1;
-        if r.s.rows_read.is_multiple_of(4096) {
-            progress.set_position(table.bytes);
+        rows += 1;
+        if rows.is_multiple_of(4096) {
+            sink.progress.set_position(table.bytes);
         }
-        let row = match parsed {
-            Ok((time, inputs)) => Row { line, time, inputs },
-            Err((kind, reason)) => {
-                reject(&mut r.s, on_bad, BadRow::new(line, kind, reason));
-                continue;
-            }
-        };
-        let Some(prev) = r.last_time else {
-            r.process(&row, false)?;
-            continue;
-        };
-        match time_step_fault(row.time, prev) {
-            None => {
-                if let Some(h) = held.take() {
-                    let reason = time_step_fault(h.time, prev).unwrap_or_default();
-                    reject(&mut r.s, on_bad, BadRow::new(h.line, Reason::Time, reason));
-                }
-                r.process(&row, false)?;
-            }
-            Some(_) => match held.take() {
-                Some(h) if time_step_fault(row.time, h.time).is_none() => {
-                    r.s.clock_jumps.push(ClockJump { line: h.line, time_s: h.time, after_s: prev });
-                    r.process(&h, true)?;
-                    r.process(&row, false)?;
-                }
-                Some(h) => {
-                    let reason = time_step_fault(h.time, prev).unwrap_or_default();
-                    reject(&mut r.s, on_bad, BadRow::new(h.line, Reason::Time, reason));
-                    held = Some(row);
-                }
-                None => held = Some(row),
-            },
+        match parsed {
+            Ok(sample) => replay.sample(sample, sink)?,
+            Err(bad) => replay.reject(bad, sink),
         }
     }
-    if let (Some(h), Some(prev)) = (held.take(), r.last_time) {
-        let reason = format!(
-            "{} (the last row: no later row confirms a jump)",
-            time_step_fault(h.time, prev).unwrap_or_default()
-        );
-        reject(&mut r.s, on_bad, BadRow::new(h.line, Reason::Time, reason));
-    }
-    if let Some(w) = r.writer.as_mut() {
+    let mut s = replay.finish(sink);
+    if let Some(w) = sink.writer.as_mut() {
         w.flush().map_err(|e| e.to_string())?;
     }
-    if r.s.rows_read == 0 {
+    if s.rows_read == 0 {
         return Err(format!("{name}: no data rows after the header"));
     }
-    let mut s = r.s;
     s.blank_lines = table.blank_lines;
     s.comment_lines = table.comment_lines;
-    s.warning_lead_s = match (s.first_warning_s, s.threshold_exceeded_s) {
-        (Some(w), Some(t)) => Some(t - w),
-        _ => None,
-    };
     Ok(s)
 }
 
-fn reject(s: &mut Summary, on_bad: &mut dyn FnMut(&BadRow), b: BadRow) {
-    s.rows_rejected += 1;
-    *s.rejected_by_reason.entry(b.kind.name()).or_default() += 1;
-    on_bad(&b);
-    if s.bad_rows.len() < BAD_ROWS_KEPT {
-        s.bad_rows.push(b);
-    } else {
-        s.bad_rows_truncated = true;
-    }
-}
-
-/// The monitor a replay runs: `model` (a model name, `crate::model_spec`) on `rotor`, with the
-/// product's configuration but the velocity filter's time constant (s).
-pub fn monitor(rotor: &RotorPreset, model: &str, velocity_filter_s: f32) -> Result<Monitor<'static>, String> {
-    let spec = crate::model_spec::ModelSpec::parse(model)?;
-    let edit = |c| vrs_monitor::MonitorConfig { velocity_filter_s, ..c };
-    crate::monitors::for_model_with(rotor, &spec.model, edit)
+/// The monitor a replay's flags ask for (rotor, model, filter, envelope, tables).
+pub fn monitor_for(a: &Args, rotor: &RotorPreset) -> Result<vrs_monitor::Monitor<'static>, String> {
+    let tables = match &a.tables {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+            Some(vrs_ground::tables::read(&p.display().to_string(), &text)?)
+        }
+        None => None,
+    };
+    let given =
+        a.mass_kg.is_some() || a.density_kg_m3.is_some() || a.load_factor.is_some() || a.rotor_speed_fraction.is_some();
+    let envelope = given.then(|| {
+        vrs_ground::tables::envelope(rotor, a.mass_kg, a.density_kg_m3, a.load_factor, a.rotor_speed_fraction)
+    });
+    let options = vrs_ground::monitors::Options { velocity_filter_s: a.velocity_filter_s, envelope, tables };
+    vrs_ground::monitors::for_options(rotor, &a.model, &options)
 }
 
 /// Runs the command; returns the exit code.
 pub fn run(a: &Args) -> Result<u8, String> {
-    let rotor = presets::rotor(&a.rotor)?;
-    let monitor = monitor(&rotor, &a.model, a.velocity_filter_s)?;
-    let cannot_warn =
-        crate::monitors::cannot_warn(&monitor, &rotor.monitor_config(vrs_monitor::RvmConstants::CALIBRATED));
     let to_stdout = a.output.as_deref() == Some(Path::new("-"));
     if to_stdout && a.json {
-        return Err("-o - and --json both write standard output: write the rows to a file, or drop --json".into());
+        eprintln!("error: -o - and --json both write standard output: write the rows to a file, or drop --json");
+        return Ok(2);
     }
+    let rotor = presets::rotor(&a.rotor)?;
+    let monitor = monitor_for(a, &rotor)?;
+    let cannot_warn =
+        crate::monitors::cannot_warn(&monitor, &rotor.monitor_config(vrs_monitor::RvmConstants::CALIBRATED));
     let from_stdin = a.file == Path::new("-");
     let size = if from_stdin { 0 } else { std::fs::metadata(&a.file).map(|m| m.len()).unwrap_or(0) };
     let progress = if from_stdin || to_stdout { ProgressBar::hidden() } else { ProgressBar::new(size) };
@@ -583,17 +359,32 @@ pub fn run(a: &Args) -> Result<u8, String> {
         (None, None) => None,
     };
     let name = table::display(&a.file);
-    let mut listing = Rejections::new(&name, a.list_rejected);
-    let mut on_bad = |b: &BadRow| {
-        if let Some(l) = listing.add(b) {
-            progress.suspend(|| eprintln!("{l}"));
-        }
+    let (mut s, listing, unusable_listed) = {
+        let mut sink = CliSink {
+            writer: out.map(csv::Writer::from_writer),
+            listing: Rejections::new(&name, a.list_rejected),
+            unusable_listed: 0,
+            limit: a.list_rejected,
+            name: name.clone(),
+            progress: &progress,
+        };
+        let replay = Replay::new(monitor, rotor.rotor.rotor_speed_rad_s, a.descent_threshold_m_s);
+        let s = replay_file(input, &name, &rotor, replay, &a.ignore_columns, &mut sink)?;
+        let CliSink { listing, unusable_listed, .. } = sink;
+        (s, listing, unusable_listed)
     };
-    let sinks = Sinks { out, on_row: None, on_bad: &mut on_bad, progress: &progress };
-    let mut s = replay(input, &name, &rotor, monitor, a.descent_threshold_m_s, &a.ignore_columns, sinks)?;
     progress.finish_and_clear();
     for l in listing.finish() {
         eprintln!("{l}");
+    }
+    if s.samples_unusable > unusable_listed {
+        let by: Vec<String> = s.unusable_by_flag.iter().map(|(k, n)| format!("{n} {k}")).collect();
+        eprintln!(
+            "{name}: {} more unusable samples not listed ({} in all: {})",
+            s.samples_unusable - unusable_listed,
+            s.samples_unusable,
+            by.join(", ")
+        );
     }
     if let Some(w) = file_out {
         w.into_inner().map_err(|e| e.to_string())?.persist()?;
@@ -609,7 +400,7 @@ pub fn run(a: &Args) -> Result<u8, String> {
     } else {
         print!("{}", summary_text(&s));
     }
-    Ok(if s.rows_rejected > 0 { 3 } else { 0 })
+    Ok(if s.has_bad_rows() { 3 } else { 0 })
 }
 
 /// An output file written through a temporary file in the same folder and renamed over the
@@ -679,6 +470,15 @@ pub fn summary_text(s: &Summary) -> String {
             format!(" ({})", by.join(", "))
         }
     );
+    if s.samples_unusable > 0 {
+        let by: Vec<String> = s.unusable_by_flag.iter().map(|(k, n)| format!("{n} {k}")).collect();
+        let _ = writeln!(
+            o,
+            "  unusable samples (processed, flagged by the monitor): {} ({})",
+            s.samples_unusable,
+            by.join(", ")
+        );
+    }
     if s.blank_lines + s.comment_lines > 0 {
         let _ = writeln!(o, "  skipped: {} blank lines, {} comment lines", s.blank_lines, s.comment_lines);
     }
@@ -705,7 +505,8 @@ pub fn summary_text(s: &Summary) -> String {
     );
     let _ = writeln!(
         o,
-        "  second criterion: inside Johnson 2005's zero-damping region {:.1} s ({:.1} s of it with a          caution or warning shown, {:.1} s without); caution or warning outside it {:.1} s",
+        "  second criterion: inside Johnson 2005's zero-damping region {:.1} s ({:.1} s of it with a \
+         caution or warning shown, {:.1} s without); caution or warning outside it {:.1} s",
         s.time_johnson_2005_s,
         s.time_johnson_2005_and_alert_s,
         s.time_johnson_2005_s - s.time_johnson_2005_and_alert_s,

@@ -42,6 +42,40 @@ pub struct Budgets {
     pub stack_bytes: u64,
     pub flash_bytes: u64,
     pub ram_bytes: u64,
+    pub init_insns_max: u64,
+    pub init_stack_bytes: u64,
+}
+
+impl Budgets {
+    /// host-sim/firmware/budgets.toml, checked against the budgets the C header states (its
+    /// `VRS_*_BUDGET` constants: an integrator sizes a task from them).
+    pub fn read() -> Result<Budgets, String> {
+        let b: Budgets = toml::from_str(
+            &std::fs::read_to_string(repo().join("host-sim/firmware/budgets.toml"))
+                .map_err(|e| format!("cannot read budgets.toml: {e}"))?,
+        )
+        .map_err(|e| format!("budgets.toml: {e}"))?;
+        let header = std::fs::read_to_string(repo().join("ffi/include/vrs_monitor.h"))
+            .map_err(|e| format!("cannot read ffi/include/vrs_monitor.h: {e}"))?;
+        for (name, want) in [
+            ("VRS_UPDATE_INSTRUCTIONS_BUDGET", b.insns_max),
+            ("VRS_UPDATE_STACK_BUDGET_BYTES", b.stack_bytes),
+            ("VRS_INIT_INSTRUCTIONS_BUDGET", b.init_insns_max),
+            ("VRS_INIT_STACK_BUDGET_BYTES", b.init_stack_bytes),
+        ] {
+            let got = header
+                .lines()
+                .find_map(|l| l.strip_prefix(&format!("#define {name} ")))
+                .and_then(|v| v.trim().parse::<u64>().ok());
+            if got != Some(want) {
+                return Err(format!(
+                    "ffi/include/vrs_monitor.h: {name} is {got:?}, budgets.toml's is {want} (the header states the \
+                     budgets: change ffi/src/lib.rs and regenerate it)"
+                ));
+            }
+        }
+        Ok(b)
+    }
 }
 
 #[derive(Serialize, Clone, Debug)]
@@ -172,23 +206,30 @@ fn build_rust(baseline: bool) -> Result<PathBuf, String> {
     Ok(firmware.join(format!("target/{sub}/thumbv7em-none-eabihf/release/vrs-firmware")))
 }
 
-/// The canned profile as a C header for the C image: per sample the class and the words dt,
-/// vx, vz, thrust (0: from the weight), mass, load factor, density, rotor speed.
+/// The canned profile as a C header for the C image: per sample the class and the words of
+/// `vrs_canned::c_abi_row` (dt, vx, vz, thrust source, thrust, mass, load factor, density,
+/// rotor speed).
 fn canned_header() -> String {
     let mut s = String::from(
         "/* The canned profile (crate vrs-canned), written by host-sim target-bench; do not edit. */\n\
          #include <stdint.h>\n",
     );
     writeln!(s, "#define VRS_CANNED_LEN {}", canned::LEN).ok();
-    s.push_str("static const struct {\n    uint32_t cls;\n    uint32_t words[8];\n} vrs_canned[VRS_CANNED_LEN] = {\n");
+    s.push_str("static const struct {\n    uint32_t cls;\n    uint32_t words[9];\n} vrs_canned[VRS_CANNED_LEN] = {\n");
     for i in 0..canned::LEN {
         let class = canned::sample(i).0;
-        let words: Vec<String> = canned::c_abi_row(i).iter().map(|v| format!("0x{:08x}u", v.to_bits())).collect();
+        let words: Vec<String> = canned::c_abi_row(i).iter().map(|v| format!("0x{v:08x}u")).collect();
         writeln!(s, "    {{{class}u, {{{}}}}},", words.join(", ")).ok();
     }
     s.push_str("};\n");
     s
 }
+
+/// The flags a C program for a Cortex-M4F compiles with beside `libvrs_monitor_ffi.a` (built for
+/// thumbv7em-none-eabihf: hard-float ABI, single-precision FPU): the C image's, and the README's
+/// command line (a CLI test checks it quotes these).
+pub const C_TARGET_FLAGS: [&str; 6] =
+    ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16", "-std=c17", "-O2"];
 
 /// Builds the C image (ffi/firmware) with `cc`, full or baseline.
 fn build_c(cc: &str, baseline: bool) -> Result<PathBuf, String> {
@@ -199,8 +240,8 @@ fn build_c(cc: &str, baseline: bool) -> Result<PathBuf, String> {
     std::fs::write(out.join("canned_profile.h"), canned_header()).map_err(|e| e.to_string())?;
     let elf = out.join(if baseline { "baseline.elf" } else { "image.elf" });
     let mut c = Command::new(cc);
-    c.args(["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"])
-        .args(["-std=c17", "-O2", "-g", "-Wall", "-Wextra", "-Werror", "-ffunction-sections", "-fdata-sections"])
+    c.args(C_TARGET_FLAGS)
+        .args(["-g", "-Wall", "-Wextra", "-Werror", "-pedantic", "-ffunction-sections", "-fdata-sections"])
         .arg("-I")
         .arg(ffi.join("include"))
         .arg("-I")
@@ -338,30 +379,23 @@ fn image(name: &str, full: &Path, base: &Path, text: &str, runs: Vec<Run>, budge
     // (the `M` line); the C image's storage is the static `monitor`, counted in .bss.
     let ram_bytes = ram_full.saturating_sub(ram_base) + if name == "Rust" { value(text, "M") } else { 0 };
     let budgeted = &runs[0];
+    let (insns_init, stack_init_bytes) = (to_insns(value(text, "N")), value(text, "SN"));
     let within_budgets = budgeted.insns_max <= budgets.insns_max
         && budgeted.stack_bytes <= budgets.stack_bytes
         && flash_bytes <= budgets.flash_bytes
-        && ram_bytes <= budgets.ram_bytes;
-    Ok(Image {
-        name: name.to_string(),
-        insns_init: to_insns(value(text, "N")),
-        stack_init_bytes: value(text, "SN"),
-        flash_bytes,
-        ram_bytes,
-        runs,
-        within_budgets,
-    })
+        && ram_bytes <= budgets.ram_bytes
+        && insns_init <= budgets.init_insns_max
+        && stack_init_bytes <= budgets.init_stack_bytes;
+    Ok(Image { name: name.to_string(), insns_init, stack_init_bytes, flash_bytes, ram_bytes, runs, within_budgets })
 }
 
 pub fn bench(arm_cc: &str) -> Result<Out, String> {
-    let budgets: Budgets = toml::from_str(
-        &std::fs::read_to_string(repo().join("host-sim/firmware/budgets.toml"))
-            .map_err(|e| format!("cannot read budgets.toml: {e}"))?,
-    )
-    .map_err(|e| format!("budgets.toml: {e}"))?;
+    let budgets = Budgets::read()?;
     let q = qemu()?;
     // The Rust image: staggered (budgeted), then every sample.
+    eprintln!("target-bench: building the Rust image (host-sim/firmware, with and without the monitor)");
     let (full, base) = (build_rust(false)?, build_rust(true)?);
+    eprintln!("target-bench: running the Rust image under QEMU");
     let text = qemu_run(&q, &full)?;
     let runs = vec![
         parse_run(&text, "U", Tracking::Staggered, value(&text, "S"))?,
@@ -374,8 +408,10 @@ pub fn bench(arm_cc: &str) -> Result<Out, String> {
     if cfg!(feature = "fast-math") {
         lib.args(["--features", "fast-math"]);
     }
+    eprintln!("target-bench: building the C ABI for thumbv7em-none-eabihf and the C image (ffi/firmware)");
     run(&mut lib, "building the C ABI for thumbv7em-none-eabihf")?;
     let (full, base) = (build_c(arm_cc, false)?, build_c(arm_cc, true)?);
+    eprintln!("target-bench: running the C image under QEMU");
     let text = qemu_run(&q, &full)?;
     let runs = vec![parse_run(&text, "U", Tracking::Staggered, value(&text, "S"))?];
     let c = image("C", &full, &base, &text, runs, &budgets)?;
@@ -445,11 +481,13 @@ fn figures_md(out: &Out) -> String {
         }
         writeln!(
             md,
-            "\n{} image: start-up (once, the tables' checks) {} instructions, {} B of stack; the library's \
-             share of the image {} B of flash (budget {}), {} B of RAM (budget {}{}).",
+            "\n{} image: start-up (once, the tables' checks) {} instructions (budget {}), {} B of stack (budget \
+             {}); the library's share of the image {} B of flash (budget {}), {} B of RAM (budget {}{}).",
             img.name,
             img.insns_init,
+            out.budgets.init_insns_max,
             img.stack_init_bytes,
+            out.budgets.init_stack_bytes,
             img.flash_bytes,
             out.budgets.flash_bytes,
             img.ram_bytes,

@@ -8,10 +8,10 @@ use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::{MonitorConfig, OperatingRange, Rotor, RvmConstants, G};
 
 /// The shipped calibrated preset (written by `host-sim calibrate`).
-pub const CALIBRATED_TOML: &str = include_str!("../presets/calibrated.toml");
+pub const CALIBRATED_TOML: &str = include_str!("../../presets/calibrated.toml");
 /// The model without (M9) and (M10), (P8) strength and (M1) sweep, calibrated to the same targets
 /// (for comparison figures).
-pub const CALIBRATED_P8_M1_TOML: &str = include_str!("../presets/calibrated-p8-m1.toml");
+pub const CALIBRATED_P8_M1_TOML: &str = include_str!("../../presets/calibrated-p8-m1.toml");
 
 /// A rotor with the nominal flight condition the boundary is computed for.
 #[derive(Clone, Debug)]
@@ -169,7 +169,7 @@ pub fn parse_model(name: &str, text: &str) -> Result<ModelPreset, String> {
     let f: ModelFile = toml::from_str(text).map_err(|e| format!("model preset {name}: {e}"))?;
     let constants: RvmConstants = toml::from_str(text).map_err(|e| format!("model preset {name}: {e}"))?;
     if let Some(n) = &f.name {
-        crate::flags::label(n).map_err(|e| format!("model preset {name}: name: {e}"))?;
+        crate::names::label(n).map_err(|e| format!("model preset {name}: name: {e}"))?;
     }
     let p = ModelPreset { name: f.name.unwrap_or_else(|| name.to_string()), constants };
     p.model(2, 4)?; // validates every constant
