@@ -35,7 +35,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=pathlib.Path, default=REPO / "target/fmu/vrs_monitor.fmu", help="the FMU to write")
     args = ap.parse_args()
+    print("build_fmu: building the FMU's library (cargo build --release in ffi/fmu)", flush=True)
     subprocess.run(["cargo", "build", "--release", "--quiet", "--manifest-path", str(HERE / "Cargo.toml")], check=True)
+    print("build_fmu: writing the model description and the archive", flush=True)
     plat, ext, prefix = platform_dir()
     lib = HERE / "target/release" / f"{prefix}vrs_monitor_fmu.{ext}"
     so = ctypes.CDLL(str(lib))

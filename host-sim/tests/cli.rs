@@ -218,10 +218,11 @@ fn validate_rms_matches_hand_computation() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Replay: five kinds of bad rows among good ones — a missing field, a value that is not a
-/// number, time not increasing, an implausible value, a non-finite value. Every good row is in
-/// the output (by its line number), every bad row is reported with its line, and the exit
-/// status is 3.
+/// Replay: three kinds of rows that are not samples — a missing field, a value that is not a
+/// number, time not increasing — and two samples the monitor finds unusable — an implausible
+/// value, a non-finite value. The rows that are not samples are rejected with their line; the
+/// unusable samples go to the monitor as firmware would receive them, are listed with their
+/// line and the field's range, and are in the output (flagged); the exit status is 3.
 #[test]
 fn replay_reports_bad_rows_and_keeps_good_ones() {
     let dir = std::env::temp_dir().join(format!("host-sim-replay-{}", std::process::id()));
@@ -235,8 +236,8 @@ fn replay_reports_bad_rows_and_keeps_good_ones() {
         "0.3,0,abc,3500,1.225",  // 5 not a number
         "0.4,0,-2,3500,1.225",   // 6 good
         "0.35,0,-2,3500,1.225",  // 7 time not increasing
-        "0.5,0,-500,3500,1.225", // 8 implausible (|V_z| > 150 m/s)
-        "0.6,0,inf,3500,1.225",  // 9 not finite
+        "0.5,0,-500,3500,1.225", // 8 implausible (|V_z| > 150 m/s): unusable
+        "0.6,0,inf,3500,1.225",  // 9 not finite: unusable
         "0.7,0,-3,3500,1.225",   // 10 good
     ];
     std::fs::write(&input, rows.join("\n") + "\n").unwrap();
@@ -245,27 +246,36 @@ fn replay_reports_bad_rows_and_keeps_good_ones() {
         .args(["replay", input.to_str().unwrap(), "-o", output.to_str().unwrap(), "--json"])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(3), "exit status says rows were rejected");
+    assert_eq!(out.status.code(), Some(3), "exit status says rows were rejected or unusable");
     let stderr = String::from_utf8_lossy(&out.stderr);
-    for (line, what) in [
-        (4, "2 fields, the header has 5"),
-        (5, "not a number"),
-        (7, "does not increase"),
-        (8, "implausible"),
-        (9, "not finite"),
+    for (line, kind, what) in [
+        (4, "rejected", "2 fields, the header has 5"),
+        (5, "rejected", "not a number"),
+        (7, "rejected", "does not increase"),
+        (8, "unusable", "vz_m_s = -500 m/s is outside -150 to 150 m/s"),
+        (9, "unusable", "vz_m_s = inf is not finite"),
     ] {
-        assert!(stderr.contains(&format!(":{line}: rejected:")), "line {line} not reported: {stderr}");
-        let l = stderr.lines().find(|l| l.contains(&format!(":{line}: rejected:"))).unwrap();
+        let tag = format!(":{line}: {kind}:");
+        let l =
+            stderr.lines().find(|l| l.contains(&tag)).unwrap_or_else(|| panic!("line {line} not reported: {stderr}"));
         assert!(l.contains(what), "line {line}: {l}");
     }
     let summary: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(summary["rows_read"], 9);
-    assert_eq!(summary["rows_processed"], 4);
-    assert_eq!(summary["rows_rejected"], 5);
-    assert_eq!(summary["bad_rows"].as_array().unwrap().len(), 5);
+    assert_eq!(summary["rows_processed"], 6);
+    assert_eq!(summary["rows_rejected"], 3);
+    assert_eq!(summary["samples_unusable"], 2);
+    assert_eq!(summary["bad_rows"].as_array().unwrap().len(), 3);
+    assert_eq!(summary["unusable_by_flag"]["vz_out_of_range"], 1);
+    assert_eq!(summary["unusable_by_flag"]["vz_not_finite"], 1);
     let csv = std::fs::read_to_string(&output).unwrap();
-    let lines: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
-    assert_eq!(lines, ["2", "3", "6", "10"]);
+    let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let lines: Vec<&str> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(lines, ["2", "3", "6", "8", "9", "10"]);
+    // The unusable samples' rows: raw level invalid (3), their flag (VZ_OUT_OF_RANGE 8,
+    // VZ_NOT_FINITE 4), no value as NaN.
+    assert_eq!((rows[3][3], rows[3][4], rows[3][5]), ("3", "8", "NaN"));
+    assert_eq!((rows[4][3], rows[4][4]), ("3", "4"));
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -295,10 +305,11 @@ fn replay_alternating_caution_and_warning_shows_caution() {
     let mut first_caution = None;
     for l in csv.lines().skip(2) {
         let f: Vec<&str> = l.split(',').collect();
+        // Levels as their codes: 1 caution, 2 warning.
         let (t, level, raw): (f64, &str, &str) = (f[1].parse().unwrap(), f[2], f[3]);
-        assert!(raw == "caution" || raw == "warning", "t = {t}: raw {raw}");
-        assert_ne!(level, "warning", "t = {t}: no Warning lasted 1 s");
-        if level == "caution" && first_caution.is_none() {
+        assert!(raw == "1" || raw == "2", "t = {t}: raw {raw}");
+        assert_ne!(level, "2", "t = {t}: no Warning lasted 1 s");
+        if level == "1" && first_caution.is_none() {
             first_caution = Some(t);
         }
     }
@@ -333,8 +344,9 @@ fn fast_ramp_shows_caution_then_warning_after_their_entry_times() {
     let first = |col: usize, level: &str| {
         rows.iter().find(|r| if col == 1 { r.1 == level } else { r.2 == level }).map(|r| r.0).unwrap()
     };
-    let (raw_c, raw_w) = (first(2, "caution"), first(2, "warning"));
-    let (shown_c, shown_w) = (first(1, "caution"), first(1, "warning"));
+    // Levels as their codes: 1 caution, 2 warning.
+    let (raw_c, raw_w) = (first(2, "1"), first(2, "2"));
+    let (shown_c, shown_w) = (first(1, "1"), first(1, "2"));
     // The ramp is monotonic (no noise): each raw level persists once reached.
     assert!((shown_c - raw_c - 1.0).abs() < 1e-6, "Caution shown at {shown_c}, raw from {raw_c}");
     assert!((shown_w - raw_w - 1.0).abs() < 1e-6, "Warning shown at {shown_w}, raw from {raw_w}");
@@ -674,11 +686,12 @@ fn replay_never_destroys_data() {
 }
 
 /// a 1 M-row replay file with known bad rows of every kind (decimal commas and one field too
-/// many: more fields than the header; fields missing, not a number, not finite, implausible
-/// value, a stray quote, a non-UTF-8 line, time going back, a one-row clock glitch of +9999 s,
-/// t = 1e300), blank and comment lines, in LF, CRLF and CR endings: every good row reaches the
-/// output with its physical line; the first 20 bad rows are listed on stderr and the rest
-/// counted, every one is in the JSON at its physical line and in the counts by reason.
+/// many: more fields than the header; fields missing, not a number, a stray quote, a non-UTF-8
+/// line, time going back, a one-row clock glitch of +9999 s, t = 1e300; and samples the
+/// monitor finds unusable: not finite, implausible value), blank and comment lines, in LF, CRLF
+/// and CR endings: every sample (good or unusable) reaches the output with its physical line;
+/// the first 20 rejected rows and the first 20 unusable samples are listed on stderr and the
+/// rest counted, every one is in the JSON at its physical line and in the counts by reason.
 #[test]
 fn a_million_rows_with_every_kind_of_bad_row_in_every_line_ending() {
     let dir = std::env::temp_dir().join(format!("host-sim-million-{}", std::process::id()));
@@ -700,6 +713,7 @@ fn a_million_rows_with_every_kind_of_bad_row_in_every_line_ending() {
     {
         let input = dir.join(format!("{name}.csv"));
         let (mut text, mut good, mut bad) = (Vec::with_capacity(rows * 24), Vec::new(), Vec::new());
+        let mut unusable = Vec::new();
         let mut field_count = 0u64;
         text.extend_from_slice(b"time_s,vx_m_s,vz_m_s,mass_kg,density_kg_m3");
         text.extend_from_slice(ending);
@@ -719,7 +733,13 @@ fn a_million_rows_with_every_kind_of_bad_row_in_every_line_ending() {
             if k % 997 == 500 {
                 let kind = (k / 997) % bad_kinds.len();
                 text.extend_from_slice(&bad_kinds[kind](t));
-                bad.push(line);
+                // Kinds 4 and 5 (inf, -500) are samples: processed, flagged unusable.
+                if kind == 4 || kind == 5 {
+                    unusable.push(line);
+                    good.push(line);
+                } else {
+                    bad.push(line);
+                }
                 field_count += u64::from(kind <= 2);
             } else {
                 text.extend_from_slice(format!("{t:.2},2,{:.3},3500,1.225", -((k % 200) as f64) * 0.01).as_bytes());
@@ -740,6 +760,13 @@ fn a_million_rows_with_every_kind_of_bad_row_in_every_line_ending() {
             stderr.lines().filter_map(|l| l.split(": rejected:").next()?.rsplit(':').next()?.parse().ok()).collect();
         assert_eq!(reported, bad[..20], "{name}: listed rejected lines");
         assert!(stderr.contains(&format!("{} more rejected rows not listed", bad.len() - 20)), "{name}: {stderr}");
+        let listed_unusable: Vec<u64> =
+            stderr.lines().filter_map(|l| l.split(": unusable:").next()?.rsplit(':').next()?.parse().ok()).collect();
+        assert_eq!(listed_unusable, unusable[..20], "{name}: listed unusable lines");
+        assert!(
+            stderr.contains(&format!("{} more unusable samples not listed", unusable.len() - 20)),
+            "{name}: {stderr}"
+        );
         assert!(stderr.lines().all(|l| l.len() < 300), "{name}: a message longer than 300 characters");
         let csv = std::fs::read_to_string(&output).unwrap();
         let lines: Vec<u64> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap().parse().unwrap()).collect();
@@ -751,6 +778,10 @@ fn a_million_rows_with_every_kind_of_bad_row_in_every_line_ending() {
         let kept: Vec<u64> =
             summary["bad_rows"].as_array().unwrap().iter().map(|b| b["line"].as_u64().unwrap()).collect();
         assert_eq!(kept, bad, "{name}: every rejected line in the JSON");
+        let kept: Vec<u64> =
+            summary["unusable_rows"].as_array().unwrap().iter().map(|b| b["line"].as_u64().unwrap()).collect();
+        assert_eq!(kept, unusable, "{name}: every unusable line in the JSON");
+        assert_eq!(summary["samples_unusable"], unusable.len() as u64);
         let by_reason: u64 =
             summary["rejected_by_reason"].as_object().unwrap().values().map(|n| n.as_u64().unwrap()).sum();
         assert_eq!(by_reason, bad.len() as u64, "{name}: counts by reason");
@@ -875,7 +906,7 @@ fn help_lists_columns_names_and_exit_codes() {
         "0.3 to 1.5",
         "Exit status: 0",
         "3 some rows rejected",
-        "forward_speed_to_clear_m_s",
+        "forward_speed_to_exit_*_m_s",
     ] {
         assert!(replay.contains(want), "replay --help lacks {want}");
     }
@@ -924,9 +955,10 @@ fn messages_read_well() {
     }
     std::fs::write(&input, rows.join("\n") + "\n").unwrap();
     let (_, stdout, stderr) = host_sim(&["replay", input.to_str().unwrap()]);
-    assert!(stderr.contains("vz_m_s = -1e30 m/s is implausible (accepted -150 to 150 m/s)"), "{stderr}");
-    assert!(stderr.contains("load_factor = 9 is implausible (accepted 0.2 to 4)"), "{stderr}");
-    assert!(stderr.contains("`1e39` overflows single precision"), "{stderr}");
+    assert!(stderr.contains("vz_m_s = -1e30 m/s is outside -150 to 150 m/s"), "{stderr}");
+    assert!(stderr.contains("load_factor = 9 is outside 0.2 to 4"), "{stderr}");
+    // 1e39 overflows single precision: the monitor receives it as firmware would, infinite.
+    assert!(stderr.contains("vz_m_s = inf is not finite"), "{stderr}");
     assert!(stdout.contains("first caution: ") && stdout.contains("(V_z -"), "{stdout}");
     let (ok, stdout, err) =
         host_sim(&["calibrate", "--iterations", "1", "--out", dir.join("c.toml").to_str().unwrap()]);
@@ -1035,9 +1067,10 @@ fn a_row_with_more_fields_than_the_header_is_rejected() {
 }
 
 /// `rotor_speed_rad_s`, the name of `Inputs` and `VrsInputs`, is read (a value outside 0.3–2 ×
-/// nominal is rejected, which shows it was read; the replay format once dropped it for
-/// `rotor_rad_s` and used the nominal speed); an unknown column is an error naming it unless it
-/// is listed with --ignore-columns; a column given twice is an error naming both fields.
+/// nominal is flagged unusable by the monitor, which shows it was read; the replay format once
+/// dropped it for `rotor_rad_s` and used the nominal speed); an unknown column is an error
+/// naming it unless it is listed with --ignore-columns; a column given twice is an error naming
+/// both fields.
 #[test]
 fn columns_are_read_by_their_api_names_and_none_is_dropped_in_silence() {
     let dir = scratch("columns");
@@ -1045,8 +1078,12 @@ fn columns_are_read_by_their_api_names_and_none_is_dropped_in_silence() {
     std::fs::write(&f, "time_s,vx_m_s,vz_m_s,rotor_speed_rad_s\n0,0,0,36.65\n0.1,0,-1,5\n0.2,0,-1,36\n").unwrap();
     let (code, stdout, stderr) = host_sim_io(&["replay", f.to_str().unwrap(), "--json"], b"");
     assert_eq!(code, Some(3), "{stderr}");
-    assert!(stderr.contains("api.csv:3: rejected: rotor_speed_rad_s = 5 rad/s is implausible"), "{stderr}");
-    assert_eq!(serde_json::from_str::<Value>(&stdout).unwrap()["rows_processed"], 2);
+    assert!(
+        stderr.contains("api.csv:3: unusable: rotor_speed_rad_s = 5 rad/s is outside 10.995001 to 73.3 rad/s"),
+        "{stderr}"
+    );
+    let v: Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!((v["rows_processed"].as_u64(), v["samples_unusable"].as_u64()), (Some(3), Some(1)));
     // The former name is a documented alias, reported as such.
     std::fs::write(&f, "time_s,vx_m_s,vz_m_s,rotor_rad_s\n0,0,0,36.65\n").unwrap();
     let v = json(&["replay", f.to_str().unwrap(), "--json"]);
@@ -1149,8 +1186,9 @@ fn a_dash_is_standard_input_and_output() {
     assert_eq!(stdout.lines().count(), rows + 1, "a header and a row per input row on stdout");
     assert!(stdout.starts_with("line,time_s,level"), "{}", &stdout[..40]);
     assert!(stderr.contains(&format!("replay of standard input: {rows} rows read")), "{stderr}");
+    // A usage error: exit status 2, as every bad command line.
     let (code, _, stderr) = host_sim_io(&["replay", "-", "-o", "-", "--json"], &profile);
-    assert_eq!(code, Some(1));
+    assert_eq!(code, Some(2));
     assert!(stderr.contains("both write standard output"), "{stderr}");
     // The emitted tables and a preset to standard output.
     let (code, tables, _) = host_sim_io(&["boundary", "--emit", "c", "--out", "-"], b"");

@@ -311,6 +311,11 @@ const UNITS: &[(&str, [i32; 4])] = &[
     ("1/rad", [0, 0, 0, -1]),
 ];
 
+/// `s` as XML attribute text.
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
 /// The FMU's modelDescription.xml.
 pub fn model_description() -> String {
     let mut x = String::new();
@@ -352,7 +357,8 @@ pub fn model_description() -> String {
         let _ = write!(
             x,
             "    <ScalarVariable name=\"{}\" valueReference=\"{i}\" causality=\"{causality}\" variability=\"{variability}\" description=\"{}\"",
-            var.name, var.description
+            var.name,
+            escape(var.description)
         );
         if var.causality == Parameter {
             x.push_str(" initial=\"exact\"");

@@ -51,7 +51,9 @@ def read_csv(path):
 
 
 def bits(values):
-    return np.asarray(values, dtype=np.float64).astype(np.float32).view(np.uint32)
+    """f32 bits, every NaN as one NaN (a CSV carries no payload)."""
+    a = np.asarray(values, dtype=np.float64).astype(np.float32)
+    return np.where(np.isnan(a), np.float32("nan"), a).view(np.uint32)
 
 
 def test_fmpy_validates_the_fmu(fmu):
@@ -59,8 +61,9 @@ def test_fmpy_validates_the_fmu(fmu):
     md = read_model_description(fmu, validate=True)
     assert md.fmiVersion == "2.0" and md.coSimulation.modelIdentifier == "vrs_monitor"
     names = {v.name: v for v in md.modelVariables}
-    for name in ["vx_m_s", "vz_m_s", "thrust_n", "mass_kg", "load_factor", "density_kg_m3", "rotor_speed_rad_s"]:
+    for name in ["vx_m_s", "vz_m_s", "thrust_source", "thrust_n", "mass_kg", "load_factor", "density_kg_m3", "rotor_speed_rad_s"]:
         assert names[name].causality == "input"
+    assert names["thrust_source"].type == "Integer" and int(names["thrust_source"].start) == 2
     for name in ["level", "raw_level", "eta", "mu_bar", "descent_margin_warning_m_s", "nu_caution", "input_flags", "johnson_2005_inside"]:
         assert names[name].causality == "output"
     assert names["radius_m"].causality == "parameter" and float(names["radius_m"].start) == pytest.approx(5.6)
@@ -80,23 +83,11 @@ def test_fmpy_simulates_the_canned_descent_as_host_sim_replays_it(fmu, host_sim,
     signals["time"] = t_fmpy
     for k in names:
         signals[k] = np.array(p[k], dtype=np.float32)
-    outputs = [
-        "level",
-        "raw_level",
-        "eta",
-        "mu_bar",
-        "v_h_m_s",
-        "nu_warning",
-        "nu_caution",
-        "z_w_warning_per_s",
-        "z_w_caution_per_s",
-        "descent_margin_warning_m_s",
-        "descent_margin_caution_m_s",
-        "forward_speed_to_exit_caution_m_s",
-        "time_to_warning_s",
-        "johnson_2005_inside",
-    ]
-    r = simulate_fmu(fmu, start_time=0.0, stop_time=t_fmpy[-1] + STEP, step_size=STEP, output_interval=STEP, input=signals, output=outputs)
+    import vrs_monitor as vm  # the schema's names and kinds
+
+    fields = vm.OUTPUT_FIELDS
+    outputs = [f["name"] for f in fields]
+    r = simulate_fmu(fmu, start_time=0.0, stop_time=t_fmpy[-1] + STEP, output_interval=STEP, input=signals, output=outputs)
     # The replay of the same rows at FMPy's times (each written so that it reads back exactly).
     rows = tmp_path / "rows.csv"
     with open(rows, "w") as f:
@@ -109,27 +100,14 @@ def test_fmpy_simulates_the_canned_descent_as_host_sim_replays_it(fmu, host_sim,
     want = read_csv(out)
     assert len(want["line"]) == n and len(r) == n + 1
     got = r[1:]
-    levels = {"clear": 0, "caution": 1, "warning": 2, "invalid": 3}
-    assert list(got["level"]) == [levels[x] for x in want["level"]]
-    assert list(got["raw_level"]) == [levels[x] for x in want["raw_level"]]
     assert {1, 2} <= set(got["level"]), "the descent reaches Caution and Warning"
-    pairs = {
-        "eta": "eta",
-        "mu_bar": "mu_bar",
-        "v_h_m_s": "v_h_m_s",
-        "nu_warning": "nu_2",
-        "nu_caution": "nu_3",
-        "z_w_warning_per_s": "z_w_2_per_s",
-        "z_w_caution_per_s": "z_w_3_per_s",
-        "descent_margin_caution_m_s": "descent_margin_caution_m_s",
-        "descent_margin_warning_m_s": "descent_margin_warning_m_s",
-        "forward_speed_to_exit_caution_m_s": "forward_speed_to_clear_m_s",
-        "time_to_warning_s": "time_to_warning_s",
-    }
-    for ours, theirs in pairs.items():
-        replayed = [float(x) if x != "" else np.nan for x in want[theirs]]
-        assert np.array_equal(bits(got[ours]), bits(replayed)), ours
-    assert [str(int(x)) for x in got["johnson_2005_inside"]] == want["johnson_2005_inside"]
+    # Every output of the schema, by its name in both.
+    for f in fields:
+        name = f["name"]
+        if f["kind"] == "real":
+            assert np.array_equal(bits(got[name]), bits([float(x) for x in want[name]])), name
+        else:
+            assert [int(x) for x in got[name]] == [int(x) for x in want[name]], name
     # Before the first step: the unusable sample's outputs.
     assert r[0]["level"] == 3 and np.isnan(r[0]["eta"])
 
@@ -141,7 +119,7 @@ def test_refused_parameters_are_named(fmu):
         simulate_fmu(
             fmu,
             stop_time=1.0,
-            step_size=STEP,
+            output_interval=STEP,
             start_values={"core_radius": 7.0},
             logger=lambda *a: messages.append(a[-1]),
             debug_logging=False,

@@ -1,23 +1,30 @@
 //! `vrs_monitor._native`: the Python bindings of vrs-monitor (PyO3). Every number comes from
-//! the no_std crate (f32, the firmware's arithmetic) and every file rule from host-sim's
-//! library, so a result here is the one firmware and host-sim give for the same inputs. The
-//! Python layer (`python/vrs_monitor/__init__.py`) broadcasts and converts arrays, then calls
-//! these functions with contiguous 1-D arrays of equal length.
+//! the no_std crate (f32, the firmware's arithmetic) and every ground rule — presets and rotor
+//! files, the boundary tables and their files, the replay's rules over samples — from the
+//! ground library `vrs-ground`, which host-sim's CLI and the FMU call too: a result here is the
+//! one firmware and host-sim give for the same inputs. The outputs are the monitor's one schema
+//! (`vrs_monitor::schema`), by its names. The Python layer (`python/vrs_monitor/__init__.py`)
+//! broadcasts and converts arrays, then calls these functions with contiguous 1-D arrays of
+//! equal length.
 //!
 //! Errors: a bad rotor, preset, model or value raises `vrs_monitor.VrsError` (a `ValueError`)
-//! whose message names the field and its accepted range, as host-sim's do.
+//! whose message names the field and its accepted range.
 
-use host_sim::presets::{self, RotorPreset};
-use host_sim::science::emit_tables::Language;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::create_exception;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use vrs_ground::presets::{self, RotorPreset};
+use vrs_ground::replay::{Replay, Sample, Sink, Unusable};
+use vrs_ground::rows::BadRow;
+use vrs_ground::tables::{Language, ReadTables, Request, Span};
 use vrs_monitor::inflow::models::ConfiguredModel;
 use vrs_monitor::inflow::{FlightPoint, InflowModel, RootChoice};
+use vrs_monitor::schema::{Kind, Value, OUTPUTS};
 use vrs_monitor::stability::boundary::RegionTable;
 use vrs_monitor::stability::heave_stability;
-use vrs_monitor::{AlertLevel, BoundaryTables, Criterion, Inputs, Outputs, Thrust, G};
+use vrs_monitor::support::limits::{CT_MAX, CT_MIN};
+use vrs_monitor::{AlertLevel, BoundaryTables, InputFlags, Inputs, OperatingRange, Outputs, Status, Thrust, G};
 
 create_exception!(
     _native,
@@ -50,13 +57,23 @@ fn array<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>) -> Bound<'py, PyArr
     v.into_pyarray(py)
 }
 
-/// The model a name gives (host-sim's names: `mt`, `augmented`, `rvm`, `rvm-paper`,
-/// `rvm-calibrated`, `rvm:FILE.toml`, `johnson2005`, `leishman`, `young`, `johnson1980`).
-fn configured(model: &str, rings: u8, blades: u8) -> PyResult<ConfiguredModel> {
-    host_sim::model_spec::ModelSpec::parse(model).and_then(|m| m.build(rings, blades)).map_err(err)
+/// C_T checked: finite and inside the model's range (the tables' and the models' domain).
+fn check_ct(ct: f32, at: Option<usize>) -> PyResult<f32> {
+    if ct.is_finite() && (CT_MIN..=CT_MAX).contains(&ct) {
+        return Ok(ct);
+    }
+    let where_ = at.map_or(String::new(), |i| format!(" (element {i})"));
+    Err(err(format!("ct = {ct}{where_} is outside the accepted range [{CT_MIN}, {CT_MAX}]")))
 }
 
-/// ν and its derivatives at each (η, μ̄, C_T), the root continuous with hover.
+/// The model a name gives (`mt`, `augmented`, `rvm`, `rvm-paper`, `rvm-calibrated`,
+/// `rvm:FILE.toml`, `johnson2005`, `leishman`, `young`, `johnson1980`).
+fn configured(model: &str, rings: u8, blades: u8) -> PyResult<ConfiguredModel> {
+    vrs_ground::model_spec::ModelSpec::parse(model).and_then(|m| m.build(rings, blades)).map_err(err)
+}
+
+/// ν and its derivatives at each (η, μ̄, C_T), the root continuous with hover. η and μ̄ out of
+/// the model's range are clamped and flagged; C_T outside it is refused.
 #[pyfunction]
 #[pyo3(signature = (eta, mu_bar, ct, model, rings, blades))]
 fn inflow<'py>(
@@ -71,6 +88,9 @@ fn inflow<'py>(
     let m = configured(model, rings, blades)?;
     let (e, u, c) = (slice(&eta, "eta")?, slice(&mu_bar, "mu_bar")?, slice(&ct, "ct")?);
     let n = same_length(&[("eta", e.len()), ("mu_bar", u.len()), ("ct", c.len())])?;
+    for (i, &v) in c.iter().enumerate() {
+        check_ct(v, (n > 1).then_some(i))?;
+    }
     let mut cols: [Vec<f32>; 5] = Default::default();
     let mut status = Vec::with_capacity(n);
     for i in 0..n {
@@ -111,6 +131,9 @@ fn heave_stability_at<'py>(
     let m = configured(model, rings, r.rotor.blades)?;
     let (e, u, c) = (slice(&eta, "eta")?, slice(&mu_bar, "mu_bar")?, slice(&ct, "ct")?);
     let n = same_length(&[("eta", e.len()), ("mu_bar", u.len()), ("ct", c.len())])?;
+    for (i, &v) in c.iter().enumerate() {
+        check_ct(v, (n > 1).then_some(i))?;
+    }
     let disk = r.rotor.disk();
     let tip = disk.tip_speed_m_s(r.rotor.rotor_speed_rad_s);
     let mut cols: [Vec<f32>; 5] = Default::default();
@@ -195,23 +218,83 @@ fn preset<'py>(py: Python<'py>, spec: &str) -> PyResult<Bound<'py, PyDict>> {
     Ok(d)
 }
 
-/// The ground tables of a rotor and preset across the C_T range of the rotor's envelope (or
-/// `ct_range`), as the firmware compiles them in.
+/// An envelope from a dict `{mass_kg: (lo, hi), density_kg_m3: ..., load_factor: ...,
+/// rotor_speed_fraction: ...}` (keys left out: the rotor's default).
+fn envelope_of(rotor: &RotorPreset, e: &Bound<'_, PyDict>) -> PyResult<OperatingRange> {
+    const KEYS: [&str; 4] = ["mass_kg", "density_kg_m3", "load_factor", "rotor_speed_fraction"];
+    for k in e.keys() {
+        let k: String = k.extract()?;
+        if !KEYS.contains(&k.as_str()) {
+            return Err(err(format!("envelope: unknown key `{k}` (accepted: {})", KEYS.join(", "))));
+        }
+    }
+    let pair = |k: &str| -> PyResult<Option<(f32, f32)>> {
+        match e.get_item(k)? {
+            None => Ok(None),
+            Some(v) => {
+                let (lo, hi): (f32, f32) =
+                    v.extract().map_err(|_| err(format!("envelope[{k:?}]: a pair (lowest, highest) is needed")))?;
+                if !(lo <= hi) {
+                    return Err(err(format!("envelope[{k:?}] = ({lo}, {hi}): the lowest must not exceed the highest")));
+                }
+                Ok(Some((lo, hi)))
+            }
+        }
+    };
+    Ok(vrs_ground::tables::envelope(
+        rotor,
+        pair("mass_kg")?,
+        pair("density_kg_m3")?,
+        pair("load_factor")?,
+        pair("rotor_speed_fraction")?,
+    ))
+}
+
+/// The ground tables of a rotor and preset across the C_T range of an envelope (the rotor's by
+/// default, or `envelope`, or `ct_range`), as the firmware compiles them in; or read from a
+/// file `host-sim boundary --emit` wrote ([`GroundTables::read`]).
 #[pyclass(module = "vrs_monitor", frozen)]
 struct GroundTables {
     tables: BoundaryTables,
-    rotor: String,
-    preset: String,
-    ct_range: Option<(f32, f32)>,
+    /// What they were computed for (None: read from a file).
+    request: Option<Request>,
+    /// As read from a file.
+    read: Option<ReadTables>,
 }
 
 #[pymethods]
 impl GroundTables {
     #[new]
-    #[pyo3(signature = (rotor="dauphin", preset="calibrated", ct_range=None))]
-    fn new(rotor: &str, preset: &str, ct_range: Option<(f32, f32)>) -> PyResult<Self> {
-        let e = emitted(rotor, preset, ct_range, Language::Rust, "VRS_BOUNDARY_TABLES")?;
-        Ok(GroundTables { tables: e.tables, rotor: rotor.into(), preset: preset.into(), ct_range })
+    #[pyo3(signature = (rotor="dauphin", preset="calibrated", ct_range=None, envelope=None))]
+    fn new(
+        rotor: &str,
+        preset: &str,
+        ct_range: Option<(f32, f32)>,
+        envelope: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let r = presets::rotor(rotor).map_err(err)?;
+        let span = match (ct_range, envelope) {
+            (Some(_), Some(_)) => return Err(err("ct_range and envelope: the tables span one or the other")),
+            (Some((lo, hi)), None) => {
+                check_ct(lo, None)?;
+                check_ct(hi, None)?;
+                Some(Span::CtRange(lo, hi))
+            }
+            (None, Some(e)) => Some(Span::Envelope(envelope_of(&r, e)?)),
+            (None, None) => None,
+        };
+        let request = Request::new(rotor, preset, span).map_err(err)?;
+        let e = request.emit(Language::Rust, "VRS_BOUNDARY_TABLES", "vrs_boundary_tables.rs").map_err(err)?;
+        Ok(GroundTables { tables: e.tables, request: Some(request), read: None })
+    }
+
+    /// The tables of a file `host-sim boundary --emit rust|c` (or :meth:`emit`) wrote, their
+    /// words checked (magic, layout, CRC-32, every field's range).
+    #[staticmethod]
+    fn read(path: &str) -> PyResult<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| err(format!("cannot read {path}: {e}")))?;
+        let r = vrs_ground::tables::read(path, &text).map_err(err)?;
+        Ok(GroundTables { tables: r.tables, request: None, read: Some(r) })
     }
 
     /// C_T at the nodes.
@@ -233,8 +316,10 @@ impl GroundTables {
     }
 
     /// The Warning and Caution regions at `ct` (interpolated as the monitor does) and
-    /// Johnson 2005's region; `outside_tables` when `ct` lies outside the span.
+    /// Johnson 2005's region; `outside_tables` when `ct` lies outside the tables' span (the
+    /// nearer end's regions then). A C_T outside the model's range is refused.
     fn at<'py>(&self, py: Python<'py>, ct: f32) -> PyResult<Bound<'py, PyDict>> {
+        let ct = check_ct(ct, None)?;
         let (b, outside) = self.tables.at(ct);
         let d = PyDict::new(py);
         d.set_item("ct", ct)?;
@@ -249,178 +334,171 @@ impl GroundTables {
     /// `name` with its provenance header (`language`: "rust" or "c").
     #[pyo3(signature = (language="rust", name="VRS_BOUNDARY_TABLES"))]
     fn emit(&self, language: &str, name: &str) -> PyResult<String> {
-        let lang = match language {
-            "rust" => Language::Rust,
-            "c" => Language::C,
-            other => return Err(err(format!("language = {other:?}: accepted \"rust\" or \"c\""))),
+        let lang = Language::parse(language).map_err(err)?;
+        let Some(request) = &self.request else {
+            return Err(err("tables read from a file: their file is the one they were read from"));
         };
-        Ok(emitted(&self.rotor, &self.preset, self.ct_range, lang, name)?.text)
+        let file = format!("vrs_boundary_tables.{}", if lang == Language::Rust { "rs" } else { "c" });
+        Ok(request.emit(lang, name, &file).map_err(err)?.text)
     }
 }
 
-/// host-sim's emitted file for these arguments (its header names the host-sim command that
-/// writes the same file).
-fn emitted(
-    rotor: &str,
-    preset: &str,
-    ct_range: Option<(f32, f32)>,
-    lang: Language,
-    name: &str,
-) -> PyResult<host_sim::boundary_cmd::Emitted> {
-    let name = host_sim::flags::identifier(name).map_err(|e| err(format!("name: {e}")))?;
-    let a = host_sim::boundary_cmd::Args {
-        rotor: rotor.into(),
-        preset: preset.into(),
-        rings: vec![2, 3],
-        json: false,
-        out: None,
-        emit: Some(lang),
-        ct_range,
-        mass_kg: None,
-        density_kg_m3: None,
-        load_factor: None,
-        rotor_speed_fraction: None,
-        name,
+impl GroundTables {
+    /// The tables as the ground library's monitors take them.
+    fn as_read(&self) -> ReadTables {
+        match &self.read {
+            Some(r) => r.clone(),
+            None => ReadTables {
+                tables: self.tables,
+                rotor: self.request.as_ref().map(|r| r.rotor.name.clone()),
+                preset: self.request.as_ref().map(|r| r.preset.name.clone()),
+                envelope: match self.request.as_ref().map(|r| r.span) {
+                    Some(Span::Envelope(e)) => Some(e),
+                    _ => None,
+                },
+            },
+        }
+    }
+}
+
+/// The monitor's options: the filter, an envelope dict, tables (a `GroundTables` or a path).
+fn options(
+    rotor: &RotorPreset,
+    velocity_filter_s: Option<f32>,
+    envelope: Option<&Bound<'_, PyDict>>,
+    tables: Option<&Bound<'_, PyAny>>,
+) -> PyResult<vrs_ground::monitors::Options> {
+    let mut o = vrs_ground::monitors::Options::default();
+    if let Some(f) = velocity_filter_s {
+        o.velocity_filter_s = f;
+    }
+    o.envelope = envelope.map(|e| envelope_of(rotor, e)).transpose()?;
+    o.tables = match tables {
+        None => None,
+        Some(t) => {
+            if let Ok(g) = t.cast::<GroundTables>() {
+                Some(g.get().as_read())
+            } else if let Ok(path) = t.extract::<String>() {
+                Some(GroundTables::read(&path)?.as_read())
+            } else {
+                return Err(err("tables: a GroundTables, or the path of a file `host-sim boundary --emit` wrote"));
+            }
+        }
     };
-    let file = format!("vrs_boundary_tables.{}", if lang == Language::Rust { "rs" } else { "c" });
-    host_sim::boundary_cmd::emitted(&a, lang, std::path::Path::new(&file)).map_err(err)
+    Ok(o)
 }
 
-/// One output value.
-#[derive(Clone, Copy)]
-enum Value {
-    F32(f32),
-    U8(u8),
-    U16(u16),
-    Bool(bool),
+/// One output value as Python carries it.
+fn value_object(py: Python<'_>, v: Value) -> PyResult<Py<PyAny>> {
+    Ok(match v {
+        Value::Level(c) => c.into_pyobject(py)?.into_any().unbind(),
+        Value::Real(x) => x.into_pyobject(py)?.into_any().unbind(),
+        Value::Bool(b) => pyo3::types::PyBool::new(py, b).to_owned().into_any().unbind(),
+        Value::Flags(f) => f.into_pyobject(py)?.into_any().unbind(),
+    })
 }
 
-/// Every output of an update by name, in one order (a missing value is NaN).
-fn fields(o: &Outputs) -> Vec<(String, Value)> {
-    use Value::{Bool, F32, U16, U8};
-    let nan = |v: Option<f32>| F32(v.unwrap_or(f32::NAN));
-    let mut v = vec![
-        ("level".to_string(), U8(o.level as u8)),
-        ("raw_level".into(), U8(o.raw_level as u8)),
-        ("eta".into(), F32(o.eta)),
-        ("mu_bar".into(), F32(o.mu_bar)),
-        ("v_h_m_s".into(), F32(o.v_h_m_s)),
-        ("ct".into(), F32(o.ct)),
-        ("vz_rate_m_s2".into(), F32(o.vz_rate_m_s2)),
-        ("time_to_warning_s".into(), nan(o.time_to_warning_s)),
-        ("johnson_2005_inside".into(), Bool(o.johnson_2005_inside)),
-        ("input_flags".into(), U16(o.input_flags.bits())),
-    ];
-    for (t, c) in [("warning", &o.criteria.warning), ("caution", &o.criteria.caution)] {
-        v.extend([
-            (format!("nu_{t}"), F32(c.nu)),
-            (format!("eta_plus_nu_{t}"), F32(c.eta_plus_nu)),
-            (format!("one_plus_nu_eta_{t}"), F32(c.one_plus_nu_eta)),
-            (format!("z_w_{t}_per_s"), F32(c.z_w_per_s)),
-            (format!("inside_{t}"), Bool(c.inside)),
-            (format!("descent_margin_{t}_m_s"), nan(c.descent_margin_m_s)),
-            (format!("forward_speed_to_exit_{t}_m_s"), nan(c.forward_speed_to_exit_m_s)),
-            (format!("status_{t}"), U16(c.status.bits())),
-        ]);
-    }
-    v
-}
-
-/// The outputs of an update as a dict of scalars.
+/// The outputs of an update as a dict of scalars, by the schema's names.
 fn outputs_dict<'py>(py: Python<'py>, o: &Outputs) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    for (k, v) in fields(o) {
-        match v {
-            Value::F32(x) => d.set_item(k, x)?,
-            Value::U8(x) => d.set_item(k, x)?,
-            Value::U16(x) => d.set_item(k, x)?,
-            Value::Bool(x) => d.set_item(k, x)?,
-        }
+    for (f, v) in OUTPUTS.iter().zip(o.values()) {
+        d.set_item(f.name, value_object(py, v)?)?;
     }
     Ok(d)
 }
 
 /// One output's values over a sequence of updates.
 enum Column {
-    F32(Vec<f32>),
-    U8(Vec<u8>),
-    U16(Vec<u16>),
+    Level(Vec<u8>),
+    Real(Vec<f32>),
     Bool(Vec<bool>),
+    Flags(Vec<u32>),
 }
 
-/// The outputs of a sequence of updates, as columns in [`fields`]' order.
-struct OutputColumns(Vec<(String, Column)>);
+/// The outputs of a sequence of updates, as columns in the schema's order.
+struct Columns(Vec<Column>);
 
-impl OutputColumns {
-    /// No rows yet: the columns named as [`fields`] names them.
-    fn new() -> Self {
-        let none = Outputs {
-            level: AlertLevel::Invalid,
-            raw_level: AlertLevel::Invalid,
-            eta: f32::NAN,
-            mu_bar: f32::NAN,
-            v_h_m_s: f32::NAN,
-            ct: f32::NAN,
-            criteria: vrs_monitor::Criteria { warning: Criterion::UNKNOWN, caution: Criterion::UNKNOWN },
-            johnson_2005_inside: false,
-            vz_rate_m_s2: f32::NAN,
-            time_to_warning_s: None,
-            input_flags: vrs_monitor::InputFlags::empty(),
-        };
-        OutputColumns(
-            fields(&none)
+impl Columns {
+    fn new() -> Columns {
+        Columns(
+            OUTPUTS
                 .iter()
-                .map(|(k, v)| {
-                    let c = match v {
-                        Value::F32(_) => Column::F32(Vec::new()),
-                        Value::U8(_) => Column::U8(Vec::new()),
-                        Value::U16(_) => Column::U16(Vec::new()),
-                        Value::Bool(_) => Column::Bool(Vec::new()),
-                    };
-                    (k.clone(), c)
+                .map(|f| match f.kind {
+                    Kind::Level => Column::Level(Vec::new()),
+                    Kind::Real => Column::Real(Vec::new()),
+                    Kind::Bool => Column::Bool(Vec::new()),
+                    Kind::Flags | Kind::Code => Column::Flags(Vec::new()),
                 })
                 .collect(),
         )
     }
 
     fn push(&mut self, o: &Outputs) {
-        for ((_, c), (_, v)) in self.0.iter_mut().zip(fields(o)) {
+        for (c, v) in self.0.iter_mut().zip(o.values()) {
             match (c, v) {
-                (Column::F32(c), Value::F32(x)) => c.push(x),
-                (Column::U8(c), Value::U8(x)) => c.push(x),
-                (Column::U16(c), Value::U16(x)) => c.push(x),
+                (Column::Level(c), Value::Level(x)) => c.push(x),
+                (Column::Real(c), Value::Real(x)) => c.push(x),
                 (Column::Bool(c), Value::Bool(x)) => c.push(x),
+                (Column::Flags(c), Value::Flags(x)) => c.push(x),
                 _ => {}
             }
         }
     }
 
-    /// The columns as arrays.
     fn into_dict<'py>(self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        for (k, c) in self.0 {
+        for (f, c) in OUTPUTS.iter().zip(self.0) {
             match c {
-                Column::F32(v) => d.set_item(k, array(py, v))?,
-                Column::U8(v) => d.set_item(k, array(py, v))?,
-                Column::U16(v) => d.set_item(k, array(py, v))?,
-                Column::Bool(v) => d.set_item(k, array(py, v))?,
+                Column::Level(v) => d.set_item(f.name, array(py, v))?,
+                Column::Real(v) => d.set_item(f.name, array(py, v))?,
+                Column::Bool(v) => d.set_item(f.name, array(py, v))?,
+                Column::Flags(v) => d.set_item(f.name, array(py, v))?,
             }
         }
         Ok(d)
     }
 }
 
-/// Writes `v` so that Rust parses back the same f32 (its shortest round-trip form).
-fn field(s: &mut String, v: f32) {
-    use std::fmt::Write as _;
-    let _ = write!(s, ",{v:?}");
+/// What a replay over arrays collects.
+struct ArraySink {
+    index: Vec<i64>,
+    time: Vec<f64>,
+    columns: Columns,
+    rejected: Vec<BadRow>,
+    unusable: Vec<Unusable>,
 }
 
-/// The monitor over a recorded descent, by host-sim's replay itself: the same rules for bad
-/// rows and jumps of the clock, the same monitor, the same outputs. Rows are the arrays'
-/// elements; `None` columns take the rotor preset's values as a replay file without them does.
+impl Sink for ArraySink {
+    fn row(&mut self, line: u64, time_s: f64, o: &Outputs) -> Result<(), String> {
+        self.index.push(line as i64);
+        self.time.push(time_s);
+        self.columns.push(o);
+        Ok(())
+    }
+    fn rejected(&mut self, row: &BadRow) {
+        self.rejected.push(row.clone());
+    }
+    fn unusable(&mut self, row: &Unusable) {
+        self.unusable.push(row.clone());
+    }
+}
+
+/// The kind of a rejection as the summaries name it (`not_finite`, `time`, ...).
+fn kind_name(k: vrs_ground::rows::Reason) -> String {
+    k.name().replace(' ', "_")
+}
+
+/// An optional column's slice.
+fn opt<'a>(a: &'a Option<PyReadonlyArray1<'_, f32>>, name: &str) -> PyResult<Option<&'a [f32]>> {
+    a.as_ref().map(|a| slice(a, name)).transpose()
+}
+
+/// The monitor over a recorded descent, by the ground library's replay rules (those of
+/// `host-sim replay`): every sample to the monitor as firmware receives it (the unusable ones
+/// listed), rows whose time does not follow rejected, a jump of the clock a fresh monitor.
+/// Rows are the arrays' elements; `None` columns take the rotor preset's values.
 #[pyfunction]
-#[pyo3(signature = (time_s, vx_m_s, vz_m_s, thrust_n, mass_kg, load_factor, density_kg_m3, rotor_speed_rad_s, rotor, model, velocity_filter_s))]
+#[pyo3(signature = (time_s, vx_m_s, vz_m_s, thrust_n, mass_kg, load_factor, density_kg_m3, rotor_speed_rad_s, rotor, model, velocity_filter_s, envelope, tables))]
 #[allow(clippy::too_many_arguments)]
 fn replay<'py>(
     py: Python<'py>,
@@ -435,89 +513,96 @@ fn replay<'py>(
     rotor: &str,
     model: &str,
     velocity_filter_s: Option<f32>,
+    envelope: Option<&Bound<'py, PyDict>>,
+    tables: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let r = presets::rotor(rotor).map_err(err)?;
-    let filter = velocity_filter_s.unwrap_or(vrs_monitor::MonitorConfig::DAUPHIN.velocity_filter_s);
-    if !(0.0..=5.0).contains(&filter) {
-        return Err(err(format!("velocity_filter_s = {filter} is outside the accepted range [0, 5]")));
+    let monitor = vrs_ground::monitors::for_options(&r, model, &options(&r, velocity_filter_s, envelope, tables)?)
+        .map_err(err)?;
+    let cannot_warn =
+        vrs_ground::monitors::cannot_warn(&monitor, &r.monitor_config(vrs_monitor::RvmConstants::CALIBRATED));
+    if thrust_n.is_some() && (mass_kg.is_some() || load_factor.is_some()) {
+        return Err(err("thrust_n and mass_kg/load_factor: the thrust is either measured or the weight; give one"));
     }
-    let monitor = host_sim::replay::monitor(&r, model, filter).map_err(err)?;
     let t = slice(&time_s, "time_s")?;
-    let mut columns: Vec<(&str, &[f32])> =
-        vec![("vx_m_s", slice(&vx_m_s, "vx_m_s")?), ("vz_m_s", slice(&vz_m_s, "vz_m_s")?)];
+    let (vx, vz) = (slice(&vx_m_s, "vx_m_s")?, slice(&vz_m_s, "vz_m_s")?);
+    let (thrust, mass, load) =
+        (opt(&thrust_n, "thrust_n")?, opt(&mass_kg, "mass_kg")?, opt(&load_factor, "load_factor")?);
+    let (density, omega) = (opt(&density_kg_m3, "density_kg_m3")?, opt(&rotor_speed_rad_s, "rotor_speed_rad_s")?);
+    let mut lengths = vec![("time_s", t.len()), ("vx_m_s", vx.len()), ("vz_m_s", vz.len())];
     for (name, a) in [
-        ("thrust_n", &thrust_n),
-        ("mass_kg", &mass_kg),
-        ("load_factor", &load_factor),
-        ("density_kg_m3", &density_kg_m3),
-        ("rotor_speed_rad_s", &rotor_speed_rad_s),
+        ("thrust_n", thrust),
+        ("mass_kg", mass),
+        ("load_factor", load),
+        ("density_kg_m3", density),
+        ("rotor_speed_rad_s", omega),
     ] {
         if let Some(a) = a {
-            columns.push((name, slice(a, name)?));
+            lengths.push((name, a.len()));
         }
     }
-    let lengths: Vec<(&str, usize)> =
-        std::iter::once(("time_s", t.len())).chain(columns.iter().map(|(n, v)| (*n, v.len()))).collect();
     let n = same_length(&lengths)?;
     if n == 0 {
         return Err(err("time_s: no samples"));
     }
-    // The rows as the replay format (header line 1, element i at line i + 2).
-    let mut text = String::from("time_s");
-    for (name, _) in &columns {
-        text.push(',');
-        text.push_str(name);
-    }
-    text.push('\n');
+    let mut sink = ArraySink {
+        index: Vec::new(),
+        time: Vec::new(),
+        columns: Columns::new(),
+        rejected: Vec::new(),
+        unusable: Vec::new(),
+    };
+    let mut replay = Replay::new(monitor, r.rotor.rotor_speed_rad_s, 10.0);
+    replay.summary_mut().file = "the arrays".into();
     for i in 0..n {
-        text.push_str(&format!("{:?}", t[i]));
-        for (_, v) in &columns {
-            field(&mut text, v[i]);
-        }
-        text.push('\n');
+        let load_i = load.map_or(1.0, |l| l[i]);
+        let thrust_i = match (thrust, mass) {
+            (Some(tn), _) => Thrust::Newtons(tn[i]),
+            (None, Some(m)) => Thrust::Weight { mass_kg: m[i], load_factor: load_i },
+            (None, None) => Thrust::Weight { mass_kg: r.mass_kg, load_factor: load_i },
+        };
+        let inputs = Inputs {
+            vx_m_s: vx[i],
+            vz_m_s: vz[i],
+            thrust: thrust_i,
+            density_kg_m3: density.map_or(r.density_kg_m3, |d| d[i]),
+            rotor_speed_rad_s: omega.map_or(r.rotor.rotor_speed_rad_s, |w| w[i]),
+        };
+        replay.sample(Sample { line: i as u64, time_s: t[i], inputs }, &mut sink).map_err(err)?;
     }
-    let mut out = OutputColumns::new();
-    let mut index: Vec<i64> = Vec::with_capacity(n);
-    let mut time: Vec<f64> = Vec::with_capacity(n);
-    let mut on_row = |line: u64, t: f64, o: &Outputs| {
-        index.push(line as i64 - 2);
-        time.push(t);
-        out.push(o);
-    };
-    // The kind as host-sim's JSON names it (`not_finite`, `out_of_range`, ...).
-    let key = |k: host_sim::table::Reason| serde_json::to_value(k).ok().and_then(|v| v.as_str().map(String::from));
-    let mut bad: Vec<(i64, String, String)> = Vec::new();
-    let mut on_bad = |b: &host_sim::table::BadRow| {
-        bad.push((b.line as i64 - 2, key(b.kind).unwrap_or_else(|| b.kind.name().into()), b.reason.clone()))
-    };
-    let progress = indicatif::ProgressBar::hidden();
-    let sinks =
-        host_sim::replay::Sinks { out: None, on_row: Some(&mut on_row), on_bad: &mut on_bad, progress: &progress };
-    let summary = host_sim::replay::replay(std::io::Cursor::new(text), "the arrays", &r, monitor, 10.0, &[], sinks)
-        .map_err(err)?;
-    let d = out.into_dict(py)?;
+    let summary = replay.finish(&mut sink);
+    let ArraySink { index, time, columns, rejected, unusable } = sink;
+    let d = columns.into_dict(py)?;
     d.set_item("index", array(py, index))?;
     d.set_item("time_s", array(py, time))?;
-    let rejected = PyList::empty(py);
-    for (i, kind, reason) in bad {
+    let list = PyList::empty(py);
+    for b in rejected {
         let e = PyDict::new(py);
-        e.set_item("index", i)?;
-        e.set_item("kind", kind)?;
-        // The reason names the field; the row is the arrays' element `index`.
-        e.set_item("reason", reason)?;
-        rejected.append(e)?;
+        e.set_item("index", b.line as i64)?;
+        e.set_item("kind", kind_name(b.kind))?;
+        e.set_item("reason", b.reason)?;
+        list.append(e)?;
     }
-    d.set_item("rejected", rejected)?;
+    d.set_item("rejected", list)?;
+    let list = PyList::empty(py);
+    for u in unusable {
+        let e = PyDict::new(py);
+        e.set_item("index", u.line as i64)?;
+        e.set_item("flags", u.flags)?;
+        e.set_item("reason", u.reason)?;
+        list.append(e)?;
+    }
+    d.set_item("unusable", list)?;
     let jumps = PyList::empty(py);
     for j in &summary.clock_jumps {
         let e = PyDict::new(py);
-        e.set_item("index", j.line as i64 - 2)?;
+        e.set_item("index", j.line as i64)?;
         e.set_item("time_s", j.time_s)?;
         e.set_item("after_s", j.after_s)?;
         jumps.append(e)?;
     }
     d.set_item("clock_jumps", jumps)?;
-    d.set_item("monitor_cannot_warn", summary.monitor_cannot_warn.clone())?;
+    d.set_item("monitor_cannot_warn", cannot_warn.map(|why| format!("model {model}: {why}")))?;
     Ok(d)
 }
 
@@ -531,19 +616,23 @@ struct Monitor {
 #[pymethods]
 impl Monitor {
     #[new]
-    #[pyo3(signature = (rotor="dauphin", model="rvm-calibrated", velocity_filter_s=None))]
-    fn new(rotor: &str, model: &str, velocity_filter_s: Option<f32>) -> PyResult<Self> {
+    #[pyo3(signature = (rotor="dauphin", model="rvm-calibrated", velocity_filter_s=None, envelope=None, tables=None))]
+    fn new(
+        rotor: &str,
+        model: &str,
+        velocity_filter_s: Option<f32>,
+        envelope: Option<&Bound<'_, PyDict>>,
+        tables: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
         let r = presets::rotor(rotor).map_err(err)?;
-        let filter = velocity_filter_s.unwrap_or(vrs_monitor::MonitorConfig::DAUPHIN.velocity_filter_s);
-        if !(0.0..=5.0).contains(&filter) {
-            return Err(err(format!("velocity_filter_s = {filter} is outside the accepted range [0, 5]")));
-        }
-        let monitor = host_sim::replay::monitor(&r, model, filter).map_err(err)?;
+        let o = options(&r, velocity_filter_s, envelope, tables)?;
+        let monitor = vrs_ground::monitors::for_options(&r, model, &o).map_err(err)?;
         Ok(Monitor { monitor, rotor: r })
     }
 
     /// One sample taken `dt_s` after the previous one. Values outside their ranges are not
-    /// refused: the monitor flags them (`input_flags`), as firmware sees them.
+    /// refused: the monitor flags them (`input_flags`), as firmware sees them. The thrust is
+    /// measured (`thrust_n`) or the weight (`mass_kg`, default the rotor's, and `load_factor`).
     #[pyo3(signature = (dt_s, vx_m_s, vz_m_s, thrust_n=None, mass_kg=None, load_factor=1.0, density_kg_m3=None, rotor_speed_rad_s=None))]
     #[allow(clippy::too_many_arguments)]
     fn update<'py>(
@@ -579,7 +668,7 @@ impl Monitor {
     /// The level currently shown (0 clear, 1 caution, 2 warning, 3 invalid).
     #[getter]
     fn level(&self) -> u8 {
-        self.monitor.level() as u8
+        self.monitor.level().code()
     }
 }
 
@@ -587,12 +676,46 @@ impl Monitor {
 const LEVELS: [&str; 4] =
     [AlertLevel::Clear.name(), AlertLevel::Caution.name(), AlertLevel::Warning.name(), AlertLevel::Invalid.name()];
 
+/// The schema's fields as dicts (name, kind, unit, description, no_value).
+fn fields<'py>(py: Python<'py>, f: &[vrs_monitor::schema::Field]) -> PyResult<Bound<'py, PyList>> {
+    let list = PyList::empty(py);
+    for f in f {
+        let d = PyDict::new(py);
+        d.set_item("name", f.name)?;
+        d.set_item(
+            "kind",
+            match f.kind {
+                Kind::Level => "level",
+                Kind::Real => "real",
+                Kind::Bool => "bool",
+                Kind::Flags => "flags",
+                Kind::Code => "code",
+            },
+        )?;
+        d.set_item("unit", f.unit)?;
+        d.set_item("description", f.description)?;
+        d.set_item("no_value", f.no_value)?;
+        list.append(d)?;
+    }
+    Ok(list)
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add("VrsError", m.py().get_type::<VrsError>())?;
+    let py = m.py();
+    m.add("VrsError", py.get_type::<VrsError>())?;
     m.add("LEVELS", LEVELS.to_vec())?;
     m.add("BOUNDARY_NODES", vrs_monitor::BOUNDARY_NODES)?;
     m.add("CT_NODES", vrs_monitor::CT_NODES)?;
+    m.add("CT_RANGE", (CT_MIN, CT_MAX))?;
+    m.add("OUTPUT_FIELDS", fields(py, &OUTPUTS)?)?;
+    m.add("INPUT_FIELDS", fields(py, &vrs_monitor::schema::INPUTS)?)?;
+    let flags: Vec<(String, u32)> = InputFlags::all().iter_names().map(|(n, f)| (n.to_string(), f.bits())).collect();
+    m.add("INPUT_FLAGS", flags)?;
+    let status: Vec<(String, u16)> = Status::all().iter_names().map(|(n, f)| (n.to_string(), f.bits())).collect();
+    m.add("STATUS_FLAGS", status)?;
+    m.add("THRUST_MEASURED", vrs_monitor::schema::THRUST_MEASURED)?;
+    m.add("THRUST_WEIGHT", vrs_monitor::schema::THRUST_WEIGHT)?;
     m.add_function(wrap_pyfunction!(inflow, m)?)?;
     m.add_function(wrap_pyfunction!(heave_stability_at, m)?)?;
     m.add_function(wrap_pyfunction!(rotor, m)?)?;

@@ -37,7 +37,10 @@ def run(host_sim, *args):
 
 
 def f32_bits(a):
-    return np.asarray(a, dtype=np.float32).view(np.uint32)
+    """f32 bits, every NaN as one NaN."""
+    a = np.asarray(a, dtype=np.float32).copy()
+    a[np.isnan(a)] = np.float32("nan")
+    return a.view(np.uint32)
 
 
 # --- inflow and heave stability ---------------------------------------------------------------
@@ -156,12 +159,15 @@ def read_columns(path):
 
 
 def floats(column):
-    return f32_bits(np.array([float(v) if v != "" else np.nan for v in column], dtype=np.float64).astype(np.float32))
+    """A CSV column of singles as their bits (no value is NaN; one NaN, a CSV has no payload)."""
+    a = np.array([float(v) for v in column], dtype=np.float64).astype(np.float32)
+    return f32_bits(np.where(np.isnan(a), np.float32("nan"), a))
 
 
 def test_replay_is_host_sims_bit_for_bit(host_sim, tmp_path):
-    """Every level, margin and criterion of host-sim replay's output, over the canned descent
-    (`host-sim profile constant-vx --vx-over-vh 0.23`: 5 s hold, then the descent-rate ramp)."""
+    """Every output of host-sim replay (the monitor's schema, column by column), over the canned
+    descent (`host-sim profile constant-vx --vx-over-vh 0.23`: 5 s hold, then the descent-rate
+    ramp)."""
     p = descent(host_sim, tmp_path)
     out = tmp_path / "out.csv"
     code, _, err = run(host_sim, "replay", str(p), "-o", str(out))
@@ -170,33 +176,21 @@ def test_replay_is_host_sims_bit_for_bit(host_sim, tmp_path):
     kw = {k: np.array(inp[k], dtype=np.float32) for k in inp if k not in ("time_s", "vx_m_s", "vz_m_s")}
     r = vm.replay(np.array(inp["time_s"], dtype=np.float64), np.array(inp["vx_m_s"]), np.array(inp["vz_m_s"]), **kw)
     want = read_columns(out)
-    assert len(r["index"]) == len(want["line"]) > 100 and r["rejected"] == []
-    assert list(vm.level_names(r["level"])) == want["level"]
-    assert list(vm.level_names(r["raw_level"])) == want["raw_level"]
-    pairs = {
-        "eta": "eta",
-        "mu_bar": "mu_bar",
-        "v_h_m_s": "v_h_m_s",
-        "nu_warning": "nu_2",
-        "nu_caution": "nu_3",
-        "z_w_warning_per_s": "z_w_2_per_s",
-        "z_w_caution_per_s": "z_w_3_per_s",
-        "eta_plus_nu_warning": "eta_plus_nu_2",
-        "descent_margin_caution_m_s": "descent_margin_caution_m_s",
-        "descent_margin_warning_m_s": "descent_margin_warning_m_s",
-        "forward_speed_to_exit_caution_m_s": "forward_speed_to_clear_m_s",
-        "time_to_warning_s": "time_to_warning_s",
-    }
-    for ours, theirs in pairs.items():
-        assert np.array_equal(f32_bits(r[ours]), floats(want[theirs])), ours
-    assert list(r["johnson_2005_inside"].astype(int).astype(str)) == want["johnson_2005_inside"]
+    assert len(r["index"]) == len(want["line"]) > 100 and r["rejected"] == [] and r["unusable"] == []
+    for f in vm.OUTPUT_FIELDS:
+        name = f["name"]
+        if f["kind"] == "real":
+            assert np.array_equal(f32_bits(r[name]), floats(want[name])), name
+        else:
+            assert [int(x) for x in r[name]] == [int(x) for x in want[name]], name
     assert {"warning", "caution"} <= set(vm.level_names(r["level"]))
 
 
-def test_bad_rows_are_listed_and_every_good_row_processed(host_sim, tmp_path):
-    """A NaN, an implausible density and a time going back: three rows rejected with their index
-    and a reason naming the field and its range; the other rows as host-sim replays the same
-    rows from a file."""
+def test_bad_rows_are_listed_and_every_sample_processed(host_sim, tmp_path):
+    """A NaN and an implausible density go to the monitor as firmware would receive them:
+    processed, flagged, listed as unusable with their index and a reason naming the field and its
+    range; a time going back is rejected (not processed); every output as host-sim replays the
+    same rows from a file."""
     t = np.arange(0.0, 20.0, 0.05)
     vz = -0.4 * t
     vx = np.full_like(t, 2.0)
@@ -205,12 +199,15 @@ def test_bad_rows_are_listed_and_every_good_row_processed(host_sim, tmp_path):
     rho[20] = 3.0
     t[30] = t[29] - 0.01
     r = vm.replay(t, vx, vz, density_kg_m3=rho)
-    rejected = {e["index"]: e for e in r["rejected"]}
-    assert sorted(rejected) == [10, 20, 30]
-    assert "vz_m_s" in rejected[10]["reason"] and rejected[10]["kind"] == "not_finite"
-    assert "density_kg_m3" in rejected[20]["reason"] and "0.3 to 1.5" in rejected[20]["reason"]
-    assert "time_s" in rejected[30]["reason"]
-    assert len(r["index"]) == len(t) - 3 and 10 not in r["index"]
+    unusable = {e["index"]: e for e in r["unusable"]}
+    assert sorted(unusable) == [10, 20]
+    assert "vz_m_s = NaN is not finite" in unusable[10]["reason"] and unusable[10]["flags"] == ["vz_not_finite"]
+    assert "density_kg_m3 = 3 kg/m3 is outside 0.3 to 1.5" in unusable[20]["reason"]
+    assert [e["index"] for e in r["rejected"]] == [30] and r["rejected"][0]["kind"] == "time"
+    assert "time_s" in r["rejected"][0]["reason"]
+    assert len(r["index"]) == len(t) - 1 and 30 not in r["index"] and 10 in r["index"]
+    flags = vm.InputFlags(int(r["input_flags"][list(r["index"]).index(20)]))
+    assert vm.InputFlags.DENSITY_OUT_OF_RANGE in flags and vm.InputFlags.DENSITY_NOT_FINITE not in flags
     f = tmp_path / "bad.csv"
     with open(f, "w") as out:
         out.write("time_s,vx_m_s,vz_m_s,density_kg_m3\n")
@@ -222,7 +219,8 @@ def test_bad_rows_are_listed_and_every_good_row_processed(host_sim, tmp_path):
     assert code == 3, err
     want = read_columns(o)
     assert [int(x) - 2 for x in want["line"]] == list(r["index"])
-    assert np.array_equal(f32_bits(r["nu_warning"]), floats(want["nu_2"]))
+    assert np.array_equal(f32_bits(r["nu_warning"]), floats(want["nu_warning"]))
+    assert [int(x) for x in want["input_flags"]] == [int(x) for x in r["input_flags"]]
 
 
 def test_one_sample_at_a_time_is_the_replay():
@@ -266,3 +264,41 @@ def test_errors_name_the_field_and_its_range(tmp_path):
         vm.GroundTables().emit("c", "not an identifier")
     with pytest.raises(ValueError):  # VrsError is a ValueError
         vm.rotor("")
+
+
+@pytest.mark.parametrize("ct", [float("nan"), -1.0, float("inf"), -0.006, 0.0, 0.06])
+def test_a_bad_ct_is_refused_by_name(ct):
+    """A C_T outside the model's range (NaN, infinite, zero or negative included) raises,
+    naming it and the accepted range, in every ground function that takes one."""
+    lo, hi = vm.CT_RANGE
+    assert (np.float32(lo), np.float32(hi)) == (np.float32(1e-4), np.float32(0.05))
+    msg = re.escape("[0.0001, 0.05]")
+    with pytest.raises(vm.VrsError, match=r"ct = .* is outside the accepted range " + msg):
+        vm.boundary("dauphin", ct=ct)
+    with pytest.raises(vm.VrsError, match=r"ct = .*" + msg):
+        vm.inflow(-1.0, 0.0, ct)
+    with pytest.raises(vm.VrsError, match=r"ct = .*" + msg):
+        vm.heave_stability(-1.0, 0.0, ct)
+    with pytest.raises(vm.VrsError, match=r"ct = .*element 1"):
+        vm.inflow(-1.0, 0.0, [0.006, ct])
+
+
+def test_level_names_refuse_a_bad_code():
+    assert list(vm.level_names([0, 1, 2, 3])) == ["clear", "caution", "warning", "invalid"]
+    with pytest.raises(vm.VrsError, match="level code 5 is not one of 0"):
+        vm.level_names([5])
+    with pytest.raises(vm.VrsError, match="level code -1"):
+        vm.level_names(np.array([0, -1]))
+
+
+def test_array_messages_speak_of_elements_not_of_files():
+    """Python's errors name the element and the field, never a file's line or a CLI flag."""
+    t = np.array([0.0, 0.1, 0.05, np.nan, 0.2])
+    r = vm.replay(t, np.zeros(5), np.zeros(5))
+    for e in r["rejected"] + r["unusable"]:
+        assert "line" not in e["reason"] and "--" not in e["reason"] and "header" not in e["reason"], e
+    assert sorted(e["index"] for e in r["rejected"]) == [2, 3]
+    for bad in (lambda: vm.Monitor(envelope={"mass": (1, 2)}), lambda: vm.GroundTables(envelope={"mass_kg": (5000, 2000)})):
+        with pytest.raises(vm.VrsError) as e:
+            bad()
+        assert "--" not in str(e.value), str(e.value)

@@ -331,7 +331,8 @@ pub fn unusable_reason(x: &Inputs, flags: InputFlags, nominal_rotor_speed_rad_s:
         if flags.contains(flag_nf) {
             why.push(format!("{name} = {v} is not finite"));
         } else if flags.contains(flag_range) {
-            why.push(format!("{name} = {} {unit} is outside {} to {} {unit}", compact(v), compact(lo), compact(hi)));
+            let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+            why.push(format!("{name} = {}{u} is outside {} to {}{u}", compact(v), compact(lo), compact(hi)));
         }
     };
     value(InputFlags::VX_NOT_FINITE, InputFlags::VX_OUT_OF_RANGE, "vx_m_s", x.vx_m_s, -speed, speed, "m/s");

@@ -2,9 +2,12 @@
 
 The ring vortex model (RVM) of Chen & Prasad, its heave-stability boundary and the onboard
 monitor, computed by the same no_std Rust crate the firmware links (single precision, the
-firmware's arithmetic), with host-sim's rules for presets, rotor files and replays. Conventions
-and equations: MODEL.md in the repository (η = V_z / V_h positive in climb, μ̄ = V_x / V_h,
-ν = V_i / V_h; SI units everywhere else, named in the keys: ``_m_s``, ``_kg``, ``_per_s``).
+firmware's arithmetic), with the ground library's rules for presets, rotor files, tables and
+replays (the library host-sim and the FMU use). Conventions and equations: MODEL.md in the
+repository (η = V_z / V_h positive in climb, μ̄ = V_x / V_h, ν = V_i / V_h; SI units everywhere
+else, named in the keys: ``_m_s``, ``_kg``, ``_per_s``). The monitor's outputs are its one
+schema (:data:`OUTPUT_FIELDS`: the names of the C header's fields flattened, the FMU's variables
+and host-sim replay's columns), its flags :class:`InputFlags` and :class:`Status`.
 
 - :func:`inflow` and :func:`heave_stability`: ν, ν_η, ν_μ and (M7) at arrays of (η, μ̄, C_T)
   for any model (``"rvm"``, ``"rvm-paper"``, ``"rvm:FILE.toml"``, ``"mt"``, ``"augmented"``,
@@ -12,8 +15,9 @@ and equations: MODEL.md in the repository (η = V_z / V_h positive in climb, μ�
 - :class:`GroundTables` and :func:`boundary`: the Warning (N = 2) and Caution (N = 3)
   boundaries of a rotor and preset across C_T, as the firmware's ground tables hold them, and
   the files ``host-sim boundary --emit`` writes.
-- :func:`replay` and :class:`Monitor`: the monitor over a recorded descent (host-sim's replay
-  itself: bad rows listed, every good row processed), or one sample at a time.
+- :func:`replay` and :class:`Monitor`: the monitor over a recorded descent (the replay's rules:
+  every sample to the monitor, the unusable ones listed; rows whose time does not follow
+  rejected), or one sample at a time; with an operating envelope or the firmware's own tables.
 - :func:`rotor` and :func:`preset`: rotor and model presets, built in or from TOML files.
 
 Bad input raises :class:`VrsError` (a ``ValueError``) naming the field and its accepted range.
@@ -21,17 +25,44 @@ Bad input raises :class:`VrsError` (a ``ValueError``) naming the field and its a
 
 from __future__ import annotations
 
+import enum
+
 import numpy as np
 
 from . import _native
-from ._native import BOUNDARY_NODES, CT_NODES, LEVELS, GroundTables, Monitor, VrsError
+from ._native import (
+    BOUNDARY_NODES,
+    CT_NODES,
+    CT_RANGE,
+    INPUT_FIELDS,
+    LEVELS,
+    OUTPUT_FIELDS,
+    THRUST_MEASURED,
+    THRUST_WEIGHT,
+    GroundTables,
+    Monitor,
+    VrsError,
+)
+
+#: The monitor's input flags (the crate's ``InputFlags``, the C header's ``VRS_INPUT_`` bits):
+#: ``InputFlags(r["input_flags"])`` names the flags of an output.
+InputFlags = enum.IntFlag("InputFlags", dict(_native.INPUT_FLAGS))
+#: The model status flags of each threshold's criteria (``Status``, ``VRS_STATUS_``).
+Status = enum.IntFlag("Status", dict(_native.STATUS_FLAGS))
 
 __all__ = [
     "BOUNDARY_NODES",
     "CT_NODES",
+    "CT_RANGE",
+    "INPUT_FIELDS",
     "LEVELS",
+    "OUTPUT_FIELDS",
+    "THRUST_MEASURED",
+    "THRUST_WEIGHT",
     "GroundTables",
+    "InputFlags",
     "Monitor",
+    "Status",
     "VrsError",
     "boundary",
     "heave_stability",
@@ -79,8 +110,9 @@ def inflow(eta, mu_bar=0.0, ct=0.006, *, model="rvm", preset=None, rings=2, blad
     (∂ν/∂μ̄) and ``status`` (the crate's ``Status`` bits: clamped inputs, tracking, ...). The
     root is the one continuous with hover. `rings` is the RVM's ring count N (0–4), `blades`
     the rotor's (2–12); `preset` (``"paper"``, ``"calibrated"`` or a preset TOML file) gives
-    the RVM's constants (default: calibrated). Out-of-range points are clamped and flagged,
-    never refused.
+    the RVM's constants (default: calibrated). η and μ̄ out of the model's range are clamped and
+    flagged; a C_T outside :data:`CT_RANGE` (NaN, infinite, zero or negative included) raises
+    :class:`VrsError`.
     """
     (e, m, c), shape = _points(eta, mu_bar, ct)
     return _reshape(_native.inflow(e, m, c, _model(model, preset), int(rings), int(blades)), shape)
@@ -123,7 +155,9 @@ def boundary(rotor="dauphin", preset="calibrated", ct=None):
     tables interpolated at `ct` (:class:`GroundTables`). Each region is a dict of its
     ``BOUNDARY_NODES`` nodes (``mu_bar``, ``eta_entry``, ``eta_exit``: NaN for an empty
     region), ``mu_bar_max``, ``closes`` and ``empty``; ``johnson_2005`` is Johnson 2005's
-    zero-damping region, the monitor's second criterion."""
+    zero-damping region, the monitor's second criterion. A C_T outside :data:`CT_RANGE` raises
+    :class:`VrsError`; one inside it but outside the tables' span gives the nearer end's regions
+    with ``outside_tables`` true."""
     if ct is None:
         ct = rotor_info(rotor)["ct"]
     return GroundTables(rotor, preset).at(float(ct))
@@ -143,28 +177,34 @@ def replay(
     model="rvm-calibrated",
     preset=None,
     velocity_filter_s=None,
+    envelope=None,
+    tables=None,
 ):
-    """The monitor over a recorded descent: host-sim's ``replay`` itself, on arrays.
+    """The monitor over a recorded descent, by the replay's rules (those of ``host-sim replay``).
 
-    One row per element of the equal-length 1-D arrays: `time_s` (s), `vx_m_s` and `vz_m_s`
-    (in-plane and axial airspeed, V_z positive up), and optionally the thrust (`thrust_n`) or
-    the weight (`mass_kg`, `load_factor`), `density_kg_m3` and `rotor_speed_rad_s`; a column
-    left out takes the rotor preset's value, as in a replay file without it. The rows are
-    checked as ``host-sim replay`` checks a file's (ranges, time increasing by at most 10 s; a
-    jump of the clock starts a fresh monitor): a bad row is not processed but listed in
-    ``rejected`` (dicts of ``index``, ``kind`` and ``reason``, which names the field and its
-    accepted range), and every good row is processed. `model` is the monitor's (host-sim's
-    names; a comparison model's verdict is its own region at the nominal C_T), `preset` the
-    RVM's constants (with ``model="rvm"``).
+    One sample per element of the equal-length 1-D arrays: `time_s` (s), `vx_m_s` and `vz_m_s`
+    (in-plane and axial airspeed, V_z positive up), and optionally the measured thrust
+    (`thrust_n`) or the weight (`mass_kg`, `load_factor`), `density_kg_m3` and
+    `rotor_speed_rad_s`; a column left out takes the rotor preset's value. Every sample goes to
+    the monitor as firmware would receive it: an out-of-range, NaN or infinite value (a measured
+    thrust of 0 included) is flagged by the monitor, its outputs are in the arrays, and it is
+    listed in ``unusable`` (dicts of ``index``, ``flags`` and ``reason``, which names the field
+    and its accepted range). A sample whose time is not finite, or does not follow the previous
+    one by 0 to 10 s, is not processed but listed in ``rejected`` (``index``, ``kind``,
+    ``reason``); a jump of the clock confirmed by the next sample starts a fresh monitor
+    (``clock_jumps``). `model` is the monitor's (a comparison model's verdict is its own region at
+    the nominal C_T), `preset` the RVM's constants (with ``model="rvm"``); `envelope` a dict of
+    (lowest, highest) pairs ``mass_kg``, ``density_kg_m3``, ``load_factor``,
+    ``rotor_speed_fraction`` (the tables are computed for it); `tables` the firmware's own
+    tables (a :class:`GroundTables`, or the path of a file ``host-sim boundary --emit`` wrote),
+    so the replay is that firmware's bit for bit.
 
-    Returns a dict of arrays, one element per good row: ``index`` (its element in the inputs),
-    ``time_s``, ``level`` and ``raw_level`` (codes: :data:`LEVELS`), ``eta``, ``mu_bar``,
-    ``v_h_m_s``, ``ct``, ``vz_rate_m_s2``, ``time_to_warning_s``, ``johnson_2005_inside`` (the
-    second criterion), ``input_flags``, and per threshold (``warning``: N = 2, ``caution``:
-    N = 3) ``nu_*``, ``eta_plus_nu_*``, ``one_plus_nu_eta_*``, ``z_w_*_per_s``, ``inside_*``,
-    ``descent_margin_*_m_s``, ``forward_speed_to_exit_*_m_s``, ``status_*`` (a missing value is
-    NaN); and ``rejected``, ``clock_jumps``, ``monitor_cannot_warn``. The values are bit for
-    bit those of ``host-sim replay`` on the same rows.
+    Returns a dict of arrays, one element per processed sample: ``index`` (its element in the
+    inputs), ``time_s``, and every output of the monitor's schema (:data:`OUTPUT_FIELDS`: ``level``
+    and ``raw_level`` as codes, :data:`LEVELS`; ``input_flags`` and ``status_*`` as bits,
+    :class:`InputFlags`, :class:`Status`; a missing value NaN); and ``rejected``, ``unusable``,
+    ``clock_jumps``, ``monitor_cannot_warn``. The values are bit for bit those of
+    ``host-sim replay`` on the same rows.
     """
     time = np.ascontiguousarray(np.asarray(time_s, dtype=np.float64).ravel())
 
@@ -188,10 +228,16 @@ def replay(
         str(rotor),
         _model(model, preset),
         None if velocity_filter_s is None else float(velocity_filter_s),
+        envelope,
+        tables,
     )
 
 
 def level_names(codes):
-    """Level codes (``level``, ``raw_level``) as their names: clear, caution, warning, invalid."""
-    names = np.asarray(LEVELS)
-    return names[np.asarray(codes, dtype=np.intp)]
+    """Level codes (``level``, ``raw_level``) as their names: clear, caution, warning, invalid.
+    A code outside 0–3 raises :class:`VrsError`."""
+    c = np.asarray(codes)
+    if c.size and (not np.issubdtype(c.dtype, np.integer) or c.min() < 0 or c.max() >= len(LEVELS)):
+        bad = c.ravel()[~np.isin(c.ravel(), np.arange(len(LEVELS)))][:1]
+        raise VrsError(f"level code {(bad[0] if bad.size else c.ravel()[0]).item()!r} is not one of 0 (clear), 1 (caution), 2 (warning), 3 (invalid)")
+    return np.asarray(LEVELS)[c.astype(np.intp)]

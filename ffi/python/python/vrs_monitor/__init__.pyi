@@ -1,14 +1,24 @@
-from typing import Any, Optional, Tuple
+import enum
+from typing import Any, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
 from ._native import BOUNDARY_NODES as BOUNDARY_NODES
 from ._native import CT_NODES as CT_NODES
+from ._native import CT_RANGE as CT_RANGE
+from ._native import INPUT_FIELDS as INPUT_FIELDS
 from ._native import LEVELS as LEVELS
+from ._native import OUTPUT_FIELDS as OUTPUT_FIELDS
+from ._native import THRUST_MEASURED as THRUST_MEASURED
+from ._native import THRUST_WEIGHT as THRUST_WEIGHT
 from ._native import GroundTables as GroundTables
 from ._native import Monitor as Monitor
+from ._native import Outputs as Outputs
 from ._native import VrsError as VrsError
+
+class InputFlags(enum.IntFlag): ...
+class Status(enum.IntFlag): ...
 
 ArrayLike = npt.ArrayLike
 
@@ -43,5 +53,7 @@ def replay(
     model: str = "rvm-calibrated",
     preset: Optional[str] = None,
     velocity_filter_s: Optional[float] = None,
+    envelope: Optional[dict[str, Tuple[float, float]]] = None,
+    tables: Union[GroundTables, str, None] = None,
 ) -> dict[str, Any]: ...
 def level_names(codes: ArrayLike) -> npt.NDArray[np.str_]: ...
