@@ -12,7 +12,7 @@
 //! time step and the [`Inputs`]; the [`Outputs`] carry the [`AlertLevel`] beside the
 //! [`Criteria`] it rests on and the [`InputFlags`] and [`Status`] flags. [`Tracking`] in the
 //! configuration chooses when the diagnostic inflow criteria advance: staggered over five
-//! samples (the update under 3 000 instructions on a Cortex-M4F) or every sample. C and C++
+//! samples (the budgeted update: TARGET.md) or every sample. C and C++
 //! firmware use the same monitor through `ffi/`.
 //!
 //! On the ground or a host, [`BoundaryTables::compute`] makes the tables from the

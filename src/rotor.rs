@@ -107,13 +107,31 @@ impl Rotor {
 
     /// Checks every field against its accepted range.
     pub fn validate(&self) -> Result<(), RotorError> {
-        range(RotorField::RadiusM, self.radius_m, 0.1, 30.0)?;
-        range(RotorField::Blades, f32::from(self.blades), 2.0, 12.0)?;
-        range(RotorField::Solidity, self.solidity, 0.01, 0.3)?;
-        range(RotorField::LiftSlopePerRad, self.lift_slope_per_rad, 2.0, 7.0)?;
-        range(RotorField::TwistRad, self.twist_rad, -0.5, 0.2)?;
-        range(RotorField::RotorSpeedRadS, self.rotor_speed_rad_s, 1.0, 500.0)
+        let values = [
+            self.radius_m,
+            f32::from(self.blades),
+            self.solidity,
+            self.lift_slope_per_rad,
+            self.twist_rad,
+            self.rotor_speed_rad_s,
+        ];
+        for ((field, lo, hi), v) in Rotor::RANGES.into_iter().zip(values) {
+            range(field, v, lo, hi)?;
+        }
+        Ok(())
     }
+
+    /// The accepted range of each field, inclusive, in [`RotorField`]'s order: radius 0.1–30 m,
+    /// blades 2–12, solidity 0.01–0.3, lift slope 2–7 /rad, twist −0.5–0.2 rad, rotor speed
+    /// 1–500 rad/s.
+    pub const RANGES: [(RotorField, f32, f32); 6] = [
+        (RotorField::RadiusM, 0.1, 30.0),
+        (RotorField::Blades, 2.0, 12.0),
+        (RotorField::Solidity, 0.01, 0.3),
+        (RotorField::LiftSlopePerRad, 2.0, 7.0),
+        (RotorField::TwistRad, -0.5, 0.2),
+        (RotorField::RotorSpeedRadS, 1.0, 500.0),
+    ];
 
     /// A = π R², m².
     pub fn disk_area_m2(&self) -> f32 {

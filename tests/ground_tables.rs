@@ -269,3 +269,27 @@ fn the_verdict_follows_the_weight() {
     let o = ground.update(0.02, &Inputs { thrust: Thrust::Weight { mass_kg: 9000.0, load_factor: 2.5 }, ..inputs });
     assert!(o.input_flags.contains(InputFlags::CT_OUTSIDE_TABLES));
 }
+
+/// Tables for another rotor are refused naming the first field that differs with both values,
+/// even one ulp of twist (a twist typed as degrees × π / 180 in another order of operations
+/// lands an ulp away); the tables' own rotor and constants are what `rotor()` and
+/// `constants()` give, and a configuration made of them is accepted.
+#[test]
+fn a_mismatched_rotor_is_named_with_both_values() {
+    let t = dauphin();
+    let twist = f32::from_bits(Rotor::DAUPHIN.twist_rad.to_bits() + 1); // one ulp more negative
+    let config = MonitorConfig { rotor: Rotor { twist_rad: twist, ..Rotor::DAUPHIN }, ..MonitorConfig::DAUPHIN };
+    let e = Monitor::new(config, t).map(|_| ()).unwrap_err();
+    assert_eq!(
+        e,
+        ConfigError::Tables(TablesError::RotorMismatch {
+            field: RotorField::TwistRad,
+            tables: Rotor::DAUPHIN.twist_rad,
+            config: twist
+        })
+    );
+    let text = e.to_string();
+    assert!(text.contains("twist_rad is -0.17802359 in the tables, -0.1780236 in the configuration"), "{text}");
+    let fixed = MonitorConfig { rotor: t.rotor(), constants: t.constants(), ..config };
+    assert!(Monitor::new(fixed, t).is_ok());
+}

@@ -10,7 +10,9 @@ use vrs_monitor::inflow::rvm::RingVortexModel;
 use vrs_monitor::inflow::{FlightPoint, RootChoice};
 use vrs_monitor::stability::boundary::BOUNDARY_NODES;
 use vrs_monitor::Status;
-use vrs_monitor::{BoundaryTables, ConfigError, Inputs, Monitor, MonitorConfig, OperatingRange, Rotor, Thrust, G};
+use vrs_monitor::{
+    AlertLevel, BoundaryTables, ConfigError, Inputs, Monitor, MonitorConfig, OperatingRange, Rotor, Thrust, G,
+};
 use vrs_tables_gen::reference::p13;
 
 mod reference_model;
@@ -115,13 +117,16 @@ where
 }
 
 /// Warning ⊆ Caution: at each C_T node of the tables and each node of its Caution table the
-/// Caution interval holds the Warning interval (exactly: the hull is built at those nodes),
-/// and at 41 × 9 points of the Warning region at the nominal C_T (between C_T nodes, where the
-/// tables are interpolated) the monitor's Caution criteria say inside. At least 16 of the
-/// random configurations must have a Warning region (else the property says little).
+/// Caution interval holds the Warning interval (exactly: the hull is built at those nodes);
+/// at 41 × 9 points of the Warning region at the nominal C_T (between C_T nodes, where the
+/// tables are interpolated) the Caution table alone holds the point or misses it by at most
+/// the tables' η budget (0.01), and the monitor's Caution criteria say inside with a descent
+/// margin of 0, an exit speed at least Warning's and a raw Warning. At least 16 of the random
+/// configurations must have a Warning region, and 1 000 points lie inside one (else the
+/// property says little).
 #[test]
 fn warning_lies_inside_caution() {
-    let with_region = AtomicUsize::new(0);
+    let (with_region, points, outside) = (AtomicUsize::new(0), AtomicUsize::new(0), AtomicUsize::new(0));
     let n = 160;
     let accepted = run(n, case(), |c| {
         let cfg = config(&c);
@@ -156,12 +161,24 @@ fn warning_lies_inside_caution() {
         if !w.empty {
             with_region.fetch_add(1, Relaxed);
         }
+        // Between the Caution table's nodes its interpolated interval may not hold the Warning
+        // interval exactly (the monitor then counts a Warning point as inside Caution too). The
+        // Caution table alone leaves a Warning point out by at most the tables' η budget (0.01):
+        // anything more would be a Caution region that does not nest, hidden by the monitor's
+        // rule. And the rule itself: a point inside Warning is inside Caution with a descent
+        // margin of exactly 0 and an exit speed at least Warning's.
+        let k = m.boundaries().caution;
         let vh = cfg.rotor.hover_induced_velocity_m_s(cfg.nominal_mass_kg * G, cfg.nominal_density_kg_m3);
         for i in 0..=40 {
             let mu = w.mu_bar_max * i as f32 / 40.0;
             let Some((e2, x2)) = w.interval(mu) else { continue };
             for j in 1..10 {
                 let eta = x2 + (e2 - x2) * j as f32 / 10.0;
+                if !k.contains(mu, eta) {
+                    let out = k.interval(mu).map_or(f32::INFINITY, |(e3, x3)| (eta - e3).max(x3 - eta).max(0.0));
+                    outside.fetch_add(1, Relaxed);
+                    prop_assert!(out <= 0.01, "mu_bar {mu}, eta {eta}: Warning {out} outside the Caution table");
+                }
                 let input = Inputs {
                     vx_m_s: mu * vh,
                     vz_m_s: eta * vh,
@@ -170,17 +187,29 @@ fn warning_lies_inside_caution() {
                     rotor_speed_rad_s: cfg.rotor.rotor_speed_rad_s,
                 };
                 let o = m.clone().update(0.02, &input);
-                prop_assert!(!o.criteria.warning.inside || o.criteria.caution.inside, "mu_bar {mu}, eta {eta}: {o:?}");
+                let (cw, cc) = (&o.criteria.warning, &o.criteria.caution);
+                if cw.inside {
+                    points.fetch_add(1, Relaxed);
+                    prop_assert!(cc.inside && cc.descent_margin_m_s == Some(0.0), "mu_bar {mu}, eta {eta}: {o:?}");
+                    if let (Some(a), Some(b)) = (cc.forward_speed_to_exit_m_s, cw.forward_speed_to_exit_m_s) {
+                        prop_assert!(a >= b, "mu_bar {mu}, eta {eta}: Caution exit {a} < Warning exit {b}");
+                    }
+                    prop_assert_eq!(o.raw_level, AlertLevel::Warning);
+                }
             }
         }
         Ok(true)
     });
-    let with_region = with_region.into_inner();
+    let (with_region, points, outside) = (with_region.into_inner(), points.into_inner(), outside.into_inner());
     report::report(
         "random_configs",
-        &format!("Warning inside Caution: {n} random configurations, {accepted} accepted, {with_region} with a Warning region"),
+        &format!(
+            "Warning inside Caution: {n} random configurations, {accepted} accepted, {with_region} with a Warning \
+             region; {points} Warning points, {outside} of them outside the Caution table alone (each within 0.01)"
+        ),
     );
     assert!(with_region >= 16, "only {with_region} of {n} configurations have a Warning region");
+    assert!(points >= 1000, "only {points} points inside a Warning region were tried");
 }
 
 /// Every ν the full solver returns unflagged solves (M3) by the f64 reference: |F_ref(ν)| ≤
@@ -232,4 +261,8 @@ fn unflagged_roots_solve_the_ring_equation() {
         &format!("(M3) residual vs f64 reference: {solves} solves, {not_unique} at non-unique points, {flagged} flagged not converged"),
     );
     assert!(not_unique > 0, "no non-unique point was reached: the Near path went untested");
+    // A solve flagged NOT_CONVERGED is not held to the residual; the flag is documented as not
+    // seen on the proven grid, so over random configurations it stays rare: at most 1 % of the
+    // solves (else the property would be held on a shrinking sample).
+    assert!(flagged * 100 <= solves, "{flagged} of {solves} solves flagged not converged (at most 1 %)");
 }

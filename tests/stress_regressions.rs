@@ -1,4 +1,5 @@
-//! Each defect an independent stress test reported, as a named test with its reproducer. The alert-logic rules the tests check are those of docs/monitor.md ("Alert rules")
+//! Regression tests, each a reproducer found by stress testing, named for the property it
+//! checks. The alert-logic rules the tests check are those of docs/monitor.md ("Alert rules")
 //! (per-threshold hysteresis, persistence as evidence counted from the first sample of the new
 //! state in whole microseconds, unusable samples transparent within the hold, holds bounded),
 //! on the raw levels the samples place: those tests use monitors without the velocity filter.
@@ -37,7 +38,7 @@ fn eta(e: f32) -> Inputs {
     vz(e * vh, 0.0)
 }
 
-/// Defect 1: raw Warning and raw Caution alternating every sample (the stress test's pair,
+/// raw Warning and raw Caution alternating every sample (a stress run's pair,
 /// −5.553 / −5.314 m/s, straddled the Warning entry of its calibration; here the pair is
 /// placed 0.12 m/s either side of the shipped calibration's Warning entry at V_x = 0, inside
 /// the Caution region) is "at least Caution" throughout: Caution must show after entry_s
@@ -63,7 +64,7 @@ fn alternating_warning_and_caution_escalates_to_caution() {
     assert_eq!(first_caution, Some(50));
 }
 
-/// Defect 2a: Caution shown, then constant Warning inputs with rotor speed NaN on every 25th
+/// Caution shown, then constant Warning inputs with rotor speed NaN on every 25th
 /// sample: the glitches neither restart nor freeze the Warning's persistence.
 #[test]
 fn glitches_do_not_block_escalation() {
@@ -88,7 +89,7 @@ fn glitches_do_not_block_escalation() {
     assert_eq!(first_warning, Some(50));
 }
 
-/// Defect 2b: Warning shown, then hover with a NaN every 25th sample: Clear after exit_s.
+/// Warning shown, then hover with a NaN every 25th sample: Clear after exit_s.
 #[test]
 fn glitches_do_not_block_deescalation() {
     let mut m = monitors::dauphin_unfiltered();
@@ -109,7 +110,7 @@ fn glitches_do_not_block_deescalation() {
     assert_eq!(first_clear, Some(100));
 }
 
-/// Defect 2c: hover, one Caution sample, one unusable sample, Caution: the single bad sample
+/// hover, one Caution sample, one unusable sample, Caution: the single bad sample
 /// must not end the pending time (Caution shows 1 s after the first Caution sample, not at once).
 #[test]
 fn one_unusable_sample_does_not_bypass_the_entry_time() {
@@ -129,7 +130,7 @@ fn one_unusable_sample_does_not_bypass_the_entry_time() {
     assert!(levels[..48].iter().all(|l| *l == AlertLevel::Clear));
 }
 
-/// Defect 3: a hold ends even when the unusable samples also carry an invalid dt.
+/// a hold ends even when the unusable samples also carry an invalid dt.
 #[test]
 fn a_hold_ends_when_dt_is_also_invalid() {
     let mut m = monitors::dauphin_unfiltered();
@@ -161,7 +162,7 @@ fn a_hold_ends_when_dt_is_also_invalid() {
     assert_eq!(m.level(), AlertLevel::Invalid);
 }
 
-/// Defect 3, the usable side: valid inputs with an invalid dt must not freeze a pending change
+/// The usable side: valid inputs with an invalid dt must not freeze a pending change
 /// either (a million `update(0.0, …)` would otherwise hide a Warning for ever): the sample
 /// carries the last valid dt and is flagged.
 #[test]
@@ -179,7 +180,7 @@ fn an_invalid_dt_carries_the_last_valid_one() {
     assert_eq!(first, Some(50));
 }
 
-/// Defect 4: persistence counts from the first sample of the new level. Entry 5 s, dt 3 s:
+/// persistence counts from the first sample of the new level. Entry 5 s, dt 3 s:
 /// shown at the third sample (6 s after the first), not the second (3 s); 50 × 0.1 s reaches
 /// 5 s exactly (the f32 sum falls 1 ulp short: time is counted in whole microseconds).
 #[test]
@@ -196,7 +197,7 @@ fn persistence_counts_from_the_first_sample_robustly_to_rounding() {
     assert_eq!(levels[50], AlertLevel::Warning, "5 s = 50 steps of 0.1 s after the first sample");
 }
 
-/// Defect 5: the stress test's configuration where the N = 2 interval is not inside the N = 3
+/// the stress test's configuration where the N = 2 interval is not inside the N = 3
 /// interval. Raw Warning at V_z = −0.785 m/s must come with Caution's region too.
 #[test]
 fn warning_is_inside_caution_for_the_reproducer() {
@@ -265,7 +266,7 @@ fn warning_is_inside_caution_for_the_reproducer() {
 }
 
 /// The calibrated constants the stress test ran with (before the shipped preset was made
-/// the one `host-sim calibrate` reproduces); the reproducers of defect 6 are defined with them.
+/// the one `host-sim calibrate` reproduces); the root-choice reproducers are defined with them.
 const STRESS_TEST_CONSTANTS: RvmConstants = RvmConstants {
     k_gamma: 0.21476,
     nu_peak: 2.49439,
@@ -277,7 +278,7 @@ const STRESS_TEST_CONSTANTS: RvmConstants = RvmConstants {
     in_plane_transport: 1.0,
 };
 
-/// Defect 6: `RootChoice::Near` at a point with three roots returned a non-root unflagged.
+/// `RootChoice::Near` at a point with three roots returned a non-root unflagged.
 /// The f64 reference's roots there are 1.9615, 2.7905 and 3.1441; the answer must be one of
 /// them within the table budget (3e-3, tests/rvm_reference.rs) or carry `NOT_CONVERGED`.
 #[test]
@@ -304,7 +305,7 @@ fn near_returns_a_root_or_says_it_did_not_converge() {
     assert!((f64::from(s.nu) - 2.7905).abs() < 3e-3, "{}", s.nu);
 }
 
-/// Defect 7: Leishman's polynomial is heave-unstable at hover (its slope at η = 0 is −1.125,
+/// Leishman's polynomial is heave-unstable at hover (its slope at η = 0 is −1.125,
 /// so 1 + ν_η < 0 for −0.05 < η < 0 at every μ̄): the monitor refuses it by name.
 #[test]
 fn a_model_unstable_at_hover_is_refused() {
@@ -314,7 +315,7 @@ fn a_model_unstable_at_hover_is_refused() {
     assert!(e.to_string().contains("hover"), "{e}");
 }
 
-/// Defect 7: a region still open at the table's end has no exit speed (None) and says so.
+/// a region still open at the table's end has no exit speed (None) and says so.
 #[test]
 fn an_open_region_reports_no_exit_speed() {
     // A table that does not close within the search (as Leishman's did: it ignores μ̄).
@@ -328,7 +329,7 @@ fn an_open_region_reports_no_exit_speed() {
     assert_eq!(t.position(1.0, 0.0).mu_bar_to_leave, Some(1.0));
 }
 
-/// Defect 8: V_z −0.0 then −1e-40 (a subnormal acceleration): no infinite time to Warning.
+/// V_z −0.0 then −1e-40 (a subnormal acceleration): no infinite time to Warning.
 #[test]
 fn time_to_warning_is_finite_or_none() {
     let mut m = dauphin();

@@ -54,6 +54,41 @@ fn model_md_reference_values() {
     }
 }
 
+/// The ring field against an independent closed form (not the generator's quadrature): on the
+/// ring's axis the disk mean is Maxwell's coaxial mutual inductance (tables/gen's `coaxial`,
+/// its elliptic integrals by the AGM). The generator's quadrature matches it to 1e-11 (its
+/// pieces' error target is 1e-13 each), the crate's table T1 within the interpolation budget
+/// (1e-3), over ζ from the table's smallest to 20 ring radii; far away both decay as the
+/// dipole's 1/(2 ζ³) (to 1 % at ζ = 20).
+#[test]
+fn the_coaxial_ring_field_is_maxwells_closed_form() {
+    use vrs_tables_gen::coaxial::{elliptic_agm, k_ring_coaxial};
+    // K(0) = E(0) = π/2; K and E at k = sin 45°: 1.854074677301372, 1.350643881047675 (DLMF 19.6,
+    // A&S table 17.1).
+    let (k0, e0) = elliptic_agm(0.0);
+    assert!((k0 - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && (e0 - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    let (k45, e45) = elliptic_agm(std::f64::consts::FRAC_1_SQRT_2);
+    assert!((k45 - 1.854_074_677_301_372).abs() < 1e-14 && (e45 - 1.350_643_881_047_675).abs() < 1e-14);
+    let zeta_min = f64::from(K_RING.b.min);
+    let (mut worst_gen, mut worst_table) = (0.0f64, 0.0f64);
+    for i in 0..=400 {
+        let zeta = zeta_min * (20.0 / zeta_min).powf(i as f64 / 400.0);
+        let exact = k_ring_coaxial(zeta);
+        worst_gen = worst_gen.max((k_ring_bare(0.0, zeta).value - exact).abs());
+        if zeta <= f64::from(K_RING.b.max) {
+            worst_table = worst_table.max((f64::from(K_RING.lookup(0.0, zeta as f32).value) - exact).abs());
+        }
+    }
+    assert!(worst_gen <= 1e-11, "the generator's quadrature is {worst_gen:.2e} off the closed form on the axis");
+    assert!(worst_table <= BUDGET, "T1 is {worst_table:.2e} off the closed form on the axis");
+    let dipole = 1.0 / (2.0 * 20.0f64.powi(3));
+    assert!((k_ring_coaxial(20.0) / dipole - 1.0).abs() < 0.01);
+    report::report(
+        "tables",
+        &format!("ring field on the axis vs Maxwell's closed form: quadrature {worst_gen:.1e}, T1 {worst_table:.1e} (budget 1e-3)"),
+    );
+}
+
 /// Deterministic pseudo-random points (xorshift), so the test needs no RNG crate.
 fn points(n: usize, seed: u64) -> impl Iterator<Item = (f64, f64)> {
     let mut s = seed;

@@ -116,9 +116,10 @@ static int contract_checks(VrsMonitor *monitor, const VrsConfig *config) {
         strcmp(error.field, "tracking") != 0) {
         return fail("an unknown tracking value was not refused by name");
     }
-    /* Tables for another rotor: the newcomer's twist, one ulp off the tables' -0.17453292. */
+    /* Tables for another rotor: a twist one ulp off the tables' (as degrees x pi / 180 typed in
+     * another order of operations gives). */
     wrong = *config;
-    wrong.rotor.twist_rad = -10.0f * 3.14159265358979f / 180.0f;
+    wrong.rotor.twist_rad = nextafterf(config->rotor.twist_rad, -1.0f);
     if (init(&scratch, &wrong, &VRS_BOUNDARY_TABLES, &error) != VRS_INIT_TABLES_ROTOR_MISMATCH ||
         strcmp(error.field, "twist_rad") != 0 || error.value != wrong.rotor.twist_rad ||
         error.min != config->rotor.twist_rad || error.max != config->rotor.twist_rad) {

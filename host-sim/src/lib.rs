@@ -19,4 +19,4 @@ pub use science::{
     bemt_boundary, boundary_cmd, calibrate, closure_study, curve, dauphin, inflow, kring, noise_study, power, profile,
     replay, report, scatter, sensitivity, simulate, validate,
 };
-pub use tooling::{c_abi, callgrind, grid_dump, target_bench};
+pub use tooling::{c_abi, callgrind, grid_dump, target_bench, test_report};

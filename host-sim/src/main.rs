@@ -3,7 +3,7 @@
 
 use host_sim::{
     bemt_boundary, boundary_cmd, c_abi, calibrate, callgrind, closure_study, curve, dauphin, grid_dump, inflow, kring,
-    noise_study, power, profile, replay, report, scatter, sensitivity, simulate, target_bench, validate,
+    noise_study, power, profile, replay, report, scatter, sensitivity, simulate, target_bench, test_report, validate,
 };
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
@@ -15,7 +15,8 @@ use std::process::ExitCode;
     version,
     about = "Ring-vortex-model harness for the vrs-monitor crate",
     after_help = "Exit status: 0 success; 1 an error (the message on stderr names the file, line or flag); \
-                  2 bad command-line arguments; replay and dauphin --points: 3 some rows were rejected (listed on stderr)."
+                  2 bad command-line arguments; replay and dauphin --points: 3 some rows were rejected or (replay) samples \
+                  unusable (listed on stderr)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -38,6 +39,7 @@ enum Command {
     Callgrind(callgrind::Args),
     /// ν, boundaries and margins as JSON, or their largest change against another build's dump.
     GridDump(grid_dump::Args),
+    TestReport(test_report::Args),
     /// Build the C ABI, compile ffi/tests/replay.c, replay the canned profile, compare with Rust.
     CReplay(c_abi::ReplayArgs),
     /// The callgrind workload (internal).
@@ -126,6 +128,7 @@ fn main() -> ExitCode {
         Command::Callgrind(a) => callgrind::run(&a),
         Command::BenchLoop(a) => callgrind::bench_loop(&a),
         Command::GridDump(a) => grid_dump::run(&a),
+        Command::TestReport(a) => test_report::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

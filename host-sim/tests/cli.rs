@@ -279,9 +279,9 @@ fn replay_reports_bad_rows_and_keeps_good_ones() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// The stress test's defect 1 through the CLI: V_z held at −5.5 and −6.3 m/s alternately every 0.5 s
+/// Alternating raw Caution and Warning through the CLI: V_z held at −5.5 and −6.3 m/s alternately every 0.5 s
 /// at V_x = 2.74 m/s (raw Caution and Warning, never Clear) for 55 s: Caution must show 1 s
-/// after the first row (main showed Clear throughout), and Warning never persisted 1 s. The
+/// after the first row , and Warning never persisted 1 s. The
 /// alert rules on the raw levels the rows place: without the velocity filter
 /// (`--velocity-filter-s 0`), which would average the alternation.
 #[test]
@@ -319,9 +319,9 @@ fn replay_alternating_caution_and_warning_shows_caution() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// `profile constant-vx --vx-over-vh 0.23 --ramp-m-s2 3`: main showed
-/// Clear from 6.05 to 7.95 s while the raw level was Caution then Warning, skipping Caution.
-/// Now each level shows 1 s after its own first raw sample, Caution before Warning.
+/// `profile constant-vx --vx-over-vh 0.23 --ramp-m-s2 3`, a ramp fast enough that the raw
+/// level passes Caution on its way to Warning: each level shows 1 s after its own first raw
+/// sample, Caution before Warning (never Clear in between).
 #[test]
 fn fast_ramp_shows_caution_then_warning_after_their_entry_times() {
     let dir = std::env::temp_dir().join(format!("host-sim-ramp-{}", std::process::id()));
@@ -596,7 +596,7 @@ fn calibrate_to_the_blade_element_model() {
 
 /// negative numbers take a space (`--ct -0.006`); a value
 /// outside a flag's range, NaN or infinite is refused with the flag and its range named (exit
-/// 2, no panic); main panicked inside the f64 reference or printed NaN.
+/// 2, no panic), never passed on to the f64 reference or printed as NaN.
 #[test]
 fn numeric_flags_are_range_checked_and_take_negative_numbers() {
     let v = json(&["inflow", "--eta", "-1.5", "--mu-bar", "0.1", "--ct", "0.006", "--json"]);
@@ -632,7 +632,7 @@ fn numeric_flags_are_range_checked_and_take_negative_numbers() {
     }
 }
 
-/// a closed pipe ends the program quietly (main panicked in `println!`).
+/// a closed pipe ends the program quietly (no panic in `println!`).
 #[test]
 fn a_closed_pipe_ends_quietly() {
     use std::io::Read;
@@ -650,9 +650,8 @@ fn a_closed_pipe_ends_quietly() {
     assert!(err.is_empty(), "stderr after a closed pipe: {err}");
 }
 
-/// `replay same.csv -o same.csv` refuses and keeps the input (main emptied
-/// it); a missing input leaves no output file (main left an empty one); an existing output is
-/// replaced only by a finished run.
+/// `replay same.csv -o same.csv` refuses and keeps the input; a missing input leaves no output
+/// file (not even an empty one); an existing output is replaced only by a finished run.
 #[test]
 fn replay_never_destroys_data() {
     let dir = std::env::temp_dir().join(format!("host-sim-nodestroy-{}", std::process::id()));
@@ -813,9 +812,9 @@ fn a_real_clock_jump_starts_a_new_segment() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// unusable data is listed and skipped, and a file with no usable row is an
-/// error (main scored 0 points with exit 0, wrote a preset fitted to 0 points, and gave RMS NaN
-/// for every model from one λ1 = NaN row).
+/// unusable data is listed and skipped, and a file with no usable row is an error (not 0 points
+/// scored with exit 0, a preset fitted to 0 points, or an RMS of NaN for every model from one
+/// λ1 = NaN row).
 #[test]
 fn unusable_data_is_rejected_and_an_empty_file_is_an_error() {
     let dir = std::env::temp_dir().join(format!("host-sim-baddata-{}", std::process::id()));
@@ -855,8 +854,8 @@ fn unusable_data_is_rejected_and_an_empty_file_is_an_error() {
 }
 
 /// every length has a stated bound: a profile beyond 10 M rows and a custom
-/// simulation beyond 3 600 s are refused with the limit named (main was killed at 24 GB, or ran
-/// past 100 s growing to 1.7 GB); a long profile streams (checked by its row count here, its
+/// simulation beyond 3 600 s are refused with the limit named (unbounded, they would exhaust
+/// memory); a long profile streams (checked by its row count here, its
 /// memory by the README's command).
 #[test]
 fn lengths_are_bounded_with_a_clear_error() {
@@ -1403,5 +1402,32 @@ fn points_typed_with_descent_positive_get_a_hint() {
     std::fs::write(&f, "vx_over_vh,vz_over_vh,observed\n0,-0.9,vrs\n0,0.2,no_vrs\n").unwrap();
     let v = json(&["dauphin", "--points", f.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json"]);
     assert!(v["points"]["hints"].as_array().unwrap().is_empty());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// What a newcomer reads agrees with what the tools do: the README's command line for a
+/// Cortex-M4F C program has the flags the C firmware image is built with; `boundary --help`
+/// states the C_T range `--ct-range` accepts (the model's), and a value outside it is refused
+/// with exit status 2; the replay summary reads as one sentence.
+#[test]
+fn documented_commands_and_ranges_are_the_tools() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+    let line = host_sim::target_bench::C_TARGET_FLAGS.join(" ");
+    assert!(readme.contains(&format!("arm-none-eabi-gcc {line}")), "README lacks `arm-none-eabi-gcc {line}`");
+    let help = host_sim(&["boundary", "--help"]).1;
+    let (lo, hi) = (vrs_monitor::support::limits::CT_MIN, vrs_monitor::support::limits::CT_MAX);
+    assert!(help.contains(&format!("within {lo} to {hi}")), "boundary --help: {help}");
+    let dir = scratch("ct-range");
+    let out = dir.join("t.rs");
+    let (code, _, err) = host_sim_io(
+        &["boundary", "--emit", "rust", "--ct-range", &format!("{},0.01", lo * 0.9), "--out", out.to_str().unwrap()],
+        b"",
+    );
+    assert_eq!(code, Some(2), "{err}");
+    let f = dir.join("in.csv");
+    std::fs::write(&f, "time_s,vx_m_s,vz_m_s\n0,0,0\n0.1,0,-1\n").unwrap();
+    let (_, stdout, _) = host_sim_io(&["replay", f.to_str().unwrap()], b"");
+    assert!(stdout.contains("s of it with a caution or warning shown,"), "{stdout}");
+    assert!(!stdout.contains("  caution"), "{stdout}");
     std::fs::remove_dir_all(&dir).ok();
 }

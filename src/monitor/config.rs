@@ -26,7 +26,7 @@ pub struct MonitorConfig {
     /// N = 2 region, Caution inside N = 3. The boundary tables must be generated for them.
     pub constants: RvmConstants,
     /// When the inflow criteria are advanced ([`Tracking`]: staggered over five samples, the
-    /// update under 3 000 instructions, or every sample).
+    /// budgeted update, or every sample).
     pub tracking: Tracking,
     /// Nominal mass, kg (0.1 ..= 1e5): sets the boundary's C_T, and Z_w when only thrust is
     /// measured.

@@ -55,7 +55,7 @@ pub const STATE_BUDGET_BYTES: usize = 512;
 /// the inflow tracker, a reference to the tables (`'t`: in firmware a `static` in flash) with
 /// the blend in use, and the filter and hysteresis state: at most [`STATE_BUDGET_BYTES`], no
 /// heap. [`MonitorConfig::tracking`] chooses when the inflow criteria advance
-/// ([`Tracking::Staggered`], the update under 3 000 instructions on a Cortex-M4F, or
+/// ([`Tracking::Staggered`], the budgeted update on a Cortex-M4F, or
 /// [`Tracking::EverySample`]); the verdict is the same either way.
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]

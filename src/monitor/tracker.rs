@@ -19,13 +19,14 @@ use crate::Status;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Tracking {
-    /// The tracking cycle spread over five samples (one k_ring lookup each): the update under
-    /// 3 000 instructions on a Cortex-M4F. The criteria are those of the last completed step,
-    /// at a point up to nine samples old (0.18 s at 50 Hz), and settle five times slower than
-    /// [`Tracking::EverySample`]'s (both flagged [`Status::TRACKING`] until settled).
+    /// The tracking cycle spread over five samples (one k_ring lookup each): the budgeted
+    /// update on a Cortex-M4F (host-sim/figures/TARGET.md). The criteria are those of the last
+    /// completed step, at a point up to nine samples old (0.18 s at 50 Hz), and settle five
+    /// times slower than [`Tracking::EverySample`]'s (both flagged [`Status::TRACKING`] until
+    /// settled).
     Staggered,
-    /// The whole cycle at every sample, at this sample's point: about twice the instructions
-    /// (docs/timing-and-memory.md), the criteria this sample's.
+    /// The whole cycle at every sample, at this sample's point (its instructions:
+    /// host-sim/figures/TARGET.md), the criteria this sample's.
     EverySample,
 }
 

@@ -600,7 +600,7 @@ impl Instance {
         if self.phase != Phase::Stepping {
             return self.fail(ERROR, "fmi2DoStep: not after fmi2ExitInitializationMode");
         }
-        if !time.is_finite() || !(step.is_finite() && step >= 0.0) || self.last_time.is_some_and(|p| time <= p) {
+        if !(time.is_finite() && step.is_finite() && step >= 0.0) || self.last_time.is_some_and(|p| time <= p) {
             let after = self.last_time.map_or(String::new(), |p| format!(" (the previous step at t = {p})"));
             return self.fail(
                 ERROR,

@@ -234,7 +234,7 @@ fn envelope_of(rotor: &RotorPreset, e: &Bound<'_, PyDict>) -> PyResult<Operating
             Some(v) => {
                 let (lo, hi): (f32, f32) =
                     v.extract().map_err(|_| err(format!("envelope[{k:?}]: a pair (lowest, highest) is needed")))?;
-                if !(lo <= hi) {
+                if lo.partial_cmp(&hi).is_none_or(|o| o.is_gt()) {
                     return Err(err(format!("envelope[{k:?}] = ({lo}, {hi}): the lowest must not exceed the highest")));
                 }
                 Ok(Some((lo, hi)))

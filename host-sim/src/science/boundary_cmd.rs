@@ -33,8 +33,8 @@ pub struct Args {
     /// constants) as a constant for firmware, in this language, to --out.
     #[arg(long, value_enum)]
     pub emit: Option<Emit>,
-    /// C_T range of the emitted tables, LO,HI (within 0.0001 to 0.05, the model's range; default: the C_T range
-    /// of the operating envelope, see --mass-kg ...).
+    /// C_T range of the emitted tables, LO,HI (within 0.0001 to 0.05, the model's range;
+    /// default: the C_T range of the operating envelope, see --mass-kg ...).
     #[arg(long, value_parser = crate::flags::pair_in_range(vrs_monitor::support::limits::CT_MIN, vrs_monitor::support::limits::CT_MAX, false),
           conflicts_with_all = ["mass_kg", "density_kg_m3", "load_factor", "rotor_speed_fraction"])]
     pub ct_range: Option<(f32, f32)>,

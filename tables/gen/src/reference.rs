@@ -142,9 +142,15 @@ pub fn ring_spacing(ct: f64, blades: usize, factor: f64) -> f64 {
 /// Quadrature error target of the reference's k_ring (far below the crate's 1e-3 budget).
 const K_RING_TOLERANCE: f64 = 1e-11;
 
-/// k_ring(x, z) with core δ, by quadrature.
+/// k_ring(x, z) with core δ: for a coaxial ring (x = 0, every ring in axial flight) Maxwell's
+/// closed form ([`crate::coaxial`], independent of the tables' quadrature), else by quadrature.
 pub fn k_ring(x: f64, z: f64, core: f64) -> f64 {
-    crate::disk_mean::k_ring_bare_tol(x, (z * z + core * core).sqrt(), K_RING_TOLERANCE).value
+    let zeta = (z * z + core * core).sqrt();
+    if x == 0.0 {
+        crate::coaxial::k_ring_coaxial(zeta)
+    } else {
+        crate::disk_mean::k_ring_bare_tol(x, zeta, K_RING_TOLERANCE).value
+    }
 }
 
 /// Result of the reference RVM at one point.
