@@ -481,27 +481,9 @@ impl VrsInitError {
         VrsInitError::new("", f32::NAN, f32::NAN, f32::NAN)
     }
 
-    /// "tables word N".
+    /// The malformed word: field "tables word", its index in `value` (0 to the last word).
     fn word(word: u16) -> VrsInitError {
-        let mut e = VrsInitError::new("tables word ", f32::from(word), 0.0, (VRS_TABLE_WORDS - 1) as f32);
-        let mut digits = [0u8; 5];
-        let mut n = word;
-        let mut len = 0;
-        loop {
-            if let Some(d) = digits.get_mut(len) {
-                *d = b'0' + (n % 10) as u8;
-            }
-            n /= 10;
-            len += 1;
-            if n == 0 || len >= digits.len() {
-                break;
-            }
-        }
-        let at = "tables word ".len();
-        for (k, slot) in e.field.iter_mut().skip(at).take(len).enumerate() {
-            *slot = digits.get(len - 1 - k).copied().unwrap_or(b'?') as c_char;
-        }
-        e
+        VrsInitError::new("tables word", f32::from(word), 0.0, (VRS_TABLE_WORDS - 1) as f32)
     }
 }
 
@@ -870,12 +852,12 @@ pub unsafe extern "C" fn vrs_monitor_update(
     inputs: *const VrsInputs,
 ) -> VrsOutputs {
     if usable(monitor.cast_const()).is_err() {
-        return not_initialised();
+        return NOT_INITIALISED;
     }
     // SAFETY: non-null and aligned; its bytes written by the caller's guarantee; read through
     // the raw pointer as a u64 (any bits are a value).
     if unsafe { (&raw const (*monitor).mark).read() } != MARK {
-        return not_initialised();
+        return NOT_INITIALISED;
     }
     let i = if usable(inputs).is_ok() {
         // SAFETY: non-null and aligned; VrsInputs has only f32 and u32 fields.
@@ -890,33 +872,33 @@ pub unsafe extern "C" fn vrs_monitor_update(
     outputs(&mon.update(dt_s, &self::inputs(&i)))
 }
 
+/// The criteria of an update that could not run.
+const NO_CRITERION: VrsCriterion = VrsCriterion {
+    nu: f32::NAN,
+    eta_plus_nu: f32::NAN,
+    one_plus_nu_eta: f32::NAN,
+    z_w_per_s: f32::NAN,
+    descent_margin_m_s: f32::NAN,
+    forward_speed_to_exit_m_s: f32::NAN,
+    status: VRS_STATUS_INPUTS_UNUSABLE,
+    inside: 0,
+};
+
 /// The outputs of an update that could not run: no monitor in the storage.
-fn not_initialised() -> VrsOutputs {
-    let invalid = VrsCriterion {
-        nu: f32::NAN,
-        eta_plus_nu: f32::NAN,
-        one_plus_nu_eta: f32::NAN,
-        z_w_per_s: f32::NAN,
-        descent_margin_m_s: f32::NAN,
-        forward_speed_to_exit_m_s: f32::NAN,
-        status: Status::INPUTS_UNUSABLE.bits(),
-        inside: 0,
-    };
-    VrsOutputs {
-        level: VRS_LEVEL_INVALID,
-        raw_level: VRS_LEVEL_INVALID,
-        input_flags: VRS_INPUT_MONITOR_NOT_INITIALISED,
-        eta: f32::NAN,
-        mu_bar: f32::NAN,
-        v_h_m_s: f32::NAN,
-        ct: f32::NAN,
-        vz_rate_m_s2: f32::NAN,
-        time_to_warning_s: f32::NAN,
-        warning: invalid,
-        caution: invalid,
-        johnson_2005_inside: 0,
-    }
-}
+const NOT_INITIALISED: VrsOutputs = VrsOutputs {
+    level: VRS_LEVEL_INVALID,
+    raw_level: VRS_LEVEL_INVALID,
+    input_flags: VRS_INPUT_MONITOR_NOT_INITIALISED,
+    eta: f32::NAN,
+    mu_bar: f32::NAN,
+    v_h_m_s: f32::NAN,
+    ct: f32::NAN,
+    vz_rate_m_s2: f32::NAN,
+    time_to_warning_s: f32::NAN,
+    warning: NO_CRITERION,
+    caution: NO_CRITERION,
+    johnson_2005_inside: 0,
+};
 
 #[cfg(not(test))]
 #[panic_handler]

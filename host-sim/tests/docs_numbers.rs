@@ -1,8 +1,12 @@
 //! Numbers in the docs cannot drift: every number of README.md and docs/*.md prose (code blocks
 //! and inline code aside: they are compiled, run or quoted commands) is one of
 //! - a figure of a generated file the page links — FIGURES.md (`host-sim report`), TARGET.md
-//!   (`host-sim target-bench --figures`), CALLGRIND.md (`host-sim callgrind --figures`), CI
-//!   rewrites each and fails on a change — found in that file as written;
+//!   (`host-sim target-bench --figures`), CALLGRIND.md (`host-sim callgrind --figures`),
+//!   TESTS.md (`host-sim test-report`, the tests' report lines), CI rewrites each and fails on a
+//!   change; CLOSURE.md (`host-sim closure-study --figures`, too slow for CI, its command in its
+//!   header) — found in that file as written, or rounded when four significant digits are
+//!   written; or a value of the data `report` writes beside FIGURES.md, in a file the page
+//!   names;
 //! - a constant of the code (a range, a default, a budget, a published model constant, a node
 //!   count), read here from the code itself, so a change there fails here;
 //! - a small count (0 to 12), an equation or section number, a year, a version, or part of a
@@ -325,7 +329,7 @@ fn cited_tests(page: &str) -> Vec<PathBuf> {
 
 #[test]
 fn every_number_in_the_docs_is_generated_or_checked() {
-    let generated = ["FIGURES.md", "TARGET.md", "CALLGRIND.md", "TESTS.md"];
+    let generated = ["FIGURES.md", "TARGET.md", "CALLGRIND.md", "TESTS.md", "CLOSURE.md"];
     let figures: Vec<(&str, Vec<Token>)> = generated
         .iter()
         .map(|g| {
@@ -412,4 +416,18 @@ fn every_number_in_the_docs_is_generated_or_checked() {
         unexplained.len(),
         unexplained.join("\n")
     );
+}
+
+/// The reader finds what a page writes: thousands grouped by spaces, exponents, ranges, and not
+/// the digits of names, equation labels, versions or inline code.
+#[test]
+fn the_reader_finds_every_number_of_the_prose() {
+    let lines = prose("worst 2 892 instructions, 1.86e-3 at η −1.5; (P13), M7, I3F13, v1.95, `--rate-hz 1000` and 0.3–1.5 kg/m³");
+    let got: Vec<String> = lines.iter().flat_map(|l| numbers(l, 1)).map(|t| t.text).collect();
+    assert_eq!(got, ["2 892", "1.86e-3", "1.5", "0.3", "1.5"]);
+    let t = &numbers("0.390", 1)[0];
+    assert!(matches(t, 0.39036) && !matches(t, 0.3906));
+    let fenced = prose("a\n```\n12345\n```\nb 0.1234 <!-- 999 --> [x](y 777)");
+    let got: Vec<String> = fenced.iter().flat_map(|l| numbers(l, 1)).map(|t| t.text).collect();
+    assert_eq!(got, ["0.1234"]);
 }

@@ -143,7 +143,7 @@ pub enum TablesError {
         word: u16,
     },
     /// The tables are for another rotor: the first field that differs, its value in the
-    /// tables and in the configuration (compared exactly: one ulp is another rotor; take the
+    /// tables and in the configuration (compared bit for bit: one ulp is another rotor; take the
     /// rotor from the tables with [`BoundaryTables::rotor`]).
     RotorMismatch {
         /// The field.
@@ -197,13 +197,13 @@ impl core::fmt::Display for TablesError {
             TablesError::RotorMismatch { field, tables, config } => write!(
                 f,
                 "boundary tables: generated for another rotor: {} is {tables:?} in the tables, {config:?} in the \
-                 configuration (compared exactly)",
+                 configuration (compared bit for bit)",
                 field.name()
             ),
             TablesError::ModelMismatch { field, tables, config } => write!(
                 f,
                 "boundary tables: generated for other model constants: {} is {tables:?} in the tables, {config:?} in \
-                 the configuration (compared exactly)",
+                 the configuration (compared bit for bit)",
                 field.name()
             ),
             TablesError::CtRange { lo, hi, need_lo, need_hi } => write!(
@@ -248,6 +248,32 @@ fn node_codes(w: u32) -> (Eta, Eta) {
 fn node_etas(w: u32) -> (f32, f32) {
     let (e, x) = node_codes(w);
     (eta_of(e), eta_of(x))
+}
+
+/// The rotor's words (layout: the module docs).
+fn rotor_words(r: &Rotor) -> [u32; ROTOR_WORDS] {
+    [
+        bits(r.radius_m),
+        u32::from(r.blades),
+        bits(r.solidity),
+        bits(r.lift_slope_per_rad),
+        bits(r.twist_rad),
+        bits(r.rotor_speed_rad_s),
+    ]
+}
+
+/// The constants' words (layout: the module docs).
+fn constants_words(c: &RvmConstants) -> [u32; CONSTANTS_WORDS] {
+    [
+        bits(c.k_gamma),
+        bits(c.nu_peak),
+        bits(c.eta_peak),
+        bits(c.core_radius),
+        bits(c.spacing_factor),
+        bits(c.axial_strength),
+        bits(c.in_plane_age_offset),
+        bits(c.in_plane_transport),
+    ]
 }
 
 /// Johnson 2005's zero-damping region (MODEL.md §7; [`zero_damping_points`], its published
@@ -360,24 +386,8 @@ impl BoundaryTables {
         let c = &constants;
         let mut t = BoundaryTables {
             header: [TABLES_MAGIC, TABLES_LAYOUT_VERSION, CT_NODES as u32, BOUNDARY_NODES as u32],
-            rotor: [
-                bits(r.radius_m),
-                u32::from(r.blades),
-                bits(r.solidity),
-                bits(r.lift_slope_per_rad),
-                bits(r.twist_rad),
-                bits(r.rotor_speed_rad_s),
-            ],
-            constants: [
-                bits(c.k_gamma),
-                bits(c.nu_peak),
-                bits(c.eta_peak),
-                bits(c.core_radius),
-                bits(c.spacing_factor),
-                bits(c.axial_strength),
-                bits(c.in_plane_age_offset),
-                bits(c.in_plane_transport),
-            ],
+            rotor: rotor_words(r),
+            constants: constants_words(c),
             ct: [0; CT_NODES],
             regions: [[[0; REGION_WORDS]; CT_NODES]; 2],
             johnson_2005: region_words(&johnson_2005_region()),
@@ -441,14 +451,7 @@ impl BoundaryTables {
 
     /// Every word in layout order (the module docs).
     fn each_word(&self) -> impl Iterator<Item = &u32> {
-        self.header
-            .iter()
-            .chain(self.rotor.iter())
-            .chain(self.constants.iter())
-            .chain(self.ct.iter())
-            .chain(self.regions.iter().flatten().flatten())
-            .chain(self.johnson_2005.iter())
-            .chain(core::iter::once(&self.crc32))
+        self.sections().into_iter().flatten().chain(core::iter::once(&self.crc32))
     }
 
     /// Every word in layout order (the module docs): what `host-sim boundary --emit` writes
@@ -461,27 +464,29 @@ impl BoundaryTables {
         out
     }
 
-    /// Word `i` of the layout (0 past the end). Fixed cost: a few comparisons.
+    /// The words before the CRC, as the layout's sections in order.
+    fn sections(&self) -> [&[u32]; 6] {
+        [
+            &self.header,
+            &self.rotor,
+            &self.constants,
+            &self.ct,
+            self.regions.as_flattened().as_flattened(),
+            &self.johnson_2005,
+        ]
+    }
+
+    /// Word `i` of the layout (the CRC for `i` ≥ the words before it). Fixed cost: at most
+    /// six sections passed.
     fn word(&self, i: usize) -> u32 {
-        let at = |a: &[u32], from: usize| a.get(i.wrapping_sub(from)).copied().unwrap_or(0);
-        if i < ROTOR_AT {
-            at(&self.header, 0)
-        } else if i < CONSTANTS_AT {
-            at(&self.rotor, ROTOR_AT)
-        } else if i < CT_AT {
-            at(&self.constants, CONSTANTS_AT)
-        } else if i < REGIONS_AT {
-            at(&self.ct, CT_AT)
-        } else if i < JOHNSON_AT {
-            let r = i - REGIONS_AT;
-            let (t, k) = (r / (CT_NODES * REGION_WORDS), r % (CT_NODES * REGION_WORDS) / REGION_WORDS);
-            let table = &self.regions[t.min(1)][k.min(CT_NODES - 1)];
-            at(table, REGIONS_AT + t * CT_NODES * REGION_WORDS + k * REGION_WORDS)
-        } else if i < CRC_AT {
-            at(&self.johnson_2005, JOHNSON_AT)
-        } else {
-            self.crc32
+        let mut i = i;
+        for s in self.sections() {
+            match s.get(i) {
+                Some(w) => return *w,
+                None => i -= s.len(),
+            }
         }
+        self.crc32
     }
 
     /// One step of the tables' re-verification while the monitor runs: the next word into the
@@ -489,6 +494,7 @@ impl BoundaryTables {
     /// CRC-32 (then a new pass). A pass takes [`TABLE_WORDS`] steps; a corruption is found at
     /// the end of the first pass that reads the corrupted word, at most 2 × [`TABLE_WORDS`] − 1
     /// steps after it happened. Returns true once a pass has failed (latched). Fixed cost.
+    #[inline(never)]
     pub(crate) fn reverify_step(&self, v: &mut Reverification) -> bool {
         let i = usize::from(v.next);
         if i < CRC_AT {
@@ -504,8 +510,10 @@ impl BoundaryTables {
     /// CRC-32 (IEEE) of the little-endian bytes of every word but the last.
     pub fn checksum(&self) -> u32 {
         let mut crc = Crc32::new();
-        for w in self.each_word().take(CRC_AT) {
-            crc.update(&w.to_le_bytes());
+        for s in self.sections() {
+            for w in s {
+                crc.update_word(*w);
+            }
         }
         crc.finish()
     }
@@ -554,6 +562,7 @@ impl BoundaryTables {
     /// with no other bit, its μ̄ and η finite and inside the boundary search's ranges, entry
     /// above exit at every node, an empty region all zeros); then that they are for `rotor`
     /// and `constants` and cover C_T ∈ [`ct_lo`, `ct_hi`]. Only checked tables are decoded.
+    #[inline(never)]
     pub fn check(
         &self,
         rotor: &Rotor,
@@ -561,31 +570,35 @@ impl BoundaryTables {
         (ct_lo, ct_hi): (f32, f32),
     ) -> Result<(), TablesError> {
         self.check_words()?;
-        let (t, c) = (self.rotor(), rotor);
-        let rotor_fields = [
-            (RotorField::RadiusM, t.radius_m, c.radius_m),
-            (RotorField::Blades, f32::from(t.blades), f32::from(c.blades)),
-            (RotorField::Solidity, t.solidity, c.solidity),
-            (RotorField::LiftSlopePerRad, t.lift_slope_per_rad, c.lift_slope_per_rad),
-            (RotorField::TwistRad, t.twist_rad, c.twist_rad),
-            (RotorField::RotorSpeedRadS, t.rotor_speed_rad_s, c.rotor_speed_rad_s),
-        ];
-        if let Some(&(field, tables, config)) = rotor_fields.iter().find(|(_, a, b)| a != b) {
-            return Err(TablesError::RotorMismatch { field, tables, config });
+        // Compared word for word (bit for bit): the first field that differs is named.
+        let cw = rotor_words(rotor);
+        if let Some(i) = (0..ROTOR_WORDS).find(|&i| self.rotor.get(i) != cw.get(i)) {
+            // Word 1 (the blades) is an integer, the others f32 bits.
+            let value = |w: u32| if i == 1 { w as f32 } else { float(w) };
+            return Err(TablesError::RotorMismatch {
+                field: Rotor::RANGES.get(i).map_or(RotorField::RadiusM, |r| r.0),
+                tables: self.rotor.get(i).map_or(f32::NAN, |&w| value(w)),
+                config: cw.get(i).map_or(f32::NAN, |&w| value(w)),
+            });
         }
-        let (t, c) = (self.constants(), constants);
-        let constant_fields = [
-            (ParamField::KGamma, t.k_gamma, c.k_gamma),
-            (ParamField::NuPeak, t.nu_peak, c.nu_peak),
-            (ParamField::EtaPeak, t.eta_peak, c.eta_peak),
-            (ParamField::CoreRadius, t.core_radius, c.core_radius),
-            (ParamField::SpacingFactor, t.spacing_factor, c.spacing_factor),
-            (ParamField::AxialStrength, t.axial_strength, c.axial_strength),
-            (ParamField::InPlaneAgeOffset, t.in_plane_age_offset, c.in_plane_age_offset),
-            (ParamField::InPlaneTransport, t.in_plane_transport, c.in_plane_transport),
-        ];
-        if let Some(&(field, tables, config)) = constant_fields.iter().find(|(_, a, b)| a != b) {
-            return Err(TablesError::ModelMismatch { field, tables, config });
+        let (tw, cw) = (self.constants, constants_words(constants));
+        if let Some(i) = (0..CONSTANTS_WORDS).find(|&i| tw.get(i) != cw.get(i)) {
+            const FIELDS: [ParamField; CONSTANTS_WORDS] = [
+                ParamField::KGamma,
+                ParamField::NuPeak,
+                ParamField::EtaPeak,
+                ParamField::CoreRadius,
+                ParamField::SpacingFactor,
+                ParamField::AxialStrength,
+                ParamField::InPlaneAgeOffset,
+                ParamField::InPlaneTransport,
+            ];
+            let at = |w: &[u32; CONSTANTS_WORDS]| w.get(i).map_or(f32::NAN, |&b| float(b));
+            return Err(TablesError::ModelMismatch {
+                field: FIELDS.get(i).copied().unwrap_or(ParamField::KGamma),
+                tables: at(&tw),
+                config: at(&cw),
+            });
         }
         let (lo, hi) = (float(self.ct[0]), float(self.ct[CT_NODES - 1]));
         if lo > ct_lo || hi < ct_hi {

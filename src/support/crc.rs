@@ -50,7 +50,9 @@ impl Crc32 {
     }
 
     /// Adds one word as its four little-endian bytes (the same digest as `update` of
-    /// `w.to_le_bytes()`: the reflected CRC takes the low byte first).
+    /// `w.to_le_bytes()`: the reflected CRC takes the low byte first). Out of line: one copy
+    /// for the start-up check and the per-update re-verification.
+    #[inline(never)]
     pub fn update_word(&mut self, w: u32) {
         let mut c = self.0 ^ w;
         for _ in 0..8 {
