@@ -308,7 +308,8 @@
 #define VRS_INIT_TABLES_CORRUPTED 8
 
 /**
- * Init: a table word outside its field's range (the error names the word).
+ * Init: a table word outside its field's range (the error: field `tables word`, the word's index in
+ * `value`, the layout's first and last index in `min` and `max`).
  */
 #define VRS_INIT_TABLES_MALFORMED 9
 

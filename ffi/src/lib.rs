@@ -213,7 +213,8 @@ pub const VRS_INIT_TABLES_MAGIC: u32 = 6;
 pub const VRS_INIT_TABLES_LAYOUT: u32 = 7;
 /// Init: the tables' CRC-32 does not match their contents (corrupted).
 pub const VRS_INIT_TABLES_CORRUPTED: u32 = 8;
-/// Init: a table word outside its field's range (the error names the word).
+/// Init: a table word outside its field's range (the error: field `tables word`, the word's index in
+/// `value`, the layout's first and last index in `min` and `max`).
 pub const VRS_INIT_TABLES_MALFORMED: u32 = 9;
 /// Init: the tables are for another rotor; the error names the first field that differs,
 /// its value in the configuration (`value`) and in the tables (`min` = `max`). Take the
