@@ -422,7 +422,9 @@ fn every_number_in_the_docs_is_generated_or_checked() {
 /// the digits of names, equation labels, versions or inline code.
 #[test]
 fn the_reader_finds_every_number_of_the_prose() {
-    let lines = prose("worst 2 892 instructions, 1.86e-3 at η −1.5; (P13), M7, I3F13, v1.95, `--rate-hz 1000` and 0.3–1.5 kg/m³");
+    let lines = prose(
+        "worst 2 892 instructions, 1.86e-3 at η −1.5; (P13), M7, I3F13, v1.95, `--rate-hz 1000` and 0.3–1.5 kg/m³",
+    );
     let got: Vec<String> = lines.iter().flat_map(|l| numbers(l, 1)).map(|t| t.text).collect();
     assert_eq!(got, ["2 892", "1.86e-3", "1.5", "0.3", "1.5"]);
     let t = &numbers("0.390", 1)[0];

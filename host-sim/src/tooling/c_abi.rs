@@ -407,7 +407,7 @@ pub fn replay_cmd(a: &ReplayArgs) -> Result<u8, String> {
     let found: Option<u64> =
         text.lines().find_map(|l| l.strip_prefix("corrupted ")).and_then(|l| l.split(" after ").nth(1)?.parse().ok());
     let bound = 2 * vrs_monitor::TABLE_WORDS as u64;
-    if !found.is_some_and(|n| n <= bound) {
+    if found.is_none_or(|n| n > bound) {
         println!("c-replay: storage: a corruption after init was not flagged within {bound} updates");
         failed = true;
     }
