@@ -1431,3 +1431,81 @@ fn documented_commands_and_ranges_are_the_tools() {
     assert!(!stdout.contains("  caution"), "{stdout}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The AH-1S as JSBSim defines it (host-sim/data/jsbsim: its FGRotor file and the aircraft's
+/// mass and rotor installation) is a rotor wherever one is accepted: the rotor file (whose
+/// aircraft JSBSim's layout finds), the aircraft file and a rotor TOML naming either give the
+/// same rotor; the nominal C_T is the closed form of the mapping; `boundary --emit` writes
+/// tables that `replay --tables` then flies; what cannot be mapped is named by its element.
+#[test]
+fn jsbsim_rotor_and_aircraft_files_are_rotors() {
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/data/jsbsim/ah1s");
+    let rotor_xml = format!("{data}/Engines/ah1s_rotor.xml");
+    let aircraft_xml = format!("{data}/ah1s.xml");
+    let v = json(&["boundary", "--rotor", &rotor_xml, "--json"]);
+    assert_eq!(v["rotor"], "ah1s");
+    // C_T = W / (ρ π R² (Ω R)²): 8500 lb empty weight (tanks empty), ISA sea level, R = 22 ft,
+    // Ω = 324 rpm; the monitor's f32 against this f64 within 1e-5 relative (f32 rounding of
+    // the inputs and of five operations, a few 1e-7 each).
+    let (r, omega) = (22.0 * 0.3048, 324.0 * std::f64::consts::PI / 30.0);
+    let ct = 8500.0 * 0.453_592_37 * 9.806_65 / (1.225 * std::f64::consts::PI * r * r * (omega * r).powi(2));
+    let got = v["ct"].as_f64().unwrap();
+    assert!((got / ct - 1.0).abs() <= 1e-5, "C_T {got} against the closed form {ct}");
+    let points =
+        |v: &Value| [v["ct"].clone(), v["boundaries"][0]["points"].clone(), v["boundaries"][1]["points"].clone()];
+    assert_eq!(points(&json(&["boundary", "--rotor", &aircraft_xml, "--json"])), points(&v));
+    let dir = std::env::temp_dir().join(format!("host-sim-jsbsim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // The mass given separately: C_T scales with it.
+    let toml = dir.join("ah1s-light.toml");
+    std::fs::write(&toml, format!("jsbsim = \"{rotor_xml}\"\nmass_kg = 3000\n")).unwrap();
+    let light = json(&["boundary", "--rotor", toml.to_str().unwrap(), "--json"]);
+    let expect = ct * 3000.0 / (8500.0 * 0.453_592_37);
+    assert!((light["ct"].as_f64().unwrap() / expect - 1.0).abs() <= 1e-5, "{light}");
+    // Tables for it, and a replay that uses them.
+    let tables = dir.join("ah1s_tables.rs");
+    let (ok, _, err) = host_sim(&[
+        "boundary",
+        "--rotor",
+        &rotor_xml,
+        "--emit",
+        "rust",
+        "--name",
+        "AH1S_TABLES",
+        "--out",
+        tables.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let text = std::fs::read_to_string(&tables).unwrap();
+    assert!(text.contains("// rotor: ah1s"), "{}", &text[..400]);
+    let p = dir.join("p.csv");
+    let (ok, _, err) =
+        host_sim(&["profile", "constant-vx", "--rotor", &rotor_xml, "--vx-over-vh", "0", "-o", p.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let with_tables =
+        json(&["replay", p.to_str().unwrap(), "--rotor", &rotor_xml, "--tables", tables.to_str().unwrap(), "--json"]);
+    let computed = json(&["replay", p.to_str().unwrap(), "--rotor", &rotor_xml, "--json"]);
+    assert_eq!(with_tables["rows_rejected"], 0);
+    assert!(with_tables["first_warning_s"].as_f64().unwrap() > with_tables["first_caution_s"].as_f64().unwrap());
+    assert_eq!(with_tables["first_warning_s"], computed["first_warning_s"], "the emitted tables are the computed ones");
+    // What cannot be mapped, named by its element (and line).
+    let original = std::fs::read_to_string(&rotor_xml).unwrap();
+    for (edit, expect) in [
+        (original.replace("</chord>", "</chrd>"), "expected 'chord' tag, not 'chrd'"),
+        (original.replace("<chord unit=\"FT\"> 2.25 </chord>", ""), "<rotor>: no <chord> element"),
+        (original.replace("2.25", "2.2x5"), "<rotor><chord>: \"2.2x5\" is not a finite number"),
+        (original.replace("<twist>", "<twist unit=\"GRAD\">"), "<rotor><twist>: unit \"GRAD\" is not one of RAD, DEG"),
+        (original.replace("324.0", "32400.0"), "<rotor><nominalrpm>: nominalrpm (as rad/s): rotor_speed_rad_s"),
+    ] {
+        let bad = dir.join("bad.xml");
+        std::fs::write(&bad, edit).unwrap();
+        let (ok, _, err) = host_sim(&["boundary", "--rotor", bad.to_str().unwrap()]);
+        assert!(!ok && err.contains(expect), "{expect}: {err}");
+    }
+    // A rotor file alone (no aircraft in JSBSim's layout) has no mass: said, with the ways out.
+    let alone = dir.join("ah1s_rotor.xml");
+    std::fs::write(&alone, &original).unwrap();
+    let (ok, _, err) = host_sim(&["boundary", "--rotor", alone.to_str().unwrap()]);
+    assert!(!ok && err.contains("has no mass") && err.contains("mass_kg"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

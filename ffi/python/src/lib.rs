@@ -173,7 +173,8 @@ fn region<'py>(py: Python<'py>, t: &RegionTable) -> PyResult<Bound<'py, PyDict>>
     Ok(d)
 }
 
-/// A rotor preset (`dauphin`, `castles-gray` or a rotor TOML file) as a dict.
+/// A rotor preset (`dauphin`, `castles-gray`, a rotor TOML file, or a JSBSim FGRotor or
+/// aircraft file) as a dict.
 #[pyfunction]
 fn rotor<'py>(py: Python<'py>, spec: &str) -> PyResult<Bound<'py, PyDict>> {
     let r = presets::rotor(spec).map_err(err)?;
@@ -193,6 +194,34 @@ fn rotor_dict<'py>(py: Python<'py>, r: &RotorPreset) -> PyResult<Bound<'py, PyDi
     d.set_item("density_kg_m3", r.density_kg_m3)?;
     d.set_item("ct", r.ct())?;
     d.set_item("v_h_m_s", r.v_h_m_s())?;
+    Ok(d)
+}
+
+/// The rotor's in-plane and axial airspeed `(vx_m_s, vz_m_s)` from the earth-frame velocity
+/// and wind (NED, m/s) and the body-to-NED attitude quaternion `[w, x, y, z]`: the firmware's
+/// own frame conversion (`vrs_monitor::frames::rotor_airspeed`, f32; the rotor axis is the
+/// body z axis).
+#[pyfunction]
+fn rotor_airspeed(velocity_ned_m_s: [f32; 3], wind_ned_m_s: [f32; 3], q_body_to_ned: [f32; 4]) -> (f32, f32) {
+    let a = vrs_monitor::frames::rotor_airspeed(velocity_ned_m_s, wind_ned_m_s, q_body_to_ned);
+    (a.vx_m_s, a.vz_m_s)
+}
+
+/// A JSBSim aircraft file (`<fdm_config>`) as the monitor reads it: name, mass_kg (empty
+/// weight, point masses, tank contents), rotor (the main rotor's mapping, a dict as `rotor`
+/// gives), rotor_file, hub_m and cg_m (the hub's and the empty CG's locations, structural
+/// frame: x aft, y right, z up, m).
+#[pyfunction]
+fn jsbsim_aircraft<'py>(py: Python<'py>, path: &str) -> PyResult<Bound<'py, PyDict>> {
+    let a = vrs_ground::jsbsim::read_aircraft(std::path::Path::new(path)).map_err(err)?;
+    let r = presets::jsbsim_rotor(&a.path, None, None).map_err(err)?;
+    let d = PyDict::new(py);
+    d.set_item("name", &a.name)?;
+    d.set_item("mass_kg", a.mass_kg)?;
+    d.set_item("rotor", rotor_dict(py, &r)?)?;
+    d.set_item("rotor_file", a.main_rotor.path.display().to_string())?;
+    d.set_item("hub_m", a.hub_m.to_vec())?;
+    d.set_item("cg_m", a.cg_m.to_vec())?;
     Ok(d)
 }
 
@@ -719,6 +748,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(inflow, m)?)?;
     m.add_function(wrap_pyfunction!(heave_stability_at, m)?)?;
     m.add_function(wrap_pyfunction!(rotor, m)?)?;
+    m.add_function(wrap_pyfunction!(rotor_airspeed, m)?)?;
+    m.add_function(wrap_pyfunction!(jsbsim_aircraft, m)?)?;
     m.add_function(wrap_pyfunction!(preset, m)?)?;
     m.add_function(wrap_pyfunction!(replay, m)?)?;
     m.add_class::<GroundTables>()?;

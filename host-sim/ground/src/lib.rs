@@ -18,6 +18,7 @@
 //!
 //! It depends on vrs-monitor, serde, toml and crc only: no CLI, plotting or CSV crate.
 
+pub mod jsbsim;
 pub mod model_spec;
 pub mod monitors;
 pub mod names;

@@ -80,7 +80,55 @@ struct RotorFile {
     density_kg_m3: f32,
 }
 
-/// `dauphin`, `castles-gray`, or a TOML file.
+/// A rotor file (TOML) that names a JSBSim definition, with the nominal condition given
+/// separately (each overrides what the JSBSim files give).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JsbsimRotorFile {
+    name: Option<String>,
+    /// An FGRotor or aircraft file, relative to this file.
+    jsbsim: String,
+    mass_kg: Option<f32>,
+    density_kg_m3: Option<f32>,
+}
+
+/// ISA sea-level density, kg/m³: the nominal density of a JSBSim rotor unless given.
+pub const ISA_SEA_LEVEL_DENSITY_KG_M3: f32 = 1.225;
+
+/// A JSBSim FGRotor or aircraft file as a rotor preset (the mapping of [`crate::jsbsim`]): the
+/// mass from the aircraft (the file itself, or the aircraft JSBSim's layout shows using the
+/// rotor) unless `mass_kg` is given, the density ISA sea level unless given.
+pub fn jsbsim_rotor(path: &Path, mass_kg: Option<f32>, density_kg_m3: Option<f32>) -> Result<RotorPreset, String> {
+    let d = crate::jsbsim::read_definition(path)?;
+    let mass_kg = match (mass_kg, d.aircraft()) {
+        (Some(m), _) => m,
+        (None, Some(a)) => a.mass_kg as f32,
+        (None, None) => {
+            return Err(format!(
+                "JSBSim rotor {}: a rotor file has no mass, and no aircraft file of JSBSim's layout \
+                 (AIRCRAFT/Engines/{}.xml named by a thruster of AIRCRAFT/*.xml) uses it: give the aircraft file \
+                 instead, or a rotor TOML file with jsbsim = \"{}\" and mass_kg",
+                path.display(),
+                path.file_stem().map(|s| s.to_string_lossy()).unwrap_or_default(),
+                path.display()
+            ))
+        }
+    };
+    let name = d.aircraft().map(|a| a.name.clone()).unwrap_or_else(|| d.rotor().name.clone());
+    Ok(RotorPreset {
+        name,
+        rotor: d.rotor().rotor,
+        mass_kg,
+        density_kg_m3: density_kg_m3.unwrap_or(ISA_SEA_LEVEL_DENSITY_KG_M3),
+    })
+}
+
+fn is_xml(spec: &str) -> bool {
+    Path::new(spec).extension().is_some_and(|x| x.eq_ignore_ascii_case("xml"))
+}
+
+/// `dauphin`, `castles-gray`, a rotor TOML file, or a JSBSim FGRotor or aircraft file (`.xml`,
+/// [`jsbsim_rotor`]).
 pub fn rotor(spec: &str) -> Result<RotorPreset, String> {
     let p = match spec {
         // MODEL.md §8: 3500 kg, sea level; Ω = 36.65 rad/s (350 rpm) is an assumption.
@@ -94,9 +142,21 @@ pub fn rotor(spec: &str) -> Result<RotorPreset, String> {
             let thrust = 0.004 * 1.225 * r.disk_area_m2() * tip * tip;
             RotorPreset { name: "castles-gray".into(), rotor: r, mass_kg: thrust / G, density_kg_m3: 1.225 }
         }
+        path if is_xml(path) => jsbsim_rotor(Path::new(path), None, None)?,
         path => {
             let text = std::fs::read_to_string(path)
                 .map_err(|e| format!("cannot read rotor file {path}: {e} (or use dauphin, castles-gray)"))?;
+            let table: toml::Table = toml::from_str(&text).map_err(|e| format!("rotor file {path}: {e}"))?;
+            if table.contains_key("jsbsim") {
+                let f: JsbsimRotorFile = toml::from_str(&text).map_err(|e| format!("rotor file {path}: {e}"))?;
+                let xml = Path::new(path).parent().unwrap_or(Path::new(".")).join(&f.jsbsim);
+                let mut p =
+                    jsbsim_rotor(&xml, f.mass_kg, f.density_kg_m3).map_err(|e| format!("rotor file {path}: {e}"))?;
+                if let Some(n) = f.name {
+                    p.name = n;
+                }
+                return checked(p);
+            }
             let f: RotorFile = toml::from_str(&text).map_err(|e| format!("rotor file {path}: {e}"))?;
             let name = f.name.unwrap_or_else(|| {
                 Path::new(path).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
@@ -116,6 +176,11 @@ pub fn rotor(spec: &str) -> Result<RotorPreset, String> {
             }
         }
     };
+    checked(p)
+}
+
+/// `p` with its rotor, mass and density validated.
+fn checked(p: RotorPreset) -> Result<RotorPreset, String> {
     p.rotor.validate().map_err(|e| format!("rotor {}: {e}", p.name))?;
     for (field, v, lo, hi) in [("mass_kg", p.mass_kg, 0.01, 1.0e5), ("density_kg_m3", p.density_kg_m3, 0.3, 1.5)] {
         if !(v.is_finite() && v >= lo && v <= hi) {

@@ -13,7 +13,7 @@ use vrs_monitor::stability::boundary::{RegionTable, BOUNDARY_NODES};
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
-    /// Rotor: dauphin, castles-gray, or a rotor TOML file.
+    /// Rotor: dauphin, castles-gray, a rotor TOML file, or a JSBSim FGRotor or aircraft file (.xml).
     #[arg(long, default_value = "dauphin")]
     pub rotor: String,
     /// Model constants: paper, calibrated, or a preset TOML file.

@@ -25,7 +25,7 @@ pub const CD0: f32 = 0.01;
 
 #[derive(ClapArgs, Debug)]
 pub struct Args {
-    /// Rotor: castles-gray (with the torque data), dauphin, or a rotor TOML file.
+    /// Rotor: castles-gray (with the torque data), dauphin, a rotor TOML file, or a JSBSim FGRotor or aircraft file (.xml).
     #[arg(long, default_value = "castles-gray")]
     pub rotor: String,
     /// Models, comma-separated, or `all`.

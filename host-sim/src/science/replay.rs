@@ -27,7 +27,7 @@ use vrs_monitor::schema::{Value, OUTPUTS};
 pub struct Args {
     /// Input CSV (see below for the columns; `-`: standard input).
     pub file: PathBuf,
-    /// Rotor: dauphin, castles-gray, or a rotor TOML file.
+    /// Rotor: dauphin, castles-gray, a rotor TOML file, or a JSBSim FGRotor or aircraft file (.xml).
     #[arg(long, default_value = "dauphin")]
     pub rotor: String,
     /// Inflow model: mt, augmented, rvm (= rvm-calibrated), rvm-paper, rvm-calibrated, rvm:FILE.toml, johnson2005, leishman, young, johnson1980 (leishman is refused: heave-unstable at hover).

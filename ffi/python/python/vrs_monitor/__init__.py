@@ -18,7 +18,12 @@ and host-sim replay's columns), its flags :class:`InputFlags` and :class:`Status
 - :func:`replay` and :class:`Monitor`: the monitor over a recorded descent (the replay's rules:
   every sample to the monitor, the unusable ones listed; rows whose time does not follow
   rejected), or one sample at a time; with an operating envelope or the firmware's own tables.
-- :func:`rotor` and :func:`preset`: rotor and model presets, built in or from TOML files.
+- :func:`rotor` and :func:`preset`: rotor and model presets, built in or from TOML files; a
+  rotor also from a JSBSim FGRotor or aircraft file (:func:`jsbsim_aircraft`).
+- :func:`rotor_airspeed`: the firmware's frame conversion (NED velocity, wind, attitude
+  quaternion to the rotor's V_x, V_z).
+- :mod:`vrs_monitor.jsbsim`: the monitor in JSBSim's loop (the AH-1S), with a VRS envelope
+  protection (needs ``pip install jsbsim``).
 
 Bad input raises :class:`VrsError` (a ``ValueError``) naming the field and its accepted range.
 """
@@ -42,6 +47,8 @@ from ._native import (
     GroundTables,
     Monitor,
     VrsError,
+    jsbsim_aircraft,
+    rotor_airspeed,
 )
 
 #: The monitor's input flags (the crate's ``InputFlags``, the C header's ``VRS_INPUT_`` bits):
@@ -70,7 +77,9 @@ __all__ = [
     "level_names",
     "preset",
     "replay",
+    "jsbsim_aircraft",
     "rotor",
+    "rotor_airspeed",
 ]
 
 
@@ -134,8 +143,9 @@ def heave_stability(eta, mu_bar=0.0, ct=None, *, rotor="dauphin", density_kg_m3=
 
 
 def rotor(spec="dauphin"):
-    """A rotor preset: ``"dauphin"``, ``"castles-gray"`` or a rotor TOML file (host-sim's
-    format). A dict: radius_m, blades, solidity, lift_slope_per_rad, twist_rad,
+    """A rotor preset: ``"dauphin"``, ``"castles-gray"``, a rotor TOML file (host-sim's
+    format) or a JSBSim FGRotor or aircraft file (``.xml``, mapped as docs/jsbsim.md states). A
+    dict: radius_m, blades, solidity, lift_slope_per_rad, twist_rad,
     rotor_speed_rad_s, mass_kg and density_kg_m3 (the nominal condition), ct and v_h_m_s."""
     return _native.rotor(str(spec))
 

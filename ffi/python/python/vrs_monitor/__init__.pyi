@@ -16,6 +16,8 @@ from ._native import GroundTables as GroundTables
 from ._native import Monitor as Monitor
 from ._native import Outputs as Outputs
 from ._native import VrsError as VrsError
+from ._native import jsbsim_aircraft as jsbsim_aircraft
+from ._native import rotor_airspeed as rotor_airspeed
 
 class InputFlags(enum.IntFlag): ...
 class Status(enum.IntFlag): ...

@@ -1,6 +1,6 @@
 """Type stubs of the compiled module (see the package's docstrings for the meaning)."""
 
-from typing import Any, Optional, Tuple, TypedDict, Union
+from typing import Any, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -61,6 +61,10 @@ def heave_stability_at(
     rings: int,
 ) -> dict[str, np.ndarray]: ...
 def rotor(spec: str) -> dict[str, Any]: ...
+def rotor_airspeed(
+    velocity_ned_m_s: Sequence[float], wind_ned_m_s: Sequence[float], q_body_to_ned: Sequence[float]
+) -> Tuple[float, float]: ...
+def jsbsim_aircraft(path: str) -> dict[str, Any]: ...
 def preset(spec: str) -> dict[str, Any]: ...
 def replay(
     time_s: npt.NDArray[np.float64],
