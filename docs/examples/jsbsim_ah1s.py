@@ -27,6 +27,12 @@ from vrs_monitor import jsbsim as vj
 RATES_M_S = (4.0, 6.0, 8.0, 10.0)
 SPEEDS_M_S = (0.0, 5.0, 10.0)
 DESCENT_S = 45.0
+#: The approach: start speed m/s, descent rate m/s, deceleration time s, level-off end s.
+APPROACH = (20.0, 6.0, 30.0, 36.0)
+#: The recovery: descent rate m/s, hold after Warning s, buffer above the exit speed m/s.
+RECOVERY = (8.0, 2.0, 1.0)
+#: The protection, with its defaults.
+PROTECTION = vj.EnvelopeProtection()
 
 
 def scenarios():
@@ -34,8 +40,8 @@ def scenarios():
     for speed in SPEEDS_M_S:
         for rate in RATES_M_S:
             yield f"descent {rate:g} m/s at {speed:g} m/s", vj.steady_descent(rate, speed), DESCENT_S, speed, True
-    yield "steep approach to hover", vj.steep_approach(20.0, 6.0, 30.0, 36.0), 60.0, 20.0, True
-    yield "entry and recovery by forward speed", vj.entry_and_recovery(8.0), 50.0, 0.0, False
+    yield "steep approach to hover", vj.steep_approach(*APPROACH), 60.0, APPROACH[0], True
+    yield "entry and recovery by forward speed", vj.entry_and_recovery(*RECOVERY), 50.0, 0.0, False
 
 
 def outline(region):
@@ -68,7 +74,7 @@ def main():
     for name, profile, duration, speed, protect in scenarios():
         pair = [flight.fly(name, profile, duration, start_speed_m_s=speed)]
         if protect:
-            pair.append(flight.fly(name, profile, duration, start_speed_m_s=speed, protection=vj.EnvelopeProtection()))
+            pair.append(flight.fly(name, profile, duration, start_speed_m_s=speed, protection=PROTECTION))
         for log, kind in zip(pair, ("unprotected", "protected")):
             slug = name.replace(" ", "_").replace("/", "").replace(".", "p")
             log.write_csv(os.path.join(logs_dir, f"{slug}_{kind}.csv"))
@@ -130,6 +136,20 @@ def main():
         f"(JSBSim {jsbsim.__version__}; do not edit: CI runs the command and checks this page). Read",
         "with docs/jsbsim.md. Times in s from the scenario's start (after 10 s of settling),",
         "speeds in m/s, heights and distances in m.",
+        "",
+        "## Scenarios and settings",
+        "",
+        f"JSBSim frames of {vj.FRAME_DT_S * 1000:.3f} ms ({1 / vj.FRAME_DT_S:.0f} Hz), the monitor every frame; "
+        f"10 s of settling at the start speed before each scenario.",
+        "",
+        f"- Steady descents: rates {', '.join(f'{r:g}' for r in RATES_M_S)} m/s (ramped at 0.5 m/s2) at ground speeds "
+        f"{', '.join(f'{v:g}' for v in SPEEDS_M_S)} m/s, {DESCENT_S:g} s each.",
+        f"- Steep approach to hover: from {APPROACH[0]:g} m/s to hover in {APPROACH[2]:g} s, descending at "
+        f"{APPROACH[1]:g} m/s, levelled off by {APPROACH[3]:g} s.",
+        f"- Entry and recovery: a vertical descent at {RECOVERY[0]:g} m/s; {RECOVERY[1]:g} s after Warning shows, the "
+        f"ground speed that leaves the Caution region plus {RECOVERY[2]:g} m/s.",
+        f"- Protection: `EnvelopeProtection()`, buffer {PROTECTION.buffer_m_s:g} m/s, lead {PROTECTION.lead_s:g} s, "
+        f"exit buffer {PROTECTION.exit_buffer_m_s:g} m/s.",
         "",
         "## The rotor, as the monitor maps JSBSim's files",
         "",

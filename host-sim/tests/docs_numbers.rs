@@ -2,8 +2,8 @@
 //! and inline code aside: they are compiled, run or quoted commands) is one of
 //! - a figure of a generated file the page links — FIGURES.md (`host-sim report`), TARGET.md
 //!   (`host-sim target-bench --figures`), CALLGRIND.md (`host-sim callgrind --figures`),
-//!   TESTS.md (`host-sim test-report`, the tests' report lines), CI rewrites each and fails on a
-//!   change; CLOSURE.md (`host-sim closure-study --figures`, too slow for CI, its command in its
+//!   TESTS.md (`host-sim test-report`, the tests' report lines), docs/jsbsim/JSBSIM.md
+//!   (docs/examples/jsbsim_ah1s.py), CI rewrites each and fails on a change; CLOSURE.md (`host-sim closure-study --figures`, too slow for CI, its command in its
 //!   header) — found in that file as written, or rounded when four significant digits are
 //!   written; or a value of the data `report` writes beside FIGURES.md, in a file the page
 //!   names;
@@ -329,11 +329,13 @@ fn cited_tests(page: &str) -> Vec<PathBuf> {
 
 #[test]
 fn every_number_in_the_docs_is_generated_or_checked() {
-    let generated = ["FIGURES.md", "TARGET.md", "CALLGRIND.md", "TESTS.md", "CLOSURE.md"];
+    let generated = ["FIGURES.md", "TARGET.md", "CALLGRIND.md", "TESTS.md", "CLOSURE.md", "JSBSIM.md"];
     let figures: Vec<(&str, Vec<Token>)> = generated
         .iter()
         .map(|g| {
-            let text = std::fs::read_to_string(repo().join("host-sim/figures").join(g)).unwrap();
+            // JSBSIM.md is docs/jsbsim's (docs/examples/jsbsim_ah1s.py, rerun by CI).
+            let dir = if *g == "JSBSIM.md" { "docs/jsbsim" } else { "host-sim/figures" };
+            let text = std::fs::read_to_string(repo().join(dir).join(g)).unwrap();
             let toks = text.lines().enumerate().flat_map(|(n, l)| numbers(&l.replace('|', " | "), n)).collect();
             (*g, toks)
         })
