@@ -42,16 +42,6 @@ def flights():
     return unprotected, protected
 
 
-@pytest.fixture(scope="session")
-def host_sim():
-    candidates = [os.environ.get("HOST_SIM")] if os.environ.get("HOST_SIM") else []
-    candidates += [REPO / "target/debug/host-sim", REPO / "target/release/host-sim"]
-    for c in candidates:
-        if c and pathlib.Path(c).is_file():
-            return str(c)
-    pytest.fail("no host-sim binary: build it (cargo build -p host-sim) or set HOST_SIM")
-
-
 def test_the_jsbsim_files_map_as_the_repository_fixture():
     """The installed JSBSim's AH-1S maps to the rotor host-sim's tests use (their fixture,
     host-sim/data/jsbsim, copies the elements the monitor reads): equal field by field."""

@@ -8,7 +8,6 @@ target/debug/host-sim (what `cargo test --workspace` builds) or target/release/h
 import csv
 import json
 import math
-import os
 import pathlib
 import re
 import subprocess
@@ -19,16 +18,6 @@ import pytest
 import vrs_monitor as vm
 
 REPO = pathlib.Path(__file__).resolve().parents[3]
-
-
-@pytest.fixture(scope="session")
-def host_sim():
-    candidates = [os.environ.get("HOST_SIM")] if os.environ.get("HOST_SIM") else []
-    candidates += [REPO / "target/debug/host-sim", REPO / "target/release/host-sim"]
-    for c in candidates:
-        if c and pathlib.Path(c).is_file():
-            return str(c)
-    pytest.fail("no host-sim binary: build it (cargo build -p host-sim) or set HOST_SIM")
 
 
 def run(host_sim, *args):

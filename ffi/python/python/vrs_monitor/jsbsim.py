@@ -31,7 +31,7 @@ from typing import Callable, Dict, List, Optional, Tuple
 
 import numpy as np
 
-from . import OUTPUT_FIELDS, THRUST_MEASURED, Monitor, _native
+from . import OUTPUT_FIELDS, Monitor, _native
 
 #: Metres per foot.
 M_PER_FT = 0.3048
@@ -39,7 +39,7 @@ M_PER_FT = 0.3048
 N_PER_LBF = 4.4482216152605
 #: kg/m³ per slug/ft³.
 KG_M3_PER_SLUG_FT3 = 14.593902937206364 / M_PER_FT**3
-#: JSBSim's frame time step, s (the rate its AH-1S scripts fly at or above).
+#: JSBSim's frame time step, s (120 Hz; JSBSim's own AH-1S test script flies at 133 Hz).
 FRAME_DT_S = 1.0 / 120.0
 
 #: The monitor's inputs as logged (host-sim replay's columns, the schema's names).
@@ -434,6 +434,14 @@ class Flight:
         """Flies ``profile`` (time since the scenario's start and the monitor's last outputs →
         :class:`Command`) for ``duration_s`` after ``settle_s`` of settling at the start speed,
         from ``height_m``; every frame logged (time_s from the start of settling)."""
+        for field, value, lo, hi in [
+            ("duration_s", duration_s, FRAME_DT_S, 3600.0),
+            ("height_m", height_m, 50.0, 5000.0),
+            ("start_speed_m_s", start_speed_m_s, 0.0, 60.0),
+            ("settle_s", settle_s, 0.0, 600.0),
+        ]:
+            if not (isinstance(value, (int, float)) and lo <= value <= hi):
+                raise ValueError(f"{field} = {value!r} is outside the accepted range [{lo}, {hi}]")
         self._spin_up()
         self._place(height_m, start_speed_m_s)
         f = self.fdm
