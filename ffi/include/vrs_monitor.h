@@ -78,7 +78,7 @@
 /**
  * Most instructions of one `vrs_monitor_init` (budgets.toml's `init_insns_max`).
  */
-#define VRS_INIT_INSTRUCTIONS_BUDGET 120000
+#define VRS_INIT_INSTRUCTIONS_BUDGET 42000
 
 /**
  * Most stack one `vrs_monitor_init` uses, bytes (budgets.toml's `init_stack_bytes`): size the

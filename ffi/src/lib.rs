@@ -57,7 +57,7 @@ pub const VRS_UPDATE_INSTRUCTIONS_BUDGET: u32 = 3000;
 /// Most stack one `vrs_monitor_update` uses, bytes (budgets.toml's `stack_bytes`).
 pub const VRS_UPDATE_STACK_BUDGET_BYTES: u32 = 800;
 /// Most instructions of one `vrs_monitor_init` (budgets.toml's `init_insns_max`).
-pub const VRS_INIT_INSTRUCTIONS_BUDGET: u32 = 120_000;
+pub const VRS_INIT_INSTRUCTIONS_BUDGET: u32 = 42_000;
 /// Most stack one `vrs_monitor_init` uses, bytes (budgets.toml's `init_stack_bytes`): size the
 /// calling task's stack for this, not for the update's.
 pub const VRS_INIT_STACK_BUDGET_BYTES: u32 = 3600;

@@ -44,6 +44,24 @@ const K_BOUND_MARGIN: f32 = 0.01;
 /// Safety factor on the node maximum of |∂k/∂ζ| in the uniqueness test.
 const SLOPE_BOUND_FACTOR: f32 = 1.25;
 
+/// Rows (b-nodes) of the k_ring table.
+const FB_ROWS: usize = K_RING.b.nodes;
+
+/// The largest |∂k/∂ζ| code of each row of the k_ring table over its columns, computed by the
+/// compiler from the generated table.
+const FB_ROW_MAX: [u16; FB_ROWS] = {
+    let mut m = [0u16; FB_ROWS];
+    let mut k = 0;
+    while k < K_RING.fb.len() {
+        let v = K_RING.fb[k].unsigned_abs();
+        if v > m[k % FB_ROWS] {
+            m[k % FB_ROWS] = v;
+        }
+        k += 1;
+    }
+    m
+};
+
 /// (M9) δ = p (ν0(η, 0) − ν0(η, μ̄)), the part of the ring strength Γ / (k_Γ R V_h) = ν + δ
 /// that the in-plane flow does not dilute, with ∂δ/∂η and ∂δ/∂μ̄. Zero for p = 0 ((P8)).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -181,14 +199,13 @@ impl RingVortexModel {
         let core = config.constants.core_radius;
         // Largest node |∂k/∂ζ| over the rows a ring can reach (ζ ≥ core: from the cell that
         // contains the core upwards); the fallback where a ring leaves the table.
+        // The rows are those from the first whose next node lies above the core (the b-nodes
+        // increase); the largest |code| of each row is found at compile time, and with a
+        // positive scale it gives the largest |∂k/∂ζ| (rounding is monotonic).
         let nb = K_RING.b.nodes;
-        let mut kz_max = 0.0_f32;
-        for (k, &bits) in K_RING.fb.iter().enumerate() {
-            let j = k % nb;
-            if j + 1 >= nb || K_RING.b.node(j + 1) > core {
-                kz_max = kz_max.max(libm::fabsf(f32::from(bits) * K_RING.scale[2]));
-            }
-        }
+        let first = (0..nb).find(|&j| j + 1 >= nb || K_RING.b.node(j + 1) > core).unwrap_or(nb);
+        let largest = FB_ROW_MAX.get(first..).unwrap_or(&[]).iter().fold(0, |m, &r| if r > m { r } else { m });
+        let kz_max = f32::from(largest) * libm::fabsf(K_RING.scale[2]);
         Ok(RingVortexModel {
             config,
             conv_slope: config.constants.conv_slope(),

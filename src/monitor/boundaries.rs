@@ -32,7 +32,7 @@ use crate::inflow::params::{Field as ParamField, ParamError, RvmConfig, RvmConst
 use crate::inflow::rvm::RingVortexModel;
 use crate::monitor::outputs::Criteria;
 use crate::rotor::{Rotor, RotorField};
-use crate::stability::boundary::{eta_of, Eta, RegionTable, ETA_BOTTOM, ETA_TOP, MU_BAR_SCAN_MAX, NODE_FRACTIONS};
+use crate::stability::boundary::{Eta, RegionTable, ETA_BOTTOM, ETA_TOP, ETA_UNIT, MU_BAR_SCAN_MAX, NODE_FRACTIONS};
 use crate::support::crc::Crc32;
 use crate::support::limits::{CT_MAX, CT_MIN};
 
@@ -244,12 +244,6 @@ fn node_codes(w: u32) -> (Eta, Eta) {
     (Eta::from_bits(w as u16 as i16), Eta::from_bits((w >> 16) as u16 as i16))
 }
 
-/// (η_entry, η_exit) of a node word.
-fn node_etas(w: u32) -> (f32, f32) {
-    let (e, x) = node_codes(w);
-    (eta_of(e), eta_of(x))
-}
-
 /// The rotor's words (layout: the module docs).
 fn rotor_words(r: &Rotor) -> [u32; ROTOR_WORDS] {
     [
@@ -355,10 +349,6 @@ fn each(at: usize, words: &[u32], ok: fn(u32) -> bool) -> Result<(), TablesError
 /// region all zeros, else μ̄ finite inside the search's range and each node's η inside it,
 /// entry above exit.
 fn check_region(at: usize, w: &[u32; REGION_WORDS]) -> Result<(), TablesError> {
-    let etas_ok: fn(u32) -> bool = |w| {
-        let (e, x) = node_etas(w);
-        (ETA_BOTTOM..=ETA_TOP).contains(&e) && (ETA_BOTTOM..=ETA_TOP).contains(&x) && e >= x
-    };
     if w[1] & !(FLAG_CLOSES | FLAG_EMPTY) != 0 {
         return Err(TablesError::Malformed { word: (at + 1) as u16 });
     }
@@ -368,9 +358,22 @@ fn check_region(at: usize, w: &[u32; REGION_WORDS]) -> Result<(), TablesError> {
         return each(at + 2, &w[2..], |v| v == 0);
     }
     each(at, &w[..1], |v| float(v) > 0.0 && float(v) <= MU_BAR_SCAN_MAX)?;
-    // Each node's η inside the search's range, entry above exit.
-    each(at + 2, &w[2..], etas_ok)
+    // Each node's η inside the search's range, entry above exit: on the codes, the same test
+    // (a code's η is exact, and the range's ends are codes), a few instructions a word.
+    for (i, &v) in w[2..].iter().enumerate() {
+        let (e, x) = node_codes(v);
+        let (e, x) = (e.to_bits(), x.to_bits());
+        if !((CODE_BOTTOM..=CODE_TOP).contains(&e) && (CODE_BOTTOM..=CODE_TOP).contains(&x) && e >= x) {
+            return Err(TablesError::Malformed { word: (at + 2 + i) as u16 });
+        }
+    }
+    Ok(())
 }
+
+/// The codes of [`ETA_BOTTOM`] and [`ETA_TOP`] (exact: both are multiples of the code's unit).
+const CODE_BOTTOM: i16 = -24576;
+const CODE_TOP: i16 = 4096;
+const _: () = assert!(CODE_BOTTOM as f32 * ETA_UNIT == ETA_BOTTOM && CODE_TOP as f32 * ETA_UNIT == ETA_TOP);
 
 impl BoundaryTables {
     /// Computes the tables for `rotor` and `constants` at [`CT_NODES`] C_T uniform in

@@ -127,6 +127,8 @@ pub struct Out {
     pub comparison: String,
     pub within_budgets: bool,
     pub outputs_match: bool,
+    /// The Rust image's instruction trace: stages, cycles, start-up, flash by symbol.
+    pub traced: super::target_trace::Traced,
 }
 
 fn repo() -> PathBuf {
@@ -402,6 +404,10 @@ pub fn bench(arm_cc: &str) -> Result<Out, String> {
         parse_run(&text, "V", Tracking::EverySample, value(&text, "SV"))?,
     ];
     let rust = image("Rust", &full, &base, &text, runs, &budgets)?;
+    eprintln!("target-bench: tracing the Rust image under QEMU (every executed instruction)");
+    let tmp = repo().join("target/tmp");
+    std::fs::create_dir_all(&tmp).map_err(|e| e.to_string())?;
+    let traced = super::target_trace::trace(&q, &full, &base, &tmp)?;
     // The C image: the C ABI's library for the target, then the C program.
     let mut lib = Command::new("cargo");
     lib.current_dir(repo().join("ffi")).args(["build", "--release", "--quiet", "--target", "thumbv7em-none-eabihf"]);
@@ -426,6 +432,7 @@ pub fn bench(arm_cc: &str) -> Result<Out, String> {
             .into(),
         within_budgets,
         outputs_match,
+        traced,
     })
 }
 
@@ -501,6 +508,9 @@ fn figures_md(out: &Out) -> String {
         .ok();
     }
     writeln!(md, "\nComparison: {}.", out.comparison).ok();
+    let rust = &out.images[0];
+    let worst = |k: usize| rust.runs.get(k).map_or(0, |r| r.insns_max);
+    md.push_str(&super::target_trace::figures_md(&out.traced, (worst(0), worst(1)), rust.flash_bytes));
     md
 }
 
