@@ -432,14 +432,22 @@ pub fn figures_md(t: &Traced, sys_tick_worst: (u64, u64), flash_share: u64) -> S
     writeln!(md, "\n### Staggered tracking, the worst update (update {} of the canned profile)\n", t.staggered.index)
         .ok();
     table(&mut md, &t.staggered);
-    let valid: Vec<u64> = t.staggered_insns.iter().copied().filter(|n| *n > 1000).collect();
-    let (lo, hi) = (valid.iter().min().copied().unwrap_or(0), valid.iter().max().copied().unwrap_or(0));
+    // The valid updates (the invalid path is the short one), and those after the first two
+    // samples (the filters' and the tracker's first steps start from nothing).
+    let valid = |from: usize| {
+        let v: Vec<u64> = t.staggered_insns.iter().skip(from).copied().filter(|n| *n > 1000).collect();
+        (v.iter().min().copied().unwrap_or(0), v.iter().max().copied().unwrap_or(0))
+    };
+    let ((lo, hi), (lo3, hi3)) = (valid(0), valid(2));
     writeln!(
         md,
         "\n- The trace counts {} instructions where SysTick counts {} (the difference is the call and the\n  \
-         timer reads around it). Traced valid updates: {lo} to {hi} instructions.\n- Worst update {}.",
+         timer reads around it). Traced valid updates: {lo} to {hi} instructions; from the third sample on\n  \
+         (the first two start the filters and the tracker) {lo3} to {hi3}, within {:.1} % of the worst.\n\
+         - Worst update {}.",
         t.staggered.insns,
         sys_tick_worst.0,
+        100.0 * (hi3 - lo3) as f64 / hi3.max(1) as f64,
         time(&t.staggered)
     )
     .ok();
