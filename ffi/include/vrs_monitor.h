@@ -198,6 +198,13 @@
 #define VRS_INPUT_MONITOR_NOT_INITIALISED (1 << 16)
 
 /**
+ * Warming up (at start, or after a dropout longer than the hold): the level reads
+ * `VRS_LEVEL_INVALID` until the entry time has passed since the first usable sample, unless
+ * an alert's evidence is complete.
+ */
+#define VRS_INPUT_WARMING_UP (1 << 17)
+
+/**
  * [`VrsCriterion::status`]: an input to the model was NaN or infinite.
  */
 #define VRS_STATUS_INPUT_NOT_FINITE (1 << 0)

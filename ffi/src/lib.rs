@@ -114,6 +114,10 @@ pub const VRS_INPUT_TABLES_CORRUPTED: u32 = 1 << 15;
 /// The storage holds no monitor this library's init wrote (never initialised, a refused init,
 /// or another build's or layout's storage): no update ran.
 pub const VRS_INPUT_MONITOR_NOT_INITIALISED: u32 = 1 << 16;
+/// Warming up (at start, or after a dropout longer than the hold): the level reads
+/// `VRS_LEVEL_INVALID` until the entry time has passed since the first usable sample, unless
+/// an alert's evidence is complete.
+pub const VRS_INPUT_WARMING_UP: u32 = 1 << 17;
 
 /// [`VrsCriterion::status`]: an input to the model was NaN or infinite.
 pub const VRS_STATUS_INPUT_NOT_FINITE: u16 = 1 << 0;
@@ -136,7 +140,7 @@ pub const VRS_STATUS_INPUTS_UNUSABLE: u16 = 1 << 8;
 
 /// Every `VRS_INPUT_` constant with the crate's name of its flag (checked below, and by the
 /// header generator against the header).
-const INPUT_FLAGS: [(u32, InputFlags); 17] = [
+const INPUT_FLAGS: [(u32, InputFlags); 18] = [
     (VRS_INPUT_VX_NOT_FINITE, InputFlags::VX_NOT_FINITE),
     (VRS_INPUT_VX_OUT_OF_RANGE, InputFlags::VX_OUT_OF_RANGE),
     (VRS_INPUT_VZ_NOT_FINITE, InputFlags::VZ_NOT_FINITE),
@@ -154,6 +158,7 @@ const INPUT_FLAGS: [(u32, InputFlags); 17] = [
     (VRS_INPUT_THRUST_SOURCE_INVALID, InputFlags::THRUST_SOURCE_INVALID),
     (VRS_INPUT_TABLES_CORRUPTED, InputFlags::TABLES_CORRUPTED),
     (VRS_INPUT_MONITOR_NOT_INITIALISED, InputFlags::MONITOR_NOT_INITIALISED),
+    (VRS_INPUT_WARMING_UP, InputFlags::WARMING_UP),
 ];
 /// Every `VRS_STATUS_` constant with the crate's flag.
 const STATUS_FLAGS: [(u16, Status); 9] = [

@@ -138,6 +138,11 @@ bitflags::bitflags! {
         /// this library's `vrs_monitor_init` wrote (never initialised, a refused init, or
         /// another build's or layout's storage): no verdict.
         const MONITOR_NOT_INITIALISED = 1 << 16;
+        /// The monitor is warming up: at start, or after a dropout longer than
+        /// `invalid_hold_s`, it shows `Invalid` until the entry time has passed since the first
+        /// usable sample (an alert whose evidence is complete by then is shown; see
+        /// [`crate::monitor::alert`], rule 5).
+        const WARMING_UP = 1 << 17;
     }
 }
 
