@@ -39,6 +39,8 @@ fn reference(h: &Hysteresis, seq: &[(f32, Option<AlertLevel>)]) -> Vec<(AlertLev
     let mut shown: Option<[bool; 2]> = None;
     let mut since = [0usize; 2];
     let mut last_usable: Option<usize> = None;
+    // The known state's first usable sample (rule 5's warm-up runs from it).
+    let mut start = 0usize;
     // Rule 2: the evidence for the state not shown (`a`) at sample n, from the history since
     // `from`: a run starts at 0 at a usable sample in `a`, grows by each later sample's dt in
     // `a` or unusable, shrinks by each in the shown state and ends at zero.
@@ -57,38 +59,42 @@ fn reference(h: &Hysteresis, seq: &[(f32, Option<AlertLevel>)]) -> Vec<(AlertLev
     for (n, &(_, raw)) in seq.iter().enumerate() {
         match raw {
             Some(l) => {
-                match shown.as_mut() {
-                    None => {
-                        shown = Some([above(l, 0), above(l, 1)]);
-                        since = [n + 1; 2];
+                // Rule 5: from nothing, both thresholds down and this sample's level starting
+                // its run; the warm-up runs `entry` from here.
+                if shown.is_none() {
+                    shown = Some([false; 2]);
+                    since = [n; 2];
+                    start = n;
+                }
+                let warming = t[n] - t[start] < entry;
+                let s = shown.as_mut().expect("known");
+                // Warning first; Caution does not lower while Warning is shown (rule 1).
+                for k in [1, 0] {
+                    let a = above(l, k);
+                    if a == s[k] {
+                        continue;
                     }
-                    Some(s) => {
-                        // Warning first; Caution does not lower while Warning is shown (rule 1).
-                        for k in [1, 0] {
-                            let a = above(l, k);
-                            if a == s[k] {
-                                continue;
-                            }
-                            let wait = if a { entry } else { exit };
-                            let blocked = k == 0 && !a && s[1];
-                            if (!clock[n] || evidence(k, a, since[k], n).is_some_and(|e| e >= wait)) && !blocked {
-                                s[k] = a;
-                                since[k] = n + 1;
-                            }
-                        }
-                        if s[1] && !s[0] {
-                            s[0] = true;
-                            since[0] = n + 1;
-                        }
+                    let wait = if a { entry } else { exit };
+                    let blocked = k == 0 && !a && s[1];
+                    let at_once = !clock[n] && !warming;
+                    if (at_once || evidence(k, a, since[k], n).is_some_and(|e| e >= wait)) && !blocked {
+                        s[k] = a;
+                        since[k] = n + 1;
                     }
                 }
+                if s[1] && !s[0] {
+                    s[0] = true;
+                    since[0] = n + 1;
+                }
                 last_usable = Some(n);
-                let s = shown.unwrap_or([false; 2]);
+                let s = *s;
                 out.push((
                     if s[1] {
                         AlertLevel::Warning
                     } else if s[0] {
                         AlertLevel::Caution
+                    } else if warming {
+                        AlertLevel::Invalid
                     } else {
                         AlertLevel::Clear
                     },
@@ -194,12 +200,17 @@ proptest! {
 }
 
 /// The rules' worked examples, by hand: alternation Caution/Warning shows Caution after
-/// entry_s; a Warning held through 1 s of unusable samples, then Invalid; a forgotten state's
-/// first verdict is shown at once.
+/// entry_s; a Warning held through 1 s of unusable samples, then Invalid; the warm-up at start
+/// and after a forgotten state.
 #[test]
 fn worked_examples() {
     let h = Hysteresis { entry_s: 1.0, exit_s: 2.0, invalid_hold_s: 1.0 };
     let mut a = AlertLogic::new(&h);
+    // The warm-up: entry_s of Clear reads Invalid, flagged, then Clear.
+    for k in 0..10 {
+        let s = a.step(Some(0.1), Some(AlertLevel::Clear));
+        assert!(s.level == AlertLevel::Invalid && s.warming_up, "{k}");
+    }
     assert_eq!(a.step(Some(0.1), Some(AlertLevel::Clear)).level, AlertLevel::Clear);
     for k in 0..10 {
         let raw = if k % 2 == 0 { AlertLevel::Warning } else { AlertLevel::Caution };
@@ -216,5 +227,10 @@ fn worked_examples() {
     }
     let s = a.step(Some(0.1), None);
     assert!(!s.holding && s.level == AlertLevel::Invalid);
+    // The forgotten state warms up again: a Caution shows after entry_s of evidence.
+    for k in 0..10 {
+        let s = a.step(Some(0.1), Some(AlertLevel::Caution));
+        assert!(s.level == AlertLevel::Invalid && s.warming_up, "{k}");
+    }
     assert_eq!(a.step(Some(0.1), Some(AlertLevel::Caution)).level, AlertLevel::Caution);
 }

@@ -131,7 +131,9 @@ fn an_out_of_range_density_is_not_called_not_finite() {
     let mut m = monitors::dauphin();
     m.update(0.02, &sample(1.0, -2.0));
     let o = m.update(0.02, &Inputs { density_kg_m3: 5.0, ..sample(1.0, -2.0) });
-    assert_eq!(o.input_flags & !InputFlags::HOLDING_LAST_LEVEL, InputFlags::DENSITY_OUT_OF_RANGE);
+    // The monitor's own states (holding, warming up) aside, the density's flag alone.
+    let own = InputFlags::HOLDING_LAST_LEVEL | InputFlags::WARMING_UP;
+    assert_eq!(o.input_flags & !own, InputFlags::DENSITY_OUT_OF_RANGE);
     for c in [&o.criteria.warning, &o.criteria.caution] {
         assert_eq!(c.status, Status::INPUTS_UNUSABLE, "criteria status of an out-of-range density");
         assert!(!c.status.contains(Status::INPUT_NOT_FINITE));

@@ -36,7 +36,8 @@ fn at(mu_bar: f32, eta: f32) -> Inputs {
     }
 }
 
-/// The level of a fresh monitor's first valid sample against the f64 reference's heave
+/// The raw level (the verdict at the sample's point, before the alert rules' persistence) of a
+/// fresh monitor's first valid sample against the f64 reference's heave
 /// stability: on a grid μ̄ 0 … 1.2 step 0.1 × η 0.3 … −2.2 step 0.05 at the Dauphin's nominal
 /// C_T, the reference's 1 + ν_η (central difference, h = 1e-4, of its hover-side root of (M3)
 /// with the calibrated constants) says N = 2 unstable → Warning, else N = 3 unstable → Caution,
@@ -96,7 +97,7 @@ fn level_agrees_with_the_f64_reference_stability() {
             AlertLevel::Clear
         };
         let out = base.clone().update(0.1, &at(mu(i) as f32, eta(j) as f32));
-        assert_eq!(out.level, want, "mu_bar {}, eta {}: reference N=2 unstable {u2}, N=3 {u3}", mu(i), eta(j));
+        assert_eq!(out.raw_level, want, "mu_bar {}, eta {}: reference N=2 unstable {u2}, N=3 {u3}", mu(i), eta(j));
         checked += 1;
         counts[match want {
             AlertLevel::Clear => 0,
@@ -120,13 +121,13 @@ fn level_agrees_with_the_f64_reference_stability() {
 fn hover_and_slow_descent_are_clear() {
     for j in 0..=30 {
         let eta = 0.3 - 0.015 * j as f32;
-        assert_eq!(dauphin().update(0.1, &at(0.0, eta)).level, AlertLevel::Clear, "eta {eta}");
+        assert_eq!(dauphin().update(0.1, &at(0.0, eta)).raw_level, AlertLevel::Clear, "eta {eta}");
     }
     let ft_min = 350.0 * 0.3048 / 60.0;
     let mut m = dauphin();
     let mut inputs = at(0.0, 0.0);
     inputs.vz_m_s = -ft_min;
-    assert_eq!(m.update(0.1, &inputs).level, AlertLevel::Clear);
+    assert_eq!(monitors::warm_up(&mut m, 0.1, &inputs).level, AlertLevel::Clear);
 }
 
 /// Margins: the descent margin is the distance to the entry times V_h, and adding the
@@ -144,7 +145,7 @@ fn margins_are_consistent_with_the_boundary() {
     assert_eq!(out.criteria.caution.forward_speed_to_exit_m_s, Some(0.0));
     let (mu, eta) = (0.1, -0.9);
     let out = base.clone().update(0.1, &at(mu, eta));
-    assert_eq!(out.level, AlertLevel::Warning);
+    assert_eq!(out.raw_level, AlertLevel::Warning);
     assert_eq!(out.criteria.warning.descent_margin_m_s, Some(0.0));
     let dv = out.criteria.warning.forward_speed_to_exit_m_s.expect("the region closes");
     assert!(dv > 0.0);
@@ -205,7 +206,7 @@ fn hysteresis_prevents_chatter_and_switches_after_the_configured_time() {
     let dt = 0.05;
     let (clear, warning) = (at(0.0, 0.0), at(0.0, -0.9));
     let mut m = monitors::dauphin_unfiltered();
-    assert_eq!(m.update(dt, &clear).level, AlertLevel::Clear);
+    assert_eq!(monitors::warm_up(&mut m, dt, &clear).level, AlertLevel::Clear);
     // Fast chatter: 0.5 s in, 0.5 s out, for 20 s (entry time 1 s).
     let mut switched = 0;
     let mut last = AlertLevel::Clear;
@@ -253,13 +254,13 @@ fn unusable_inputs_hold_a_warning_then_report_invalid() {
     let out = m.update(0.1, &bad);
     assert_eq!(out.level, AlertLevel::Invalid);
     assert!(out.input_flags.contains(InputFlags::DENSITY_NOT_FINITE));
-    assert_eq!(m.update(0.1, &at(0.0, -0.9)).level, AlertLevel::Warning);
+    assert_eq!(monitors::warm_up(&mut m, 0.1, &at(0.0, -0.9)).level, AlertLevel::Warning);
     let out = m.update(0.5, &bad);
     assert_eq!(out.level, AlertLevel::Warning);
     assert!(out.input_flags.contains(InputFlags::HOLDING_LAST_LEVEL));
     assert_eq!(m.update(0.6, &bad).level, AlertLevel::Invalid);
     let mut m = dauphin();
-    assert_eq!(m.update(0.1, &at(0.0, 0.0)).level, AlertLevel::Clear);
+    assert_eq!(monitors::warm_up(&mut m, 0.1, &at(0.0, 0.0)).level, AlertLevel::Clear);
     assert_eq!(m.update(0.1, &bad).level, AlertLevel::Invalid);
 }
 
@@ -376,7 +377,7 @@ fn monitor_with_johnson_2005() {
         (-1.4, AlertLevel::Warning),
         (-1.6, AlertLevel::Clear),
     ] {
-        assert_eq!(m.clone().update(0.1, &at(0.0, eta)).level, want, "eta {eta}");
+        assert_eq!(m.clone().update(0.1, &at(0.0, eta)).raw_level, want, "eta {eta}");
     }
 }
 
@@ -443,10 +444,11 @@ fn tracking_recovers_from_a_thrust_step() {
     }
 }
 
-/// The velocity filter (`MonitorConfig::velocity_filter_s`) is the first-order low-pass it says:
-/// a step of V_z from hover to −8 m/s gives, k samples after it, −8 (1 − (τ / (τ + dt))^k), the
-/// closed form of y ← y + dt / (τ + dt) (x − y), to f32 rounding over 100 steps (1e-5 m/s); with
-/// τ = 0 the samples pass unfiltered; the first sample starts it at its own value.
+/// The velocity filter (`MonitorConfig::velocity_filter_s`) is the first-order low-pass it says,
+/// started as the running mean: its n-th sample x gives y ← y + a (x − y) with
+/// a = max(dt / (τ + dt), 1 / n), restated here in f64 over a start at −0.3 V_h, a hover sample
+/// and a step to −8 m/s for 100 samples, to f32 rounding (1e-5 m/s); with τ = 0 the samples pass
+/// unfiltered; the first sample starts it at its own value.
 #[test]
 fn velocity_filter_is_the_first_order_low_pass() {
     let dt = 0.02f32;
@@ -455,12 +457,15 @@ fn velocity_filter_is_the_first_order_low_pass() {
         let vh = MonitorConfig::DAUPHIN.rotor.hover_induced_velocity_m_s(3500.0 * G, 1.225);
         let first = m.update(dt, &at(0.0, -0.3));
         assert!((first.eta - -0.3).abs() < 1e-6, "the first sample starts the filter: {}", first.eta);
+        let gain = |n: usize| {
+            let a = if tau > 0.0 { f64::from(dt) / f64::from(tau + dt) } else { 1.0 };
+            a.max(1.0 / n as f64)
+        };
         m.update(dt, &at(0.0, 0.0));
-        let a = if tau > 0.0 { f64::from(dt) / f64::from(tau + dt) } else { 1.0 };
-        let mut y = -0.3 * f64::from(vh) * (1.0 - a); // after the hover sample
+        let mut y = -0.3 * f64::from(vh) * (1.0 - gain(2)); // after the hover sample
         for k in 1..=100 {
             let o = m.update(dt, &at(0.0, -8.0 / vh));
-            y += a * (-8.0 - y);
+            y += gain(k + 2) * (-8.0 - y);
             let got = f64::from(o.eta * o.v_h_m_s);
             assert!((got - y).abs() < 1e-5, "tau {tau}, sample {k}: V_z {got} against {y}");
         }

@@ -50,7 +50,7 @@ fn alternating_warning_and_caution_escalates_to_caution() {
     let vh = MonitorConfig::DAUPHIN.rotor.hover_induced_velocity_m_s(3500.0 * G, 1.225);
     let (entry, _) = m.boundaries().warning.interval(0.0).expect("a Warning region at V_x = 0");
     let (warning_vz, caution_vz) = (entry * vh - 0.12, entry * vh + 0.12);
-    assert_eq!(m.update(0.02, &vz(0.0, 0.0)).level, AlertLevel::Clear);
+    assert_eq!(monitors::warm_up(&mut m, 0.02, &vz(0.0, 0.0)).level, AlertLevel::Clear);
     let mut first_caution = None;
     for k in 0..500 {
         let v = if k % 2 == 0 { warning_vz } else { caution_vz };
@@ -69,7 +69,7 @@ fn alternating_warning_and_caution_escalates_to_caution() {
 #[test]
 fn glitches_do_not_block_escalation() {
     let mut m = monitors::dauphin_unfiltered();
-    m.update(0.02, &eta(0.0));
+    monitors::warm_up(&mut m, 0.02, &eta(0.0));
     for _ in 0..60 {
         m.update(0.02, &eta(-0.35));
     }
@@ -93,7 +93,7 @@ fn glitches_do_not_block_escalation() {
 #[test]
 fn glitches_do_not_block_deescalation() {
     let mut m = monitors::dauphin_unfiltered();
-    m.update(0.02, &eta(-0.9));
+    monitors::warm_up(&mut m, 0.02, &eta(-0.9));
     assert_eq!(m.level(), AlertLevel::Warning);
     let mut first_clear = None;
     for k in 0..3000 {
@@ -115,7 +115,7 @@ fn glitches_do_not_block_deescalation() {
 #[test]
 fn one_unusable_sample_does_not_bypass_the_entry_time() {
     let mut m = monitors::dauphin_unfiltered();
-    assert_eq!(m.update(0.02, &eta(0.0)).level, AlertLevel::Clear);
+    assert_eq!(monitors::warm_up(&mut m, 0.02, &eta(0.0)).level, AlertLevel::Clear);
     assert_eq!(m.update(0.02, &eta(-0.35)).level, AlertLevel::Clear);
     let mut bad = eta(-0.35);
     bad.vx_m_s = f32::NAN;
@@ -134,7 +134,7 @@ fn one_unusable_sample_does_not_bypass_the_entry_time() {
 #[test]
 fn a_hold_ends_when_dt_is_also_invalid() {
     let mut m = monitors::dauphin_unfiltered();
-    m.update(0.02, &eta(-0.9));
+    monitors::warm_up(&mut m, 0.02, &eta(-0.9));
     assert_eq!(m.level(), AlertLevel::Warning);
     let mut bad = eta(-0.9);
     bad.density_kg_m3 = 1e-40;
@@ -148,10 +148,13 @@ fn a_hold_ends_when_dt_is_also_invalid() {
     assert_eq!(m.level(), AlertLevel::Invalid);
     // The invalid dt carries the last valid one (0.02 s): 1 s of hold = 50 samples.
     assert_eq!(holding, 50);
-    // Without any valid dt since start there is no clock: nothing is held.
+    // Without any valid dt since start there is no clock: the warm-up cannot pass (no time, no
+    // evidence), so the level stays Invalid, flagged warming up, and nothing is held.
     let mut m = monitors::dauphin_unfiltered();
-    m.update(0.0, &eta(-0.9));
-    assert_eq!(m.level(), AlertLevel::Warning);
+    for _ in 0..1000 {
+        let o = m.update(0.0, &eta(-0.9));
+        assert!(o.level == AlertLevel::Invalid && o.input_flags.contains(InputFlags::WARMING_UP));
+    }
     let mut bad = eta(-0.9);
     bad.rotor_speed_rad_s = f32::NAN;
     let o = m.update(0.0, &bad);
@@ -168,7 +171,7 @@ fn a_hold_ends_when_dt_is_also_invalid() {
 #[test]
 fn an_invalid_dt_carries_the_last_valid_one() {
     let mut m = monitors::dauphin_unfiltered();
-    m.update(0.02, &eta(0.0));
+    monitors::warm_up(&mut m, 0.02, &eta(0.0));
     let mut first = None;
     for k in 0..200 {
         let o = m.update(0.0, &eta(-0.9));
@@ -186,12 +189,12 @@ fn an_invalid_dt_carries_the_last_valid_one() {
 #[test]
 fn persistence_counts_from_the_first_sample_robustly_to_rounding() {
     let mut m = slow_dauphin();
-    m.update(3.0, &eta(0.0));
+    monitors::warm_up(&mut m, 3.0, &eta(0.0));
     assert_eq!(m.update(3.0, &eta(-0.9)).level, AlertLevel::Clear, "0 s after the first Warning sample");
     assert_eq!(m.update(3.0, &eta(-0.9)).level, AlertLevel::Clear, "3 s after");
     assert_eq!(m.update(3.0, &eta(-0.9)).level, AlertLevel::Warning, "6 s after");
     let mut m = slow_dauphin();
-    m.update(0.1, &eta(0.0));
+    monitors::warm_up(&mut m, 0.1, &eta(0.0));
     let levels: Vec<_> = (0..=50).map(|_| m.update(0.1, &eta(-0.9)).level).collect();
     assert!(levels[..50].iter().all(|l| *l == AlertLevel::Clear));
     assert_eq!(levels[50], AlertLevel::Warning, "5 s = 50 steps of 0.1 s after the first sample");

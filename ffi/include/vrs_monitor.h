@@ -36,13 +36,13 @@
  * Version of this ABI (the header's `VRS_ABI_VERSION`; [`vrs_abi_version`] returns the
  * library's): changes whenever a type, a constant's meaning or a function's contract changes.
  */
-#define VRS_ABI_VERSION 4
+#define VRS_ABI_VERSION 5
 
 /**
  * Bytes of [`VrsMonitor`] (the C test checks `sizeof(VrsMonitor)`): the monitor's state and
  * the init's mark.
  */
-#define VRS_MONITOR_SIZE 448
+#define VRS_MONITOR_SIZE 456
 
 /**
  * Alignment of [`VrsMonitor`], bytes.
@@ -342,7 +342,7 @@
 /**
  * 64-bit words of [`VrsMonitor::storage`]: `(VRS_MONITOR_SIZE - 8) / 8`.
  */
-#define VRS_MONITOR_STORAGE_WORDS 55
+#define VRS_MONITOR_STORAGE_WORDS 56
 
 /**
  * The main rotor (SI; angles in radians).

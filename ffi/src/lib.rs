@@ -37,11 +37,11 @@ use vrs_monitor::{
 
 /// Version of this ABI (the header's `VRS_ABI_VERSION`; [`vrs_abi_version`] returns the
 /// library's): changes whenever a type, a constant's meaning or a function's contract changes.
-pub const VRS_ABI_VERSION: u32 = 4;
+pub const VRS_ABI_VERSION: u32 = 5;
 
 /// Bytes of [`VrsMonitor`] (the C test checks `sizeof(VrsMonitor)`): the monitor's state and
 /// the init's mark.
-pub const VRS_MONITOR_SIZE: usize = 448;
+pub const VRS_MONITOR_SIZE: usize = 456;
 /// Alignment of [`VrsMonitor`], bytes.
 pub const VRS_MONITOR_ALIGN: usize = 8;
 /// 32-bit words of [`VrsBoundaryTables`] (layout: `vrs_monitor::BoundaryTables`).
@@ -253,7 +253,7 @@ pub struct VrsMonitor {
 }
 
 /// 64-bit words of [`VrsMonitor::storage`]: `(VRS_MONITOR_SIZE - 8) / 8`.
-pub const VRS_MONITOR_STORAGE_WORDS: usize = 55;
+pub const VRS_MONITOR_STORAGE_WORDS: usize = 56;
 const _: () = assert!(8 + 8 * VRS_MONITOR_STORAGE_WORDS == VRS_MONITOR_SIZE);
 
 /// FNV-1a (32-bit) of `bytes`, continued from `h`.

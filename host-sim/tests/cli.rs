@@ -273,9 +273,10 @@ fn replay_reports_bad_rows_and_keeps_good_ones() {
     let lines: Vec<&str> = rows.iter().map(|r| r[0]).collect();
     assert_eq!(lines, ["2", "3", "6", "8", "9", "10"]);
     // The unusable samples' rows: raw level invalid (3), their flag (VZ_OUT_OF_RANGE 8,
-    // VZ_NOT_FINITE 4), no value as NaN.
-    assert_eq!((rows[3][3], rows[3][4], rows[3][5]), ("3", "8", "NaN"));
-    assert_eq!((rows[4][3], rows[4][4]), ("3", "4"));
+    // VZ_NOT_FINITE 4) beside WARMING_UP (1 << 17: the file's first second), no value as NaN.
+    let warming = vrs_monitor::InputFlags::WARMING_UP.bits();
+    assert_eq!((rows[3][3], rows[3][4], rows[3][5]), ("3", (8 | warming).to_string().as_str(), "NaN"));
+    assert_eq!((rows[4][3], rows[4][4]), ("3", (4 | warming).to_string().as_str()));
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -28,8 +28,14 @@
 //!    state: a shown Caution or Warning is held (flagged), a shown Clear reads `Invalid` (an
 //!    unusable sample never reads Clear). Past the hold the state is forgotten and `Invalid`
 //!    is shown.
-//! 5. **First verdict.** At start and after a forgotten state, the first usable sample's raw
-//!    level is shown at once (there is no known level for hysteresis to filter).
+//! 5. **Warm-up.** At start and after a forgotten state nothing is known: both thresholds start
+//!    down at the first usable sample, whose raw level starts its run (evidence 0) as any
+//!    other change would, and a raise is shown only once its evidence reaches `entry_s`, as
+//!    in rule 2 (with or without a clock: before one no evidence grows). Until `entry_s` has
+//!    passed since that first usable sample (the warm-up) a level not raised reads `Invalid`,
+//!    flagged warming up; then Clear. A monitor that starts inside a region therefore shows it
+//!    `entry_s` after its first usable sample — the same wait as a raise in flight — and a
+//!    noisy first sample raises nothing its successors do not confirm.
 
 /// The alert level.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -132,6 +138,9 @@ pub struct Shown {
     pub level: AlertLevel,
     /// An unusable sample for which a Caution or Warning is being held.
     pub holding: bool,
+    /// Warming up (rule 5): a state is known but `entry_s` has not passed since its first
+    /// usable sample.
+    pub warming_up: bool,
 }
 
 /// The alert logic's state (rules in the module docs).
@@ -145,6 +154,9 @@ pub struct AlertLogic {
     thresholds: [Threshold; 2],
     /// A state is known (false at start and after it was forgotten).
     known: bool,
+    /// Time since the known state's first usable sample, µs (saturating; the warm-up ends at
+    /// `entry_us`).
+    warm_us: u32,
     /// The last valid dt, µs (0: none yet, no clock).
     period_us: u32,
     /// Time since the last usable sample, µs.
@@ -161,6 +173,7 @@ impl AlertLogic {
             hold_us: micros(h.invalid_hold_s),
             thresholds: [Threshold::DOWN; 2],
             known: false,
+            warm_us: 0,
             period_us: 0,
             unusable_us: 0,
             shown: AlertLevel::Invalid,
@@ -172,6 +185,11 @@ impl AlertLogic {
         self.shown
     }
 
+    /// Whether a state is known (false at start and after a dropout past the hold).
+    pub fn known(&self) -> bool {
+        self.known
+    }
+
     /// One sample: `dt_s` its time step when valid (None: invalid), `raw` its level when the
     /// inputs were usable (None: unusable).
     pub fn step(&mut self, dt_s: Option<f32>, raw: Option<AlertLevel>) -> Shown {
@@ -180,20 +198,23 @@ impl AlertLogic {
         }
         let dt_us = self.period_us;
         let clock = dt_us > 0;
+        // Time goes on for a known state's warm-up, usable sample or not (rule 5).
+        self.warm_us = if self.known { self.warm_us.saturating_add(dt_us) } else { 0 };
         let holding = match raw {
             Some(raw) => {
                 self.unusable_us = 0;
+                if !self.known {
+                    // Rule 5: from nothing, both thresholds down, this sample starts the runs.
+                    self.thresholds = [Threshold::DOWN; 2];
+                    self.known = true;
+                }
+                // While warming up a raise needs its evidence, clock or not (rule 5).
+                let clock = clock || self.warm_us < self.entry_us;
                 let above = [raw != AlertLevel::Clear, raw == AlertLevel::Warning];
                 let [caution, warning] = &mut self.thresholds;
-                if self.known {
-                    // Warning first: the Caution threshold does not fall below it (rule 1).
-                    warning.sample(above[1], dt_us, self.entry_us, self.exit_us, clock, false);
-                    caution.sample(above[0], dt_us, self.entry_us, self.exit_us, clock, warning.shown);
-                } else {
-                    *caution = Threshold { shown: above[0], run_us: NO_RUN };
-                    *warning = Threshold { shown: above[1], run_us: NO_RUN };
-                }
-                self.known = true;
+                // Warning first: the Caution threshold does not fall below it (rule 1).
+                warning.sample(above[1], dt_us, self.entry_us, self.exit_us, clock, false);
+                caution.sample(above[0], dt_us, self.entry_us, self.exit_us, clock, warning.shown);
                 false
             }
             None => {
@@ -209,15 +230,18 @@ impl AlertLogic {
             }
         };
         let [caution, warning] = self.thresholds;
+        let warming_up = self.known && self.warm_us < self.entry_us;
         self.shown = if !self.known || (raw.is_none() && !holding) {
             AlertLevel::Invalid
         } else if warning.shown {
             AlertLevel::Warning
         } else if caution.shown {
             AlertLevel::Caution
+        } else if warming_up {
+            AlertLevel::Invalid
         } else {
             AlertLevel::Clear
         };
-        Shown { level: self.shown, holding }
+        Shown { level: self.shown, holding, warming_up }
     }
 }

@@ -65,8 +65,11 @@ pub struct Monitor<'t> {
     tracker: Tracker,
     boundaries: Boundaries<'t>,
     alert: AlertLogic,
-    /// The filtered V_x and V_z, m/s (NaN before the first usable sample).
+    /// The filtered V_x and V_z, m/s (NaN before the first usable sample, and after a dropout
+    /// past the hold).
     velocity: (f32, f32),
+    /// Samples the velocity filter has averaged since it started (saturating).
+    velocity_samples: u16,
     prev_vz: f32,
     vz_rate: f32,
     /// The last valid time step, s (0 before the first: no clock). A sample whose dt is
@@ -221,6 +224,7 @@ impl<'t> Monitor<'t> {
             boundaries,
             alert: AlertLogic::new(&config.hysteresis),
             velocity: (f32::NAN, f32::NAN),
+            velocity_samples: 0,
             prev_vz: f32::NAN,
             vz_rate: 0.0,
             period_s: 0.0,
@@ -337,6 +341,7 @@ impl<'t> Monitor<'t> {
         let johnson_2005_inside = self.boundaries.inside_johnson_2005(mu_bar, eta);
         self.filter_vz(self.period_s, vz);
         let shown = self.alert.step(dt, Some(raw));
+        flags.set(InputFlags::WARMING_UP, shown.warming_up);
         let time_to_warning_s = match warning.descent_margin_m_s {
             Some(m) if m <= 0.0 => Some(0.0),
             // A subnormal rate can make the quotient infinite: no prediction then.
@@ -359,15 +364,21 @@ impl<'t> Monitor<'t> {
     }
 
     /// The velocities through the first-order low-pass filter ([`MonitorConfig::velocity_filter_s`]):
-    /// started at the first usable sample, then y ← y + dt / (τ + dt) (x − y) with `dt` the last
-    /// valid time step (before any, no clock: the sample itself); an unusable sample between
-    /// leaves it as it was.
+    /// started at the first usable sample (and again after a dropout past the hold), then
+    /// y ← y + a (x − y) with a = max(dt / (τ + dt), 1 / n) at its n-th sample and `dt` the last
+    /// valid time step (before any, no clock: the sample itself): the running mean of its
+    /// samples until the exponential filter weighs the newest more, so that no single sample,
+    /// the first included, carries more than its share. An unusable sample between leaves it
+    /// as it was.
     fn filter_velocity(&mut self, dt: f32, vx: f32, vz: f32) -> (f32, f32) {
         let (fx, fz) = self.velocity;
         self.velocity = if fz.is_finite() && dt > 0.0 {
-            let a = dt / (self.run.velocity_filter_s + dt);
+            self.velocity_samples = self.velocity_samples.saturating_add(1);
+            let mean = 1.0 / f32::from(self.velocity_samples);
+            let a = crate::support::math::max(dt / (self.run.velocity_filter_s + dt), mean);
             (fx + a * (vx - fx), fz + a * (vz - fz))
         } else {
+            self.velocity_samples = 1;
             (vx, vz)
         };
         self.velocity
@@ -385,7 +396,12 @@ impl<'t> Monitor<'t> {
     fn unusable(&mut self, dt: Option<f32>, mut flags: InputFlags) -> Outputs {
         self.prev_vz = f32::NAN;
         let shown = self.alert.step(dt, None);
+        if !self.alert.known() {
+            // Past the hold the state is forgotten, the filter's with it: it starts again.
+            self.velocity = (f32::NAN, f32::NAN);
+        }
         flags.set(InputFlags::HOLDING_LAST_LEVEL, shown.holding);
+        flags.set(InputFlags::WARMING_UP, shown.warming_up);
         Outputs {
             level: shown.level,
             raw_level: AlertLevel::Invalid,

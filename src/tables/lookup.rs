@@ -67,12 +67,15 @@ impl Axis {
 
     /// Cell of `v`, which the caller has clamped to [min, max]. `SEGMENTS` comparisons.
     fn locate(&self, v: f32) -> Cell {
-        let mut seg = self.segments[0];
-        for s in self.segments.iter().skip(1) {
+        // The last piece starting at or below v (the first otherwise): its index, then its
+        // fields read once.
+        let mut k = 0;
+        for (j, s) in self.segments.iter().enumerate().skip(1) {
             if v >= s.start {
-                seg = *s;
+                k = j;
             }
         }
+        let seg = self.segments[k.min(SEGMENTS - 1)];
         let u = (v - seg.start) * seg.inv_step;
         // u ≥ 0 (v ≥ seg.start), so truncation is the floor; `as` saturates (and maps NaN to
         // 0): no panic, index stays in the segment.

@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use std::sync::Mutex;
-use vrs_monitor::{BoundaryTables, Monitor, MonitorConfig, Tracking};
+use vrs_monitor::{BoundaryTables, InputFlags, Inputs, Monitor, MonitorConfig, Outputs, Tracking};
 
 /// The tables of `config` (its rotor, constants and operating C_T range), computed once.
 pub fn tables(config: &MonitorConfig) -> &'static BoundaryTables {
@@ -40,4 +40,17 @@ pub fn dauphin_every_sample() -> Monitor<'static> {
 /// levels their samples place (the filter would average alternating or stepped inputs).
 pub fn dauphin_unfiltered() -> Monitor<'static> {
     monitor(MonitorConfig { velocity_filter_s: 0.0, ..MonitorConfig::DAUPHIN })
+}
+
+/// `m` through its warm-up (docs/monitor.md "Alert rules", rule 5) at `inputs`, one sample
+/// every `dt_s`: the output of the first sample that is no longer warming up (at most 10 s).
+pub fn warm_up(m: &mut Monitor<'_>, dt_s: f32, inputs: &Inputs) -> Outputs {
+    let mut o = m.update(dt_s, inputs);
+    for _ in 0..(10.0 / dt_s) as usize {
+        if !o.input_flags.contains(InputFlags::WARMING_UP) {
+            break;
+        }
+        o = m.update(dt_s, inputs);
+    }
+    o
 }

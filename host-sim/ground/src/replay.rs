@@ -318,6 +318,7 @@ fn time_step_fault(t: f64, prev: f64) -> Option<String> {
 pub fn unusable_flags(flags: InputFlags) -> Vec<String> {
     let kept = InputFlags::DT_INVALID
         | InputFlags::HOLDING_LAST_LEVEL
+        | InputFlags::WARMING_UP
         | InputFlags::CT_OUTSIDE_TABLES
         | InputFlags::MODEL_INPUT_CLAMPED;
     (flags & !kept).iter_names().map(|(n, _)| n.to_ascii_lowercase()).collect()

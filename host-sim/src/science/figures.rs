@@ -253,5 +253,55 @@ fn noise_section(study: &crate::science::noise_study::Study) -> String {
     }
     md.push('\n');
     md.push_str(&crate::science::noise_study::markdown(study));
+    md.push_str(&start_section(&study.start));
+    md
+}
+
+/// The start-up and dropout rows: the summary the docs quote, then the table.
+fn start_section(rows: &[crate::science::noise_study::StartRow]) -> String {
+    use crate::science::noise_study::{Noise, DROPOUTS_S, START_LEVELS_M_S};
+    let seeds = rows.first().map_or(0, |r| r.seeds);
+    let hold = vrs_monitor::MonitorConfig::DAUPHIN.hysteresis.invalid_hold_s;
+    let mut md = format!(
+        "\n### From power-up and after dropouts (`--start-seeds {seeds}`)\n\n\
+         Each condition flown from power-up, and flown 10 s, then without airspeed (NaN) for {}, then 20 s \
+         more; {seeds} seeds per row, at 20 and 50 Hz. Normal flight: the runs that show a Caution or a \
+         Warning at any sample. The VRS descent: the first Warning shown after power-up or after the \
+         dropout's end.\n\n",
+        DROPOUTS_S.iter().map(|d| format!("{d} s")).collect::<Vec<_>>().join(", ")
+    );
+    for (noise, name) in [(Noise::White, "white"), (Noise::Coloured, "coloured")] {
+        for sigma in START_LEVELS_M_S {
+            let rows: Vec<_> = rows.iter().filter(|r| r.noise == noise && r.sigma_m_s == sigma).collect();
+            let normal: Vec<_> = rows.iter().filter(|r| r.normal).collect();
+            let alerting: u32 = normal.iter().map(|r| r.runs_alerting).sum();
+            let runs: u32 = normal.iter().map(|r| r.seeds).sum();
+            let vrs = |past_hold: Option<bool>| {
+                let v: Vec<f64> = rows
+                    .iter()
+                    .filter(|r| !r.normal && r.dropout_s.map(|d| d > f64::from(hold)) == past_hold)
+                    .filter_map(|r| r.warning_after.worst_s)
+                    .collect();
+                let missed: u32 = rows
+                    .iter()
+                    .filter(|r| !r.normal && r.dropout_s.map(|d| d > f64::from(hold)) == past_hold)
+                    .map(|r| r.warning_after.missed)
+                    .sum();
+                (v.iter().copied().fold(f64::NEG_INFINITY, f64::max), missed)
+            };
+            let ((up, up_missed), (past, past_missed), (within, within_missed)) =
+                (vrs(None), vrs(Some(true)), vrs(Some(false)));
+            writeln!(
+                md,
+                "- {name}, σ {sigma} m/s: normal flight {alerting} of {runs} runs with an alert; the VRS descent's \
+                 Warning at most {up:.2} s after power-up ({up_missed} runs without), at most {past:.2} s after a \
+                 dropout past the hold ({past_missed} without), at most {within:.2} s after one within it \
+                 ({within_missed} without)."
+            )
+            .ok();
+        }
+    }
+    md.push('\n');
+    md.push_str(&crate::science::noise_study::start_markdown(rows));
     md
 }

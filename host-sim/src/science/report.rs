@@ -79,7 +79,10 @@ pub fn run(a: &Args) -> Result<(), String> {
         out: out.join("sensitivity"),
         json: false,
     })?;
-    let noise = crate::science::noise_study::compute(crate::science::noise_study::REPORT_SEEDS)?;
+    let noise = crate::science::noise_study::compute(
+        crate::science::noise_study::REPORT_SEEDS,
+        crate::science::noise_study::START_SEEDS,
+    )?;
     crate::science::noise_study::write_json(&noise, out)?;
     figures::write(out, &noise)?;
     let mut html = String::from(
