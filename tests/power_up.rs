@@ -1,4 +1,4 @@
-//! No alert from a cold or forgotten state (docs/monitor.md "Alert rules", rule 5, and "The
+//! No alert from a cold or forgotten state (REQ-AL-5, REQ-AL-6; docs/monitor.md "Alert rules", rule 5, and "The
 //! velocity filter"): after power-up, or a dropout longer than the hold, the monitor shows no
 //! alert until the persistence the rules ask of any other change has been seen, and says it is
 //! warming up meanwhile; a monitor that powers up inside the VRS still warns, after the entry

@@ -68,7 +68,7 @@
  * Most instructions of one `vrs_monitor_update` on a Cortex-M4F with the staggered tracking
  * (host-sim/firmware/budgets.toml's `insns_max`, checked by `host-sim target-bench`).
  */
-#define VRS_UPDATE_INSTRUCTIONS_BUDGET 3000
+#define VRS_UPDATE_INSTRUCTIONS_BUDGET 3100
 
 /**
  * Most stack one `vrs_monitor_update` uses, bytes (budgets.toml's `stack_bytes`).

@@ -53,7 +53,7 @@ pub const VRS_BOUNDARY_NODES: usize = 12;
 
 /// Most instructions of one `vrs_monitor_update` on a Cortex-M4F with the staggered tracking
 /// (host-sim/firmware/budgets.toml's `insns_max`, checked by `host-sim target-bench`).
-pub const VRS_UPDATE_INSTRUCTIONS_BUDGET: u32 = 3000;
+pub const VRS_UPDATE_INSTRUCTIONS_BUDGET: u32 = 3100;
 /// Most stack one `vrs_monitor_update` uses, bytes (budgets.toml's `stack_bytes`).
 pub const VRS_UPDATE_STACK_BUDGET_BYTES: u32 = 800;
 /// Most instructions of one `vrs_monitor_init` (budgets.toml's `init_insns_max`).

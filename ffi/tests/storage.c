@@ -25,6 +25,12 @@ static int fail(const char *what) {
 
 static const VrsInputs HOVER = {0.0f, 0.0f, VRS_THRUST_WEIGHT, NAN, 3500.0f, 1.0f, 1.225f, 36.65f};
 
+/* A verdict: the hover sample computed and classified (the level shown is Invalid while the
+ * monitor warms up, VRS_INPUT_WARMING_UP; the raw level is the sample's). */
+static int verdict(VrsOutputs o) {
+    return o.raw_level == VRS_LEVEL_CLEAR && !isnan(o.eta) && !(o.input_flags & VRS_INPUT_MONITOR_NOT_INITIALISED);
+}
+
 /* No verdict, flagged: the storage holds no monitor. */
 static int refused(VrsMonitor *m) {
     VrsOutputs o = vrs_monitor_update(m, 0.02f, &HOVER);
@@ -44,7 +50,7 @@ int main(void) {
         return fail("init on fresh storage was refused");
     }
     VrsOutputs o = vrs_monitor_update(fresh, 0.02f, &HOVER);
-    if (o.level != VRS_LEVEL_CLEAR) {
+    if (!verdict(o)) {
         return fail("the monitor init wrote into fresh storage gave no verdict");
     }
     printf("ok init on storage never written\n");
@@ -65,7 +71,7 @@ int main(void) {
     /* Storage another build marked: this build's storage with another layout id. */
     VrsMonitor other;
     memcpy(&other, fresh, sizeof other);
-    if (!(vrs_monitor_update(&other, 0.02f, &HOVER).level == VRS_LEVEL_CLEAR)) {
+    if (!verdict(vrs_monitor_update(&other, 0.02f, &HOVER))) {
         return fail("a byte copy of initialised storage was refused");
     }
     other.mark ^= 1u; /* the low 32 bits: the layout id */

@@ -200,6 +200,7 @@ impl AlertLogic {
         let clock = dt_us > 0;
         // Time goes on for a known state's warm-up, usable sample or not (rule 5).
         self.warm_us = if self.known { self.warm_us.saturating_add(dt_us) } else { 0 };
+        let warming = self.warm_us < self.entry_us;
         let holding = match raw {
             Some(raw) => {
                 self.unusable_us = 0;
@@ -209,7 +210,7 @@ impl AlertLogic {
                     self.known = true;
                 }
                 // While warming up a raise needs its evidence, clock or not (rule 5).
-                let clock = clock || self.warm_us < self.entry_us;
+                let clock = clock || warming;
                 let above = [raw != AlertLevel::Clear, raw == AlertLevel::Warning];
                 let [caution, warning] = &mut self.thresholds;
                 // Warning first: the Caution threshold does not fall below it (rule 1).
@@ -230,7 +231,7 @@ impl AlertLogic {
             }
         };
         let [caution, warning] = self.thresholds;
-        let warming_up = self.known && self.warm_us < self.entry_us;
+        let warming_up = self.known && warming;
         self.shown = if !self.known || (raw.is_none() && !holding) {
             AlertLevel::Invalid
         } else if warning.shown {

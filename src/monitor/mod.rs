@@ -68,8 +68,8 @@ pub struct Monitor<'t> {
     /// The filtered V_x and V_z, m/s (NaN before the first usable sample, and after a dropout
     /// past the hold).
     velocity: (f32, f32),
-    /// Samples the velocity filter has averaged since it started (saturating).
-    velocity_samples: u16,
+    /// Samples the velocity filter has averaged since it started (exact to 2^24, then held).
+    velocity_samples: f32,
     prev_vz: f32,
     vz_rate: f32,
     /// The last valid time step, s (0 before the first: no clock). A sample whose dt is
@@ -224,7 +224,7 @@ impl<'t> Monitor<'t> {
             boundaries,
             alert: AlertLogic::new(&config.hysteresis),
             velocity: (f32::NAN, f32::NAN),
-            velocity_samples: 0,
+            velocity_samples: 0.0,
             prev_vz: f32::NAN,
             vz_rate: 0.0,
             period_s: 0.0,
@@ -373,12 +373,13 @@ impl<'t> Monitor<'t> {
     fn filter_velocity(&mut self, dt: f32, vx: f32, vz: f32) -> (f32, f32) {
         let (fx, fz) = self.velocity;
         self.velocity = if fz.is_finite() && dt > 0.0 {
-            self.velocity_samples = self.velocity_samples.saturating_add(1);
-            let mean = 1.0 / f32::from(self.velocity_samples);
-            let a = crate::support::math::max(dt / (self.run.velocity_filter_s + dt), mean);
+            self.velocity_samples += 1.0;
+            // dt > 0 and τ ≥ 0 (validated): both gains are finite and positive.
+            let (a, mean) = (dt / (self.run.velocity_filter_s + dt), 1.0 / self.velocity_samples);
+            let a = if mean > a { mean } else { a };
             (fx + a * (vx - fx), fz + a * (vz - fz))
         } else {
-            self.velocity_samples = 1;
+            self.velocity_samples = 1.0;
             (vx, vz)
         };
         self.velocity

@@ -225,7 +225,7 @@ class FlightLog:
 
     @property
     def first_caution_s(self) -> float:
-        return self.first_time(self["level"] >= 1)
+        return self.first_time(_alert(self["level"]))
 
     @property
     def first_warning_s(self) -> float:
@@ -256,6 +256,11 @@ def _inside(region: Dict, mu_bar: float, eta: float) -> bool:
     exit_ = np.interp(mu_bar, region["mu_bar"], region["eta_exit"])
     entry = np.interp(mu_bar, region["mu_bar"], region["eta_entry"])
     return bool(exit_ < eta < entry)
+
+
+def _alert(level: np.ndarray) -> np.ndarray:
+    """Frames showing Caution or Warning (codes 1, 2; Invalid, 3, is not an alert)."""
+    return (level == 1) | (level == 2)
 
 
 def state_entry_times(log: FlightLog, tables=None) -> Dict[str, float]:
@@ -300,10 +305,10 @@ def summary(log: FlightLog) -> Dict[str, float]:
         return float(np.nanmin(m)) if np.any(~np.isnan(m)) else math.nan
 
     return {
-        "first_caution_s": first(level >= 1),
+        "first_caution_s": first(_alert(level)),
         "first_warning_s": first(level == 2),
         "time_in_warning_s": float(np.sum(dt[level == 2])),
-        "time_in_caution_s": float(np.sum(dt[level >= 1])),
+        "time_in_caution_s": float(np.sum(dt[_alert(level)])),
         "lowest_warning_margin_m_s": lowest("descent_margin_warning_m_s"),
         "lowest_caution_margin_m_s": lowest("descent_margin_caution_m_s"),
         "height_lost_m": float(log["h_agl_m"][s][0] - log["h_agl_m"][s][-1]),
