@@ -20,8 +20,8 @@
 //!    exactly its wait; a noisy one is not restarted by each sample of the old state but
 //!    delayed by twice their time. With a wait of 0 the change shows at its first sample.
 //! 3. **Time steps.** A sample whose dt is invalid carries the last valid dt (the sample rate
-//!    is taken as unchanged). Before any valid dt there is no clock: changes show at once and
-//!    nothing is held.
+//!    is taken as unchanged). Before any valid dt there is no clock: nothing is held, and a
+//!    warmed-up state's changes show at once (the warm-up itself, rule 5, needs time to pass).
 //! 4. **Unusable samples** (no raw level) neither confirm nor break a run: a run's evidence
 //!    grows by their dt as by a sample in its state (time goes on). While
 //!    the time since the last usable sample is at most `invalid_hold_s`, the logic keeps its
@@ -48,7 +48,8 @@ pub enum AlertLevel {
     Caution,
     /// Inside the Warning region (N = 2): heave unstable with the nominal rings (VRS).
     Warning,
-    /// Inputs unusable (longer than the hold time, or since start): no verdict.
+    /// No verdict: inputs unusable (longer than the hold time, or since start), or the monitor
+    /// warming up (rule 5 of [`crate::monitor::alert`]: the flag `WARMING_UP`).
     Invalid,
 }
 
