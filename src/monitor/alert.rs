@@ -49,7 +49,7 @@ pub enum AlertLevel {
     /// Inside the Warning region (N = 2): heave unstable with the nominal rings (VRS).
     Warning,
     /// No verdict: inputs unusable (longer than the hold time, or since start), or the monitor
-    /// warming up (rule 5 of [`crate::monitor::alert`]: the flag `WARMING_UP`).
+    /// warming up (the alert rules' warm-up, docs/monitor.md: the flag `WARMING_UP`).
     Invalid,
 }
 
